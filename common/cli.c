@@ -1,0 +1,78 @@
+/* cli: see cli.h. */
+#include "cli.h"
+
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void usage(const char *prog, const char *why)
+{
+    fprintf(stderr, "%s: %s\nusage: %s --scenario FILE [--lcm URL] [--id N] [--speed max|FACTOR] "
+                    "[--duration S] [--seed N] [--summary FILE] [--quiet]\n", prog, why, prog);
+    exit(2);
+}
+
+static double number(const char *prog, const char *opt, const char *s, double lo, double hi)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || *end || v < lo || v > hi) {
+        char why[160];
+        snprintf(why, sizeof why, "%s: '%s' is not a number in [%g, %g]", opt, s, lo, hi);
+        usage(prog, why);
+    }
+    return v;
+}
+
+void cli_parse(cli_t *c, int argc, char **argv, const char *prog)
+{
+    static const struct option opts[] = {
+        { "scenario", required_argument, 0, 's' }, { "lcm", required_argument, 0, 'l' },
+        { "id", required_argument, 0, 'i' },       { "speed", required_argument, 0, 'v' },
+        { "duration", required_argument, 0, 'd' }, { "seed", required_argument, 0, 'e' },
+        { "summary", required_argument, 0, 'o' },  { "quiet", no_argument, 0, 'q' },
+        { 0, 0, 0, 0 } };
+    memset(c, 0, sizeof *c);
+    c->duration_s = -1;
+    c->seed = -1;
+    c->lcm_url = getenv("LCM_DEFAULT_URL");
+    int ch;
+    opterr = 0;
+    while ((ch = getopt_long(argc, argv, "", opts, NULL)) != -1) {
+        switch (ch) {
+        case 's': c->scenario = optarg; break;
+        case 'l': c->lcm_url = optarg; break;
+        case 'i': c->id = (int)number(prog, "--id", optarg, 1, 99); break;
+        case 'v': c->speed = strcmp(optarg, "max") ? number(prog, "--speed", optarg, 0.01, 1000) : 0; break;
+        case 'd': c->duration_s = number(prog, "--duration", optarg, 0.01, 86400); break;
+        case 'e': c->seed = (long long)number(prog, "--seed", optarg, 0, 4294967295.0); break;
+        case 'o': c->summary = optarg; break;
+        case 'q': c->quiet = 1; break;
+        default: {
+            char why[120];
+            snprintf(why, sizeof why, "unknown or incomplete option '%s'", argv[optind - 1]);
+            usage(prog, why);
+        }
+        }
+    }
+    if (optind < argc)
+        usage(prog, "unexpected argument");
+    if (!c->scenario)
+        usage(prog, "--scenario is required");
+    if (!c->lcm_url)
+        c->lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+}
+
+void cli_load_scenario(const cli_t *c, scenario_t *s, const char *prog)
+{
+    char err[512];
+    if (scenario_load(s, c->scenario, err, sizeof err)) {
+        fprintf(stderr, "%s: %s\n", prog, err);
+        exit(2);
+    }
+    if (c->duration_s >= 0)
+        s->duration_s = c->duration_s;
+    if (c->seed >= 0)
+        s->seed = (uint64_t)c->seed;
+}

@@ -1,0 +1,75 @@
+/* scenario: load and validate a scenario file (YAML) for every host process.
+ *
+ * One loader serves the arena, the command center, the robot processes and
+ * the launcher's check (`scenario-check`), so a file is judged the same way
+ * everywhere. Validation is strict: a missing field, a wrong type, an
+ * unknown key or a number out of range is an error reported as
+ *     file:line: field: what is wrong
+ * (line 1-based, field as a path such as robots[2].start.x_mm).
+ *
+ * Units: mm, mm/s, degrees in the file where the name says _deg, converted
+ * to radians here; everything in scenario_t carries its unit in its name.
+ * Memory: scenario_t is a plain value (fixed arrays, no pointers); the caller
+ * allocates it (it is about 60 KB: allocate it statically or on the heap).
+ */
+#ifndef SCENARIO_H
+#define SCENARIO_H
+
+#include <stdint.h>
+
+#define SCN_MAX_ROBOTS 32
+#define SCN_MAX_TASKS  256   /* per robot, after expanding tasks_repeat */
+#define SCN_NAME_LEN   64
+
+typedef enum { SCN_TASK_STRAIGHT = 1, SCN_TASK_ROTATE = 2, SCN_TASK_STOP = 3 } scn_task_kind_t;
+
+typedef struct {
+    scn_task_kind_t kind;
+    double value;          /* STRAIGHT [mm], ROTATE [rad] (+ = CCW), STOP [ms] */
+    double speed_mm_s;     /* 0 = robot default */
+} scn_task_t;
+
+typedef struct {
+    int id;                /* 1..99: channel suffix Rnn */
+    double x_mm, y_mm, theta_rad;        /* start pose, axle centre, world frame */
+    int n_tasks;
+    scn_task_t tasks[SCN_MAX_TASKS];
+} scn_robot_t;
+
+typedef struct {
+    double wheel_radius_mm, wheel_base_mm, wheel_width_mm;
+    double chassis_length_mm, chassis_width_mm, chassis_height_mm;
+    double mass_kg, no_load_speed_mm_s, stall_torque_mNm, wheel_mu;
+    int ticks_per_rev;
+    double cruise_speed_mm_s;   /* firmware default cruise wheel speed */
+} scn_robot_model_t;
+
+typedef struct {
+    char file[256];        /* path it was loaded from */
+    char name[SCN_NAME_LEN];
+    uint64_t seed;         /* master seed */
+    double duration_s;     /* simulated time limit */
+    int tick_ms;           /* control / lockstep tick */
+    int status_period_ms;  /* how often robots report */
+    double ack_timeout_s;  /* wall time the arena waits for an ack before naming the stalled participant */
+    double x_min_mm, x_max_mm, y_min_mm, y_max_mm;
+    int walls;
+    double substep_ms;     /* physics substep */
+    scn_robot_model_t model;
+    int n_robots;
+    scn_robot_t robots[SCN_MAX_ROBOTS];
+} scenario_t;
+
+/* Load and validate path into s. Returns 0, or -1 with the message
+ * "file:line: field: what is wrong" in err (err_len bytes). */
+int scenario_load(scenario_t *s, const char *path, char *err, int err_len);
+
+/* Index of robot id in s->robots, or -1. */
+int scenario_robot_index(const scenario_t *s, int id);
+
+/* The pose a robot should end at if it ran its task list exactly. */
+void scenario_commanded_end(const scn_robot_t *r, double *x_mm, double *y_mm, double *theta_rad);
+
+double scenario_wrap_rad(double a);   /* into (-pi, pi] */
+
+#endif

@@ -1,0 +1,91 @@
+/* odom: wheel-encoder odometry for a differential-drive robot.
+ *
+ * Integrates the two wheel encoder counters into a pose (x_mm, y_mm,
+ * theta_rad) of the axle centre in the world frame (x east, y north, theta
+ * CCW from +x, wrapped to (-pi, pi]). Each update integrates the exact arc
+ * driven in the period (constant wheel speeds over the period), so straight
+ * lines, arcs and spins in place are all exact up to encoder quantisation.
+ *
+ * Besides the pose it keeps, for the motion primitives, the total signed
+ * ticks of each wheel since init as int32 (odom_distance_mm(),
+ * odom_heading_acc_rad() derive from them), so the progress of a primitive
+ * is an integer difference and never suffers float drift over long runs.
+ *
+ * Wheel speed: the single-period estimate at 10 ms and ~0.13 mm/tick is
+ * quantised to ~13 mm/s, useless for a speed loop. odom measures each
+ * wheel's speed over a moving window of the last cfg->speed_window updates
+ * (ticks over elapsed time across the window): an FIR box filter whose
+ * resolution is mm_per_tick / window_time (1.6 mm/s for 8 x 10 ms) and whose
+ * delay is half the window (speed_window * period / 2, e.g. 20 ms for
+ * 4 x 10 ms). Until the window has filled it spans the time since init.
+ *
+ * Counters are 16-bit and wrap: deltas are (int16_t)(uint16_t)(now - prev),
+ * valid while a wheel moves fewer than 32768 ticks between two updates
+ * (22 wheel turns; 4 km/h is ~60 ticks per 10 ms here).
+ *
+ * All state is in the caller-allocated odom_t; odom_cfg_t is constant and
+ * must outlive the odom_t. No heap, no I/O.
+ */
+#ifndef ODOM_H
+#define ODOM_H
+
+#include <stdint.h>
+
+/* Largest speed window [updates]. RAM cost: 6 bytes per entry. */
+#define ODOM_SPEED_WINDOW_MAX 8
+
+typedef struct {
+    float wheel_radius_mm;      /* wheel radius [mm], > 0 */
+    float wheel_base_mm;        /* distance between the wheel contact points [mm], > 0 */
+    uint16_t ticks_per_rev;     /* encoder ticks per wheel revolution [ticks], > 0 */
+    int8_t left_sign;           /* +1, or -1 if the left counter counts down going forward */
+    int8_t right_sign;          /* +1, or -1 if the right counter counts down going forward */
+    uint8_t speed_window;       /* speed window [updates], 1..ODOM_SPEED_WINDOW_MAX */
+} odom_cfg_t;
+
+typedef struct {
+    uint16_t left_ticks;        /* raw left counter at that update [ticks] */
+    uint16_t right_ticks;       /* raw right counter [ticks] */
+    uint16_t t_ms;              /* low 16 bits of the update time [ms] */
+} odom_sample_t;
+
+typedef struct {
+    const odom_cfg_t *cfg;      /* not owned; must outlive the odom_t */
+    float mm_per_tick;          /* wheel travel per tick [mm/tick], from cfg */
+    float x_mm;                 /* axle centre, world frame [mm] */
+    float y_mm;                 /* [mm] */
+    float theta_rad;            /* heading, CCW from +x [rad], (-pi, pi] */
+    int32_t total_left_ticks;   /* signed left wheel travel since init [ticks], + = forward */
+    int32_t total_right_ticks;  /* signed right wheel travel since init [ticks] */
+    uint16_t last_left_ticks;   /* raw left counter at the last update [ticks] */
+    uint16_t last_right_ticks;  /* raw right counter at the last update [ticks] */
+    uint32_t last_ms;           /* time of the last update [ms] */
+    float v_left_mm_s;          /* measured left wheel speed, window filtered [mm/s] */
+    float v_right_mm_s;         /* measured right wheel speed [mm/s] */
+    odom_sample_t win[ODOM_SPEED_WINDOW_MAX]; /* ring of the last speed_window samples */
+    uint8_t win_idx;            /* ring slot holding the oldest sample */
+} odom_t;
+
+/* Check cfg and start at pose (0, 0, 0) with the counters as read now.
+ * Returns ERR_OK, or ERR_INVAL for a bad cfg (o is then unusable). */
+int odom_init(odom_t *o, const odom_cfg_t *cfg, uint16_t left_ticks,
+              uint16_t right_ticks, uint32_t now_ms);
+
+/* Set the pose estimate (e.g. start pose, or a fix from an RFID tag);
+ * theta is wrapped to (-pi, pi]. Totals and speeds are not touched. */
+void odom_set_pose(odom_t *o, float x_mm, float y_mm, float theta_rad);
+
+/* Integrate the counters read at now_ms. Call once per control period. */
+void odom_update(odom_t *o, uint16_t left_ticks, uint16_t right_ticks,
+                 uint32_t now_ms);
+
+/* Signed distance of the axle centre since init [mm] (+ = forward). */
+float odom_distance_mm(const odom_t *o);
+
+/* Unwrapped heading change since init [rad] (+ = CCW). */
+float odom_heading_acc_rad(const odom_t *o);
+
+/* Wrap an angle to (-pi, pi] [rad]. */
+float odom_wrap_rad(float a_rad);
+
+#endif

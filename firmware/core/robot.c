@@ -1,0 +1,161 @@
+/* robot: the whole robot logic behind robot_step() (see robot.h): task
+ * queue with in-order sequence numbers, odometry, motion primitives and two
+ * wheel speed controllers. Pure function of its inputs and robot_t state. */
+#include "robot.h"
+#include "err.h"
+
+/* Limits of a sane task argument (ERR_RANGE beyond). */
+#define ROBOT_MAX_STRAIGHT_MM   100000L     /* 100 m */
+#define ROBOT_MAX_ROTATE_MRAD   62832L      /* 10 turns */
+#define ROBOT_MAX_STOP_MS       3600000L    /* 1 hour */
+#define ROBOT_MAX_SPEED_MM_S    1000
+
+int robot_init(robot_t *r, const robot_cfg_t *cfg, float x_mm, float y_mm,
+               float theta_rad, uint16_t enc_left_ticks,
+               uint16_t enc_right_ticks, uint32_t now_ms)
+{
+    if (!r || !cfg)
+        return ERR_INVAL;
+    r->cfg = cfg;
+    if (odom_init(&r->odom, &cfg->odom, enc_left_ticks, enc_right_ticks, now_ms) != ERR_OK ||
+        speedctl_init(&r->speed_left, &cfg->speed) != ERR_OK ||
+        speedctl_init(&r->speed_right, &cfg->speed) != ERR_OK ||
+        motion_init(&r->motion, &cfg->motion) != ERR_OK)
+        return ERR_INVAL;
+    odom_set_pose(&r->odom, x_mm, y_mm, theta_rad);
+    r->queue_head = 0;
+    r->queue_count = 0;
+    r->active_kind = 0;
+    r->next_task_seq = 0;
+    r->tasks_done = 0;
+    r->last_error = ERR_OK;
+    r->rejected = 0;
+    r->last_out.duty_left_permille = 0;
+    r->last_out.duty_right_permille = 0;
+    return ERR_OK;
+}
+
+static int robot_refuse(robot_t *r, int err)
+{
+    r->last_error = (int16_t)err;
+    r->rejected++;
+    return err;
+}
+
+int robot_offer_task(robot_t *r, const robot_task_t *t)
+{
+    int32_t mag;
+    uint8_t tail;
+
+    if (t->seq < r->next_task_seq)
+        return 1;                              /* repeat: already taken */
+    if (t->seq > r->next_task_seq)
+        return robot_refuse(r, ERR_SEQ);
+    mag = t->arg < 0 ? -t->arg : t->arg;
+    switch (t->kind) {
+    case ROBOT_TASK_STRAIGHT:
+        if (mag > ROBOT_MAX_STRAIGHT_MM)
+            return robot_refuse(r, ERR_RANGE);
+        break;
+    case ROBOT_TASK_ROTATE:
+        if (mag > ROBOT_MAX_ROTATE_MRAD)
+            return robot_refuse(r, ERR_RANGE);
+        break;
+    case ROBOT_TASK_STOP:
+        if (t->arg < 0 || t->arg > ROBOT_MAX_STOP_MS)
+            return robot_refuse(r, ERR_RANGE);
+        break;
+    default:
+        return robot_refuse(r, ERR_KIND);
+    }
+    if (t->speed_mm_s < 0 || t->speed_mm_s > ROBOT_MAX_SPEED_MM_S)
+        return robot_refuse(r, ERR_RANGE);
+    if (r->queue_count >= ROBOT_TASK_QUEUE_LEN)
+        return robot_refuse(r, ERR_FULL);
+
+    tail = (uint8_t)((r->queue_head + r->queue_count) % ROBOT_TASK_QUEUE_LEN);
+    r->queue[tail] = *t;
+    r->queue_count++;
+    r->next_task_seq++;
+    return ERR_OK;
+}
+
+/* Pop the next queued task and start its primitive. */
+static void robot_start_next(robot_t *r, uint32_t now_ms)
+{
+    const robot_task_t *t = &r->queue[r->queue_head];
+    float speed_mm_s = (float)t->speed_mm_s;
+
+    r->queue_head = (uint8_t)((r->queue_head + 1u) % ROBOT_TASK_QUEUE_LEN);
+    r->queue_count--;
+    speedctl_reset(&r->speed_left);
+    speedctl_reset(&r->speed_right);
+    switch (t->kind) {
+    case ROBOT_TASK_STRAIGHT:
+        (void)motion_start_straight(&r->motion, &r->odom, (float)t->arg, speed_mm_s, now_ms);
+        break;
+    case ROBOT_TASK_ROTATE:
+        (void)motion_start_rotate(&r->motion, &r->odom, (float)t->arg * 0.001f,
+                                  speed_mm_s, now_ms);
+        break;
+    default:
+        (void)motion_start_stop(&r->motion, &r->odom, (uint32_t)t->arg, now_ms);
+        break;
+    }
+    r->active_kind = t->kind;
+}
+
+void robot_step(robot_t *r, const robot_input_t *in, robot_output_t *out)
+{
+    uint32_t dt32_ms = in->now_ms - r->odom.last_ms;
+    uint16_t dt_ms = (uint16_t)(dt32_ms > 1000u ? 1000u : dt32_ms);
+    float vl_mm_s = 0.0f, vr_mm_s = 0.0f;
+
+    odom_update(&r->odom, in->enc_left_ticks, in->enc_right_ticks, in->now_ms);
+    if (in->has_task)
+        (void)robot_offer_task(r, &in->task);
+
+    if (r->active_kind == 0 && r->queue_count > 0)
+        robot_start_next(r, in->now_ms);
+    if (r->active_kind != 0 &&
+        motion_step(&r->motion, &r->odom, in->now_ms, &vl_mm_s, &vr_mm_s)) {
+        r->tasks_done++;
+        r->active_kind = 0;
+        /* start the next task in the same step: no idle period between */
+        if (r->queue_count > 0) {
+            robot_start_next(r, in->now_ms);
+            (void)motion_step(&r->motion, &r->odom, in->now_ms, &vl_mm_s, &vr_mm_s);
+        }
+    }
+
+    if (r->active_kind == ROBOT_TASK_STRAIGHT || r->active_kind == ROBOT_TASK_ROTATE) {
+        out->duty_left_permille = speedctl_step(&r->speed_left, vl_mm_s,
+                                                r->odom.v_left_mm_s, dt_ms);
+        out->duty_right_permille = speedctl_step(&r->speed_right, vr_mm_s,
+                                                 r->odom.v_right_mm_s, dt_ms);
+    } else {
+        /* idle or STOP: duty 0 brakes the motors (short circuit) */
+        speedctl_reset(&r->speed_left);
+        speedctl_reset(&r->speed_right);
+        out->duty_left_permille = 0;
+        out->duty_right_permille = 0;
+    }
+    r->last_out = *out;
+}
+
+void robot_get_status(const robot_t *r, robot_status_t *s)
+{
+    s->x_mm = r->odom.x_mm;
+    s->y_mm = r->odom.y_mm;
+    s->theta_rad = r->odom.theta_rad;
+    s->v_left_mm_s = r->odom.v_left_mm_s;
+    s->v_right_mm_s = r->odom.v_right_mm_s;
+    s->duty_left_permille = r->last_out.duty_left_permille;
+    s->duty_right_permille = r->last_out.duty_right_permille;
+    s->next_task_seq = r->next_task_seq;
+    s->tasks_done = r->tasks_done;
+    s->active_kind = r->active_kind;
+    s->queued = (int8_t)r->queue_count;
+    s->last_error = r->last_error;
+    s->rejected = r->rejected;
+}

@@ -1,0 +1,96 @@
+/* robot: the whole robot logic behind one call, robot_step().
+ *
+ * Functional core, imperative shell: the port reads its HAL into a
+ * robot_input_t, calls robot_step(), and writes robot_output_t to its HAL.
+ * robot_step() never touches hardware, so a unit test is inputs and outputs.
+ * All state lives in the caller-allocated robot_t; the configuration
+ * (robot_cfg_t) is constant and may live in flash.
+ *
+ * Tasks (straight / rotate / stop) arrive numbered 0,1,2,...; the robot
+ * accepts only task seq == next_task_seq (so lost or repeated radio messages
+ * are harmless), queues up to ROBOT_TASK_QUEUE_LEN of them, and runs them in
+ * order with the motion primitives of motion.h.
+ */
+#ifndef ROBOT_H
+#define ROBOT_H
+
+#include <stdint.h>
+#include "odom.h"
+#include "speedctl.h"
+#include "motion.h"
+
+/* Queue of tasks not yet started. RAM cost: 8 bytes per entry. */
+#define ROBOT_TASK_QUEUE_LEN 8
+
+/* Task kinds: the values of task_t.KIND_* in lcmtypes/task_t.lcm. */
+#define ROBOT_TASK_STRAIGHT 1
+#define ROBOT_TASK_ROTATE   2
+#define ROBOT_TASK_STOP     3
+
+typedef struct {
+    int16_t seq;          /* task number, from 0 */
+    int8_t  kind;         /* ROBOT_TASK_* */
+    int32_t arg;          /* STRAIGHT [mm], ROTATE [mrad] (+ = CCW), STOP [ms] */
+    int16_t speed_mm_s;   /* cruise wheel speed [mm/s], 0 = cfg default */
+} robot_task_t;
+
+typedef struct {
+    odom_cfg_t odom;
+    speedctl_cfg_t speed;    /* same gains for both wheels */
+    motion_cfg_t motion;
+} robot_cfg_t;
+
+typedef struct {
+    uint32_t now_ms;             /* robot clock [ms]; wraps after 49 days */
+    uint16_t enc_left_ticks;     /* free-running counter [ticks], wraps */
+    uint16_t enc_right_ticks;
+    uint8_t  has_task;           /* 1 if a task message arrived since the last step */
+    robot_task_t task;           /* valid when has_task */
+} robot_input_t;
+
+typedef struct {
+    int16_t duty_left_permille;  /* -1000..1000 */
+    int16_t duty_right_permille;
+} robot_output_t;
+
+typedef struct {
+    float x_mm, y_mm, theta_rad;         /* odometric estimate, world frame */
+    float v_left_mm_s, v_right_mm_s;     /* measured wheel speeds */
+    int16_t duty_left_permille, duty_right_permille;
+    int16_t next_task_seq;
+    int16_t tasks_done;
+    int8_t  active_kind;                 /* ROBOT_TASK_*, 0 = idle */
+    int8_t  queued;
+    int16_t last_error;                  /* ERR_*, 0 = none */
+    int16_t rejected;                    /* task messages refused so far */
+} robot_status_t;
+
+typedef struct {
+    const robot_cfg_t *cfg;              /* not owned; must outlive the robot */
+    odom_t odom;
+    speedctl_t speed_left, speed_right;
+    motion_t motion;
+    robot_task_t queue[ROBOT_TASK_QUEUE_LEN];
+    uint8_t queue_head, queue_count;
+    int8_t active_kind;
+    int16_t next_task_seq, tasks_done, last_error, rejected;
+    robot_output_t last_out;
+} robot_t;
+
+/* Initialise at pose (x_mm, y_mm, theta_rad) with encoder counters as read
+ * now. Returns ERR_OK or ERR_INVAL for a bad configuration. */
+int robot_init(robot_t *r, const robot_cfg_t *cfg, float x_mm, float y_mm,
+               float theta_rad, uint16_t enc_left_ticks,
+               uint16_t enc_right_ticks, uint32_t now_ms);
+
+/* One control step. Call at a steady period (10 ms typical). */
+void robot_step(robot_t *r, const robot_input_t *in, robot_output_t *out);
+
+/* Offer a task. ERR_OK if queued, 1 if it is a repeat of a task already
+ * taken (ignored), ERR_SEQ / ERR_FULL / ERR_KIND / ERR_RANGE if refused.
+ * robot_step() calls this for in->task; exposed for tests. */
+int robot_offer_task(robot_t *r, const robot_task_t *t);
+
+void robot_get_status(const robot_t *r, robot_status_t *s);
+
+#endif

@@ -1,0 +1,64 @@
+/* speedctl: feed-forward + PI wheel-speed controller with output saturation
+ * and conditional-integration anti-windup (see speedctl.h). */
+#include "speedctl.h"
+#include "err.h"
+
+int speedctl_init(speedctl_t *c, const speedctl_cfg_t *cfg)
+{
+    if (!c || !cfg)
+        return ERR_INVAL;
+    if (!(cfg->kp_permille_per_mm_s >= 0.0f) || !(cfg->ki_permille_per_mm >= 0.0f) ||
+        !(cfg->ff >= 0.0f) || !(cfg->no_load_speed_mm_s > 0.0f) ||
+        cfg->duty_max_permille < 1 || cfg->duty_max_permille > 1000)
+        return ERR_INVAL;
+    c->cfg = cfg;
+    speedctl_reset(c);
+    return ERR_OK;
+}
+
+void speedctl_reset(speedctl_t *c)
+{
+    c->integ_permille = 0.0f;
+    c->ref_mm_s = 0.0f;
+    c->duty_permille = 0;
+}
+
+int16_t speedctl_step(speedctl_t *c, float setpoint_mm_s, float measured_mm_s,
+                      uint16_t dt_ms)
+{
+    const speedctl_cfg_t *cfg = c->cfg;
+    const float max_permille = (float)cfg->duty_max_permille;
+    float e_mm_s, base_permille, di_permille, u_permille;
+
+    /* reference model: first-order lag, backward Euler (stable for any dt) */
+    if (cfg->ref_lag_ms == 0)
+        c->ref_mm_s = setpoint_mm_s;
+    else
+        c->ref_mm_s += (setpoint_mm_s - c->ref_mm_s) * (float)dt_ms /
+                       ((float)cfg->ref_lag_ms + (float)dt_ms);
+    e_mm_s = c->ref_mm_s - measured_mm_s;
+    base_permille = cfg->ff * setpoint_mm_s * 1000.0f / cfg->no_load_speed_mm_s +
+                    cfg->kp_permille_per_mm_s * e_mm_s;
+    di_permille = cfg->ki_permille_per_mm * e_mm_s * (float)dt_ms * 0.001f;
+    u_permille = base_permille + c->integ_permille + di_permille;
+
+    /* conditional integration: take the increment unless it pushes an
+     * already saturated output further into saturation */
+    if (!((u_permille > max_permille && di_permille > 0.0f) ||
+          (u_permille < -max_permille && di_permille < 0.0f))) {
+        c->integ_permille += di_permille;
+        if (c->integ_permille > max_permille)
+            c->integ_permille = max_permille;
+        else if (c->integ_permille < -max_permille)
+            c->integ_permille = -max_permille;
+    }
+    u_permille = base_permille + c->integ_permille;
+    if (u_permille > max_permille)
+        u_permille = max_permille;
+    else if (u_permille < -max_permille)
+        u_permille = -max_permille;
+    /* round to nearest */
+    c->duty_permille = (int16_t)(u_permille >= 0.0f ? u_permille + 0.5f
+                                                    : u_permille - 0.5f);
+    return c->duty_permille;
+}

@@ -1,0 +1,72 @@
+/* avr_frame: serial radio framing, parser side (see avr_frame.h). */
+#include "avr_frame.h"
+#include "err.h"
+
+enum { ST_SYNC = 0, ST_CH, ST_LEN, ST_PAYLOAD, ST_C1, ST_C2 };
+
+void avr_frame_parser_init(avr_frame_parser_t *p)
+{
+    p->state = ST_SYNC;
+    p->ch = 0;
+    p->len = 0;
+    p->pos = 0;
+    p->c1 = 0;
+    p->c2 = 0;
+}
+
+void avr_frame_sum(uint8_t *c1, uint8_t *c2, uint8_t b)
+{
+    uint16_t s1 = (uint16_t)(*c1 + b);
+    uint16_t s2;
+    if (s1 >= 255u)
+        s1 = (uint16_t)(s1 - 255u);
+    s2 = (uint16_t)(*c2 + s1);
+    if (s2 >= 255u)
+        s2 = (uint16_t)(s2 - 255u);
+    *c1 = (uint8_t)s1;
+    *c2 = (uint8_t)s2;
+}
+
+int avr_frame_parse_byte(avr_frame_parser_t *p, uint8_t b)
+{
+    switch (p->state) {
+    case ST_SYNC:
+        if (b == AVR_FRAME_SYNC) {
+            p->c1 = 0;
+            p->c2 = 0;
+            p->state = ST_CH;
+        }
+        return 0;
+    case ST_CH:
+        p->ch = b;
+        avr_frame_sum(&p->c1, &p->c2, b);
+        p->state = ST_LEN;
+        return 0;
+    case ST_LEN:
+        if (b > AVR_FRAME_MAX_PAYLOAD) {
+            p->state = ST_SYNC;
+            return ERR_DECODE;
+        }
+        p->len = b;
+        p->pos = 0;
+        avr_frame_sum(&p->c1, &p->c2, b);
+        p->state = b ? ST_PAYLOAD : ST_C1;
+        return 0;
+    case ST_PAYLOAD:
+        p->buf[p->pos++] = b;
+        avr_frame_sum(&p->c1, &p->c2, b);
+        if (p->pos >= p->len)
+            p->state = ST_C1;
+        return 0;
+    case ST_C1:
+        if (b != p->c1) {
+            p->state = ST_SYNC;
+            return ERR_DECODE;
+        }
+        p->state = ST_C2;
+        return 0;
+    default:   /* ST_C2 */
+        p->state = ST_SYNC;
+        return b == p->c2 ? 1 : ERR_DECODE;
+    }
+}

@@ -1,0 +1,45 @@
+/* avr_frame: framing of LCM messages on the robot's serial radio link.
+ *
+ * One frame on the wire (all bytes, no escaping):
+ *   0xA5 | channel id (hal_channel_t) | length n | n payload bytes | c1 | c2
+ * The payload is the LCM-encoded message (hash + fields), n <= 255.
+ * c1, c2 are Fletcher-16 over (channel, length, payload), both sums mod 255:
+ *   c1 = sum of bytes, c2 = sum of the running c1, sent c1 first.
+ * A receiver hunts for 0xA5, so after a lost or bad byte it resynchronises
+ * on the next sync byte; a wrong checksum or an over-long frame drops the
+ * frame. Portable C (no registers), so host tests and fuzz targets can use
+ * the parser: all its state is in the caller's avr_frame_parser_t.
+ */
+#ifndef AVR_FRAME_H
+#define AVR_FRAME_H
+
+#include <stdint.h>
+
+#define AVR_FRAME_SYNC 0xA5u
+/* Largest payload the parser takes [bytes]; its RAM cost. An encoded
+ * ftb_task_t is 25 bytes. */
+#define AVR_FRAME_MAX_PAYLOAD 32u
+/* Bytes a frame adds to its payload: sync, channel, length, 2 checksum. */
+#define AVR_FRAME_OVERHEAD 5u
+
+typedef struct {
+    uint8_t state;                          /* parser state (internal) */
+    uint8_t ch;                             /* channel of the frame being read / read */
+    uint8_t len;                            /* its payload length [bytes] */
+    uint8_t pos;                            /* payload bytes read so far [bytes] */
+    uint8_t c1, c2;                         /* running Fletcher-16 sums */
+    uint8_t buf[AVR_FRAME_MAX_PAYLOAD];     /* payload of the frame */
+} avr_frame_parser_t;
+
+void avr_frame_parser_init(avr_frame_parser_t *p);
+
+/* Feed one received byte. Returns 1 when a complete frame with a good
+ * checksum has just ended (p->ch, p->len, p->buf hold it until the next
+ * byte), 0 while more is needed, ERR_DECODE when a frame was dropped
+ * (bad checksum or too long). */
+int avr_frame_parse_byte(avr_frame_parser_t *p, uint8_t b);
+
+/* Fletcher-16 step over one byte, sums mod 255. */
+void avr_frame_sum(uint8_t *c1, uint8_t *c2, uint8_t b);
+
+#endif

@@ -1,0 +1,305 @@
+/* hal_avr: hal.h on ATmega16A (8 MHz) and ATmega328P (16 MHz) registers.
+ *
+ * Resources and pins (same port pins on both chips except PWM and LED):
+ *   Timer0   CTC, 1 kHz interrupt: the ms clock; every AVR_TICK_MS a tick
+ *   Timer1   fast PWM (mode 14, TOP = ICR1), 20 kHz, non-inverting:
+ *            OC1A = left motor PWM (m16: PD5, m328p: PB1),
+ *            OC1B = right motor PWM (m16: PD4, m328p: PB2);
+ *            PC0 / PC1 = left / right direction (1 = forward). Duty 0 holds
+ *            the PWM low, which a PWM+DIR bridge (e.g. DRV8801) turns into
+ *            brake (slow decay), the behaviour robot.h assumes.
+ *   INT0 PD2 / INT1 PD3  encoder A channels, rising edge; PD6 / PD7 the B
+ *            channels: B low at the A edge = forward (+1), high = -1.
+ *            One count per A period (x1 decoding).
+ *   USART    38400 8N1 (U2X, 0.2 % error at both clocks), RX and TX ring
+ *            buffered in interrupts; frames as in avr_frame.h.
+ *   LED      m16: PB0, m328p: PB5 (the Arduino LED); lit by hal_fault().
+ * All mutable state here is file-scope statics: allowed in port/, this is
+ * the one robot on this chip.
+ */
+#include <avr/io.h>
+#include <avr/interrupt.h>
+#include <avr/sleep.h>
+#include <util/atomic.h>
+
+#include "hal.h"
+#include "err.h"
+#include "avr_frame.h"
+
+#ifndef F_CPU
+#error "F_CPU must be set by the build"
+#endif
+#ifndef AVR_ROBOT_ID
+#define AVR_ROBOT_ID 1          /* robot number nn; set per robot with -DAVR_ROBOT_ID=n */
+#endif
+#define AVR_TICK_MS 10u         /* control period [ms] */
+#define AVR_PWM_HZ 20000UL      /* motor PWM frequency [Hz] */
+#define AVR_PWM_TOP ((uint16_t)(F_CPU / AVR_PWM_HZ - 1UL))
+#define AVR_BAUD 38400UL
+#define AVR_UBRR ((uint16_t)((F_CPU + 4UL * AVR_BAUD) / (8UL * AVR_BAUD) - 1UL))
+/* Ring sizes [bytes], powers of two; RAM cost is their sum. */
+#define AVR_RX_RING 64u
+#define AVR_TX_RING 64u
+
+#if defined(__AVR_ATmega16A__) || defined(__AVR_ATmega16__)
+#define AVR_T0_VECT TIMER0_COMP_vect
+#define AVR_RX_VECT USART_RXC_vect
+#define AVR_UDRE_VECT USART_UDRE_vect
+#define AVR_UDR UDR
+#define AVR_UCSRB UCSRB
+#define AVR_UDRIE UDRIE
+#define AVR_PWM_DDR DDRD
+#define AVR_PWM_BITS ((1u << PD5) | (1u << PD4))
+#define AVR_LED_DDR DDRB
+#define AVR_LED_PORT PORTB
+#define AVR_LED_BIT (1u << PB0)
+#elif defined(__AVR_ATmega328P__)
+#define AVR_T0_VECT TIMER0_COMPA_vect
+#define AVR_RX_VECT USART_RX_vect
+#define AVR_UDRE_VECT USART_UDRE_vect
+#define AVR_UDR UDR0
+#define AVR_UCSRB UCSR0B
+#define AVR_UDRIE UDRIE0
+#define AVR_PWM_DDR DDRB
+#define AVR_PWM_BITS ((1u << PB1) | (1u << PB2))
+#define AVR_LED_DDR DDRB
+#define AVR_LED_PORT PORTB
+#define AVR_LED_BIT (1u << PB5)
+#else
+#error "hal_avr supports ATmega16A and ATmega328P"
+#endif
+
+#define AVR_DIR_LEFT (1u << PC0)
+#define AVR_DIR_RIGHT (1u << PC1)
+#define AVR_ENC_B_LEFT (1u << PD6)
+#define AVR_ENC_B_RIGHT (1u << PD7)
+
+static volatile uint32_t avr_ms;            /* ms since start [ms], Timer0 ISR */
+static volatile uint8_t avr_tick_pending;   /* ticks elapsed not yet taken */
+static volatile uint8_t avr_tick_div;       /* ms into the current tick */
+static volatile uint16_t avr_enc_left;      /* encoder counters [ticks], INT ISRs */
+static volatile uint16_t avr_enc_right;
+static volatile uint8_t avr_rx_buf[AVR_RX_RING];
+static volatile uint8_t avr_rx_head, avr_rx_tail;  /* head: ISR writes; tail: reader */
+static volatile uint8_t avr_rx_overruns;    /* bytes lost to a full RX ring */
+static volatile uint8_t avr_tx_buf[AVR_TX_RING];
+static volatile uint8_t avr_tx_head, avr_tx_tail;  /* head: writer; tail: ISR reads */
+static uint32_t avr_tick_ms;                /* hal_time_ms(): clock at tick start [ms] */
+static uint16_t avr_tick_overruns;          /* ticks the loop missed */
+static avr_frame_parser_t avr_parser;
+
+ISR(AVR_T0_VECT)
+{
+    avr_ms++;
+    if (++avr_tick_div >= AVR_TICK_MS) {
+        avr_tick_div = 0;
+        if (avr_tick_pending < 255u)
+            avr_tick_pending++;
+    }
+}
+
+ISR(INT0_vect)
+{
+    if (PIND & AVR_ENC_B_LEFT)
+        avr_enc_left--;
+    else
+        avr_enc_left++;
+}
+
+ISR(INT1_vect)
+{
+    if (PIND & AVR_ENC_B_RIGHT)
+        avr_enc_right--;
+    else
+        avr_enc_right++;
+}
+
+ISR(AVR_RX_VECT)
+{
+    uint8_t b = AVR_UDR;   /* read first: clears the interrupt */
+    uint8_t next = (uint8_t)((avr_rx_head + 1u) & (AVR_RX_RING - 1u));
+    if (next == avr_rx_tail) {
+        avr_rx_overruns++;
+        return;
+    }
+    avr_rx_buf[avr_rx_head] = b;
+    avr_rx_head = next;
+}
+
+ISR(AVR_UDRE_VECT)
+{
+    if (avr_tx_tail == avr_tx_head) {
+        AVR_UCSRB &= (uint8_t)~(1u << AVR_UDRIE);   /* ring empty: stop */
+        return;
+    }
+    AVR_UDR = avr_tx_buf[avr_tx_tail];
+    avr_tx_tail = (uint8_t)((avr_tx_tail + 1u) & (AVR_TX_RING - 1u));
+}
+
+int hal_init(void)
+{
+    cli();
+    /* motors: PWM pins and direction pins out, low */
+    AVR_PWM_DDR |= AVR_PWM_BITS;
+    DDRC |= AVR_DIR_LEFT | AVR_DIR_RIGHT;
+    PORTC &= (uint8_t)~(AVR_DIR_LEFT | AVR_DIR_RIGHT);
+    AVR_LED_DDR |= AVR_LED_BIT;
+    AVR_LED_PORT &= (uint8_t)~AVR_LED_BIT;
+    ICR1 = AVR_PWM_TOP;
+    OCR1A = 0;
+    OCR1B = 0;
+    TCCR1A = (1u << COM1A1) | (1u << COM1B1) | (1u << WGM11);
+    TCCR1B = (1u << WGM13) | (1u << WGM12) | (1u << CS10);
+    /* encoders: A on INT0/INT1 (inputs, pull-ups), B on PD6/PD7 */
+    DDRD &= (uint8_t)~((1u << PD2) | (1u << PD3) | AVR_ENC_B_LEFT | AVR_ENC_B_RIGHT);
+    PORTD |= (uint8_t)((1u << PD2) | (1u << PD3) | AVR_ENC_B_LEFT | AVR_ENC_B_RIGHT);
+#if defined(__AVR_ATmega328P__)
+    EICRA = (1u << ISC01) | (1u << ISC00) | (1u << ISC11) | (1u << ISC10);
+    EIMSK = (1u << INT0) | (1u << INT1);
+    /* Timer0: CTC, /64, 1 kHz */
+    TCCR0A = (1u << WGM01);
+    TCCR0B = (1u << CS01) | (1u << CS00);
+    OCR0A = (uint8_t)(F_CPU / 64UL / 1000UL - 1UL);
+    TIMSK0 = (1u << OCIE0A);
+    /* USART0 */
+    UBRR0H = (uint8_t)(AVR_UBRR >> 8);
+    UBRR0L = (uint8_t)AVR_UBRR;
+    UCSR0A = (1u << U2X0);
+    UCSR0C = (1u << UCSZ01) | (1u << UCSZ00);
+    UCSR0B = (1u << RXEN0) | (1u << TXEN0) | (1u << RXCIE0);
+#else
+    MCUCR |= (1u << ISC01) | (1u << ISC00) | (1u << ISC11) | (1u << ISC10);
+    GICR |= (1u << INT0) | (1u << INT1);
+    TCCR0 = (1u << WGM01) | (1u << CS01) | (1u << CS00);
+    OCR0 = (uint8_t)(F_CPU / 64UL / 1000UL - 1UL);
+    TIMSK |= (1u << OCIE0);
+    UBRRH = (uint8_t)(AVR_UBRR >> 8);
+    UBRRL = (uint8_t)AVR_UBRR;
+    UCSRA = (1u << U2X);
+    UCSRC = (1u << URSEL) | (1u << UCSZ1) | (1u << UCSZ0);
+    UCSRB = (1u << RXEN) | (1u << TXEN) | (1u << RXCIE);
+#endif
+    avr_frame_parser_init(&avr_parser);
+    set_sleep_mode(SLEEP_MODE_IDLE);
+    sei();
+    return ERR_OK;
+}
+
+uint8_t hal_robot_id(void)
+{
+    return AVR_ROBOT_ID;
+}
+
+int hal_wait_tick(void)
+{
+    for (;;) {
+        cli();
+        if (avr_tick_pending) {
+            if (avr_tick_pending > 1u)
+                avr_tick_overruns = (uint16_t)(avr_tick_overruns + avr_tick_pending - 1u);
+            avr_tick_pending = 0;
+            avr_tick_ms = avr_ms;
+            sei();
+            return 0;
+        }
+        /* sei; sleep: the instruction after sei runs before any interrupt,
+         * so a tick cannot slip in between the test and the sleep */
+        sleep_enable();
+        sei();
+        sleep_cpu();
+        sleep_disable();
+    }
+}
+
+uint32_t hal_time_ms(void)
+{
+    return avr_tick_ms;
+}
+
+void hal_encoders_read(uint16_t *left_ticks, uint16_t *right_ticks)
+{
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+        *left_ticks = avr_enc_left;
+        *right_ticks = avr_enc_right;
+    }
+}
+
+static uint16_t avr_duty_to_ocr(int16_t duty_permille)
+{
+    uint16_t mag = (uint16_t)(duty_permille < 0 ? -duty_permille : duty_permille);
+    if (mag > 1000u)
+        mag = 1000u;
+    return (uint16_t)(((uint32_t)mag * ((uint32_t)AVR_PWM_TOP + 1UL)) / 1000UL);
+}
+
+void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
+{
+    uint8_t dir = PORTC & (uint8_t)~(AVR_DIR_LEFT | AVR_DIR_RIGHT);
+    if (duty_left_permille >= 0)
+        dir |= AVR_DIR_LEFT;
+    if (duty_right_permille >= 0)
+        dir |= AVR_DIR_RIGHT;
+    PORTC = dir;
+    /* 16-bit writes through Timer1's TEMP register: safe, no ISR uses it */
+    OCR1A = avr_duty_to_ocr(duty_left_permille);
+    OCR1B = avr_duty_to_ocr(duty_right_permille);
+}
+
+int hal_radio_recv(hal_channel_t ch, uint8_t *buf, uint16_t max_len)
+{
+    while (avr_rx_tail != avr_rx_head) {
+        uint8_t b = avr_rx_buf[avr_rx_tail];
+        avr_rx_tail = (uint8_t)((avr_rx_tail + 1u) & (AVR_RX_RING - 1u));
+        if (avr_frame_parse_byte(&avr_parser, b) == 1 && avr_parser.ch == (uint8_t)ch) {
+            uint8_t i;
+            if (avr_parser.len > max_len)
+                return ERR_FULL;
+            for (i = 0; i < avr_parser.len; i++)
+                buf[i] = avr_parser.buf[i];
+            return avr_parser.len;
+        }
+        /* frames for other channels and bad frames are dropped */
+    }
+    return 0;
+}
+
+static void avr_tx_put(uint8_t b)
+{
+    avr_tx_buf[avr_tx_head] = b;
+    avr_tx_head = (uint8_t)((avr_tx_head + 1u) & (AVR_TX_RING - 1u));
+}
+
+int hal_radio_send(hal_channel_t ch, const uint8_t *buf, uint16_t len)
+{
+    uint8_t used, c1 = 0, c2 = 0;
+    uint16_t i;
+    if (len > 255u)
+        return ERR_INVAL;
+    used = (uint8_t)((avr_tx_head - avr_tx_tail) & (AVR_TX_RING - 1u));
+    if ((uint16_t)(AVR_TX_RING - 1u - used) < len + AVR_FRAME_OVERHEAD)
+        return ERR_FULL;   /* whole frames only: drop this one */
+    avr_tx_put(AVR_FRAME_SYNC);
+    avr_tx_put((uint8_t)ch);
+    avr_frame_sum(&c1, &c2, (uint8_t)ch);
+    avr_tx_put((uint8_t)len);
+    avr_frame_sum(&c1, &c2, (uint8_t)len);
+    for (i = 0; i < len; i++) {
+        avr_tx_put(buf[i]);
+        avr_frame_sum(&c1, &c2, buf[i]);
+    }
+    avr_tx_put(c1);
+    avr_tx_put(c2);
+    AVR_UCSRB |= (uint8_t)(1u << AVR_UDRIE);   /* start / keep sending */
+    return ERR_OK;
+}
+
+void hal_tick_done(void)
+{
+}
+
+void hal_fault(int16_t err)
+{
+    (void)err;
+    AVR_LED_PORT |= AVR_LED_BIT;
+    hal_motors_set(0, 0);
+}

@@ -1,0 +1,24 @@
+/* robot_cfg_host: see robot_cfg_host.h. Gains and limits tuned for the
+ * simulated robot (DC motor with back-EMF, 10 ms control tick); geometry and
+ * encoder resolution from the scenario's robot_model. */
+#include "robot_cfg_host.h"
+
+void robot_cfg_from_model(robot_cfg_t *cfg, const scn_robot_model_t *m, int tick_ms)
+{
+    (void)tick_ms;
+    *cfg = (robot_cfg_t){
+        .odom = { .wheel_radius_mm = (float)m->wheel_radius_mm,
+                  .wheel_base_mm = (float)m->wheel_base_mm,
+                  .ticks_per_rev = (uint16_t)m->ticks_per_rev,
+                  .left_sign = 1, .right_sign = 1, .speed_window = 4 },
+        .speed = { .kp_permille_per_mm_s = 4.0f, .ki_permille_per_mm = 40.0f, .ff = 1.0f,
+                   .no_load_speed_mm_s = (float)m->no_load_speed_mm_s,
+                   .duty_max_permille = 1000 },
+        .motion = { .cruise_mm_s = (float)m->cruise_speed_mm_s, .rotate_mm_s = 60.0f,
+                    .max_speed_mm_s = (float)(0.9 * m->no_load_speed_mm_s),
+                    .accel_mm_s2 = 300.0f, .min_speed_mm_s = 10.0f, .kp_dist_1_s = 3.0f,
+                    .kp_heading_mm_s_rad = 300.0f, .kp_lateral_rad_mm = 0.01f,
+                    .max_steer_mm_s = 30.0f, .tol_dist_mm = 0.5f, .tol_angle_rad = 0.003f,
+                    .settle_speed_mm_s = 5.0f },
+    };
+}

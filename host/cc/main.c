@@ -1,0 +1,254 @@
+/* cc: the command center ("upper computer" of paper 000), minimal form.
+ *
+ * A lockstep participant at the robots' status rate: it works on, and acks
+ * on SIM_ACK_CC, every tick that is a multiple of status_period_ms (the
+ * arena waits for it on those ticks only). It feeds each robot
+ * its task list from the scenario over TASK_Rnn, flow-controlled by the
+ * robot's own status: it sends only the tasks the robot says it can take
+ * (from status.next_task_seq, as many as its queue has room for) and sends
+ * a task again if the status still asks for it after RESEND_PERIODS status
+ * periods, so lost messages are repaired and none is duplicated.
+ *
+ * It watches every robot's STATUS_Rnn: a robot silent for SILENT_S of
+ * simulated time is named and the run is failed (FLAG_FAILED in the ack);
+ * a refused task is reported with the robot's error code. When every robot
+ * has finished its list it sets FLAG_DONE, and the arena ends the run.
+ *
+ * Progress: one line per robot, redrawn in place on a terminal, or printed
+ * every PRINT_EVERY_S of simulated time otherwise.
+ */
+#include <lcm/lcm.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "bus.h"
+#include "cli.h"
+#include "ftb_robot_status_t.h"
+#include "ftb_sim_ack_t.h"
+#include "ftb_sim_tick_t.h"
+#include "ftb_task_t.h"
+#include "scenario.h"
+
+#define ROBOT_QUEUE_LEN 8      /* the firmware's ROBOT_TASK_QUEUE_LEN */
+#define RESEND_PERIODS  3
+#define SILENT_S        1.0
+#define PRINT_EVERY_S   5.0
+
+typedef struct {
+    const scn_robot_t *r;
+    char ch_task[16];
+    int have_status;
+    ftb_robot_status_t st;       /* newest status from before the current tick */
+    int have_pending;
+    ftb_robot_status_t pending;  /* newest status received; may be from the current tick */
+    double sent_at_s[SCN_MAX_TASKS];   /* < 0: never sent */
+    int16_t rejected_seen;
+    int silent;
+} cc_robot_t;
+
+static struct {
+    scenario_t scn;
+    lcm_t *lcm;
+    cc_robot_t robots[SCN_MAX_ROBOTS];
+    int have_tick, ended;
+    int32_t every_ticks;         /* we take part in every n-th tick */
+    int32_t tick, acked_tick;
+    int64_t utime;
+    ftb_sim_ack_t ack;
+} C;
+
+static const char *kind_name(int k)
+{
+    return k == FTB_TASK_T_KIND_STRAIGHT ? "straight" : k == FTB_TASK_T_KIND_ROTATE ? "rotate"
+         : k == FTB_TASK_T_KIND_STOP ? "stop" : "idle";
+}
+
+static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    (void)user;
+    ftb_sim_tick_t t;
+    if (ftb_sim_tick_t_decode(rb->data, 0, (int)rb->data_size, &t) < 0) {
+        bus_bad_message("cc", channel, (int)rb->data_size);
+        return;
+    }
+    if (t.tick < 0)
+        C.ended = 1;
+    else if (t.tick == C.acked_tick)
+        ftb_sim_ack_t_publish(C.lcm, "SIM_ACK_CC", &C.ack);   /* our ack went missing */
+    else if (t.tick > C.tick && t.tick % C.every_ticks == 0) {
+        C.tick = t.tick;
+        C.utime = t.utime;
+        C.have_tick = 1;
+    }
+    ftb_sim_tick_t_decode_cleanup(&t);
+}
+
+static void on_status(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    (void)user;
+    ftb_robot_status_t m;
+    if (ftb_robot_status_t_decode(rb->data, 0, (int)rb->data_size, &m) < 0) {
+        bus_bad_message("cc", channel, (int)rb->data_size);
+        return;
+    }
+    int idx = scenario_robot_index(&C.scn, m.robot_id);
+    if (idx < 0 || strcmp(channel + strlen("STATUS_"), C.robots[idx].ch_task + strlen("TASK_"))) {
+        bus_bad_message("cc", channel, (int)rb->data_size);
+        return;
+    }
+    cc_robot_t *r = &C.robots[idx];
+    if (r->have_pending && r->pending.utime < m.utime) {
+        r->st = r->pending;
+        r->have_status = 1;
+    }
+    r->pending = m;
+    r->have_pending = 1;
+}
+
+/* Robots answer tick k in parallel with us, so a status sent during tick k
+ * may or may not have arrived yet when we handle k. To act the same way on
+ * every run, tick k sees only statuses from before k (all of which are
+ * queued here before the arena sends k). */
+static void settle_status(cc_robot_t *r)
+{
+    if (r->have_pending && r->pending.utime < C.utime) {
+        r->st = r->pending;
+        r->have_status = 1;
+        r->have_pending = 0;
+    }
+}
+
+static void send_task(cc_robot_t *r, int seq, double now_s)
+{
+    const scn_task_t *t = &r->r->tasks[seq];
+    double arg = t->kind == SCN_TASK_STRAIGHT ? t->value
+               : t->kind == SCN_TASK_ROTATE ? t->value * 1000.0 : t->value;
+    ftb_task_t m = { .utime = C.utime, .seq = (int16_t)seq, .kind = (int8_t)t->kind,
+                     .arg = (int32_t)lround(arg), .speed_mm_s = (int16_t)lround(t->speed_mm_s) };
+    ftb_task_t_publish(C.lcm, r->ch_task, &m);
+    r->sent_at_s[seq] = now_s;
+}
+
+/* Send what the robot's last status asks for. */
+static void feed(cc_robot_t *r, double now_s)
+{
+    if (!r->have_status)
+        return;
+    int next = r->st.next_task_seq;
+    int room = ROBOT_QUEUE_LEN - r->st.queued;
+    double resend_s = RESEND_PERIODS * C.scn.status_period_ms * 1e-3;
+    for (int seq = next; seq < r->r->n_tasks && seq < next + room; seq++)
+        if (r->sent_at_s[seq] < 0 || now_s - r->sent_at_s[seq] > resend_s)
+            send_task(r, seq, now_s);
+}
+
+static int robot_done(const cc_robot_t *r)
+{
+    return r->have_status && r->st.tasks_done >= r->r->n_tasks && r->st.active_kind == 0;
+}
+
+static void print_progress(int tty, double now_s, int final)
+{
+    static int drawn;
+    if (tty && drawn)
+        printf("\033[%dA", C.scn.n_robots + 1);
+    printf("t=%7.2f s%s\n", now_s, tty ? "\033[K" : "");
+    for (int i = 0; i < C.scn.n_robots; i++) {
+        const cc_robot_t *r = &C.robots[i];
+        if (!r->have_status) {
+            printf("  R%02d  waiting for status%s\n", r->r->id, tty ? "\033[K" : "");
+            continue;
+        }
+        const ftb_robot_status_t *s = &r->st;
+        printf("  R%02d  task %3d/%-3d %-8s  estimate x %7.1f y %7.1f mm  th %6.1f deg  "
+               "wheels %5.0f %5.0f mm/s%s%s\n",
+               r->r->id, s->tasks_done, r->r->n_tasks, kind_name(s->active_kind), s->x_mm, s->y_mm,
+               s->theta_rad * 180.0 / M_PI, s->v_left_mm_s, s->v_right_mm_s,
+               robot_done(r) ? "  done" : "", tty ? "\033[K" : "");
+    }
+    drawn = 1;
+    (void)final;
+    fflush(stdout);
+}
+
+int main(int argc, char **argv)
+{
+    cli_t cli;
+    cli_parse(&cli, argc, argv, "cc");
+    cli_load_scenario(&cli, &C.scn, "cc");
+    for (int i = 0; i < C.scn.n_robots; i++) {
+        cc_robot_t *r = &C.robots[i];
+        r->r = &C.scn.robots[i];
+        snprintf(r->ch_task, sizeof r->ch_task, "TASK_R%02d", r->r->id);
+        for (int k = 0; k < SCN_MAX_TASKS; k++)
+            r->sent_at_s[k] = -1;
+    }
+    C.lcm = lcm_create(cli.lcm_url);
+    if (!C.lcm) {
+        fprintf(stderr, "cc: cannot open LCM at %s\n", cli.lcm_url);
+        return 3;
+    }
+    C.tick = C.acked_tick = -1;
+    C.every_ticks = C.scn.status_period_ms / C.scn.tick_ms;
+    lcm_subscribe(C.lcm, "SIM_TICK", on_tick, NULL);
+    lcm_subscribe(C.lcm, "STATUS_R.*", on_status, NULL);
+    int tty = isatty(STDOUT_FILENO);
+    /* On a terminal redraw about 10 times a second of sim time; else every PRINT_EVERY_S. */
+    double print_every_s = tty ? 0.1 : PRINT_EVERY_S, next_print_s = 0;
+    int failed = 0, done_reported = 0;
+    double last_rx = bus_wall_s();
+    while (!C.ended) {
+        int rc = lcm_handle_timeout(C.lcm, 100);
+        if (rc < 0) {
+            fprintf(stderr, "cc: LCM receive failed\n");
+            return 3;
+        }
+        if (rc > 0)
+            last_rx = bus_wall_s();
+        else if (bus_wall_s() - last_rx > 10.0 + C.scn.ack_timeout_s) {
+            fprintf(stderr, "cc: no SIM_TICK for %.0f s: is the arena running?\n",
+                    bus_wall_s() - last_rx);
+            return 3;
+        }
+        if (!C.have_tick)
+            continue;
+        C.have_tick = 0;
+        double now_s = (double)C.utime * 1e-6;
+        int all_done = 1;
+        for (int i = 0; i < C.scn.n_robots; i++) {
+            cc_robot_t *r = &C.robots[i];
+            settle_status(r);
+            double since = r->have_status ? now_s - (double)r->st.utime * 1e-6 : now_s;
+            if (!r->silent && since > SILENT_S) {
+                fprintf(stderr, "cc: robot R%02d stopped reporting: no STATUS_R%02d for %.1f s "
+                                "(t=%.2f s)\n", r->r->id, r->r->id, since, now_s);
+                r->silent = 1;
+                failed = 1;
+            }
+            if (r->have_status && r->st.rejected != r->rejected_seen) {
+                fprintf(stderr, "cc: robot R%02d refused a task (error %d, %d refused so far)\n",
+                        r->r->id, r->st.last_error, r->st.rejected);
+                r->rejected_seen = r->st.rejected;
+            }
+            feed(r, now_s);
+            all_done &= robot_done(r);
+        }
+        if (!cli.quiet && (now_s >= next_print_s || (all_done && !done_reported))) {
+            print_progress(tty, now_s, all_done);
+            next_print_s = now_s + print_every_s;
+            done_reported = all_done;
+        }
+        C.ack = (ftb_sim_ack_t){ .utime = C.utime, .tick = C.tick,
+                                 .flags = (int8_t)((failed ? FTB_SIM_ACK_T_FLAG_FAILED : 0) |
+                                                   (all_done ? FTB_SIM_ACK_T_FLAG_DONE : 0)) };
+        ftb_sim_ack_t_publish(C.lcm, "SIM_ACK_CC", &C.ack);
+        C.acked_tick = C.tick;
+    }
+    if (!cli.quiet)
+        print_progress(tty, (double)C.utime * 1e-6, 1);
+    lcm_destroy(C.lcm);
+    return failed ? 1 : 0;
+}

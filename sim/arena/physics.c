@@ -1,0 +1,482 @@
+/* physics: the ODE world of the arena (see physics.h for the contract).
+ *
+ * Model choices (all lengths SI inside):
+ *
+ *  - Chassis: one box body (mass_kg minus the wheels), its centre at axle
+ *    height (raised if the box would touch the floor).  The axle sits a
+ *    quarter chassis length ahead of the chassis centre, the caster at the
+ *    back, so the centre of mass lies between axle and caster (about a third
+ *    of the weight on the caster): the robot cannot tip forward under full
+ *    motor braking or reversing (needs > 10 m/s^2, the motors give < 7).
+ *  - Caster: a sphere geom fixed in the chassis body (no body, no joint),
+ *    mu = 0 against the floor, i.e. an ideal ball caster.
+ *  - Wheels: SPHERE geoms on their own bodies, hinged to the chassis about
+ *    body +y.  A sphere touching a plane always gives exactly one contact
+ *    straight below its centre, so the rolling radius is exactly the radius
+ *    minus the (tiny) contact sink, independent of camber/roll, and the
+ *    contact points sit exactly at +-wheel_base/2 (this is what makes the
+ *    encoder odometry match truth).  A cylinder lying on a plane gives two
+ *    rim contacts wheel_width apart that scrub when turning and chatter
+ *    between 1 and 2 contacts; not worth it.  Because a sphere of radius r
+ *    is much wider than the real wheel, the wheel spheres collide with the
+ *    floor ONLY; the real wheel volume (a 2r x width x 2r box fixed in the
+ *    chassis body, "bumper") collides with walls and other robots.  Wheel
+ *    mass/inertia is that of a solid disc (dMassSetCylinderTotal), 5 % of
+ *    mass_kg each.
+ *  - Contacts: wheel-floor mu = wheel_mu (friction pyramid, dContactApprox1,
+ *    i.e. friction bound = mu * normal force, first friction direction
+ *    along the robot heading so the pyramid does not depend on yaw);
+ *    caster/chassis-floor mu 0; robot-robot and robot-wall mu 0.3.
+ *    Softness from a spring-damper: kp = 1e6 N/m, kd = 1e3 N s/m, i.e.
+ *    erp = h kp / (h kp + kd), cfm = 1 / (h kp + kd): a wheel loaded with
+ *    ~2 N sinks ~2 um, 0.007 % of a 30 mm radius.
+ *  - Motor: torque = stall * (duty - omega / omega0) on the hinge (wheel
+ *    relative to chassis), omega0 = no_load_speed / radius; applied with
+ *    dJointAddHingeTorque every substep.
+ *  - Encoders: the hinge angle (wheel relative to chassis, wraps at +-pi)
+ *    is unwrapped every substep into a double; ticks = floor(angle / 2pi *
+ *    ticks_per_rev), reported modulo 2^16.
+ *  - Solver: dWorldQuickStep, QS_ITERATIONS iterations (tools/bench_physics
+ *    compares it with dWorldStep).  QuickStep shuffles constraints with
+ *    ODE's global dRand() generator; each world keeps its own seed and
+ *    swaps it in around its steps, so worlds are deterministic and
+ *    independent of each other (not thread safe: one thread drives ODE).
+ */
+#include "physics.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <ode/ode.h>
+
+#define QS_ITERATIONS 10
+#define GRAVITY       9.81
+#define CONTACT_KP    1.0e6     /* N/m   */
+#define CONTACT_KD    1.0e3     /* N s/m */
+#define BUMP_MU       0.3       /* robot-robot, robot-wall */
+#define WHEEL_MASS_FRACTION 0.05
+#define MAX_CONTACTS  8
+
+/* geom categories */
+enum {
+    CAT_FLOOR   = 1u << 0,
+    CAT_WALL    = 1u << 1,
+    CAT_WHEEL   = 1u << 2,
+    CAT_CASTER  = 1u << 3,
+    CAT_CHASSIS = 1u << 4,
+    CAT_BUMPER  = 1u << 5
+};
+
+typedef struct {
+    dBodyID chassis;
+    dBodyID wheel[2];            /* 0 = left (+y), 1 = right (-y) */
+    dJointID hinge[2];
+    dGeomID g_chassis, g_caster, g_wheel[2], g_bumper[2];
+    double duty[2];
+    double angle[2];             /* accumulated wheel angle, rad */
+    double last_hinge[2];        /* last dJointGetHingeAngle, rad */
+    double axle_dx, axle_dz;     /* axle centre in the chassis body frame, m */
+    double stall_nm, omega0;     /* motor */
+    double mu;
+    uint16_t ticks_per_rev;
+} robot_t;
+
+struct phys_world {
+    dWorldID world;
+    dSpaceID space;
+    dJointGroupID contacts;
+    dGeomID floor;
+    dGeomID walls[4];
+    int nwalls;
+    int n;
+    robot_t *robots;
+    double substep;
+    double soft_erp, soft_cfm;
+    unsigned long seed;          /* this world's dRand() state */
+    int use_step;                /* 1: dWorldStep (bench only), 0: QuickStep */
+};
+
+static int ode_ready;            /* dInitODE2 done (ODE's own global state) */
+
+static int fail(char *err, int err_len, const char *fmt, ...)
+{
+    if (err && err_len > 0) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err, (size_t)err_len, fmt, ap);
+        va_end(ap);
+    }
+    return 0;
+}
+
+/* !(x > 0) also rejects NaN */
+static int positive(double x) { return x > 0 && isfinite(x); }
+
+/* Axle position relative to the chassis centre (body frame, m). */
+static double axle_dx_of(const phys_robot_cfg_t *c) { return 0.25 * c->chassis_length_mm * 1e-3; }
+
+static int check_robot(const phys_arena_cfg_t *a, const phys_robot_cfg_t *c,
+                       const phys_pose_t *p, int i, char *err, int err_len)
+{
+    if (!positive(c->wheel_radius_mm)) return fail(err, err_len, "robot %d: wheel_radius_mm must be > 0", i);
+    if (!positive(c->wheel_base_mm)) return fail(err, err_len, "robot %d: wheel_base_mm must be > 0", i);
+    if (!positive(c->wheel_width_mm)) return fail(err, err_len, "robot %d: wheel_width_mm must be > 0", i);
+    if (!positive(c->chassis_length_mm) || !positive(c->chassis_width_mm) || !positive(c->chassis_height_mm))
+        return fail(err, err_len, "robot %d: chassis dimensions must be > 0", i);
+    if (!positive(c->mass_kg)) return fail(err, err_len, "robot %d: mass_kg must be > 0", i);
+    if (!positive(c->no_load_speed_mm_s)) return fail(err, err_len, "robot %d: no_load_speed_mm_s must be > 0", i);
+    if (!positive(c->stall_torque_mNm)) return fail(err, err_len, "robot %d: stall_torque_mNm must be > 0", i);
+    if (!(c->wheel_mu >= 0) || !isfinite(c->wheel_mu)) return fail(err, err_len, "robot %d: wheel_mu must be >= 0", i);
+    if (c->ticks_per_rev == 0) return fail(err, err_len, "robot %d: ticks_per_rev must be > 0", i);
+    if (c->wheel_base_mm <= c->wheel_width_mm)
+        return fail(err, err_len, "robot %d: wheel_base_mm must exceed wheel_width_mm", i);
+    if (!isfinite(p->x_mm) || !isfinite(p->y_mm) || !isfinite(p->theta_rad))
+        return fail(err, err_len, "robot %d: start pose not finite", i);
+
+    /* footprint corners (chassis box and wheel boxes, relative to the axle,
+     * mm) must lie on the floor */
+    double r = c->wheel_radius_mm, ax = axle_dx_of(c) * 1e3;
+    double wy = 0.5 * (c->wheel_base_mm + c->wheel_width_mm);
+    double xs[4] = { -ax - 0.5 * c->chassis_length_mm, -ax + 0.5 * c->chassis_length_mm, -r, r };
+    double ys[4] = { 0.5 * c->chassis_width_mm, 0.5 * c->chassis_width_mm, wy, wy };
+    double cs = cos(p->theta_rad), sn = sin(p->theta_rad);
+    for (int k = 0; k < 4; k++) {
+        for (int sy = -1; sy <= 1; sy += 2) {
+            double bx = xs[k], by = sy * ys[k];
+            double x = p->x_mm + cs * bx - sn * by, y = p->y_mm + sn * bx + cs * by;
+            if (x < a->x_min_mm || x > a->x_max_mm || y < a->y_min_mm || y > a->y_max_mm)
+                return fail(err, err_len,
+                            "robot %d: starts (partly) outside the arena (corner at %.1f, %.1f mm)", i, x, y);
+        }
+    }
+    return 1;
+}
+
+static int check_arena(const phys_arena_cfg_t *a, char *err, int err_len)
+{
+    if (!isfinite(a->x_min_mm) || !isfinite(a->x_max_mm) || !isfinite(a->y_min_mm) || !isfinite(a->y_max_mm) ||
+        !(a->x_max_mm > a->x_min_mm) || !(a->y_max_mm > a->y_min_mm))
+        return fail(err, err_len, "arena: need x_min < x_max and y_min < y_max");
+    if (!positive(a->substep_s) || a->substep_s > 0.02)
+        return fail(err, err_len, "arena: substep_s must be in (0, 0.02]");
+    if (a->walls && (!positive(a->wall_height_mm) || !positive(a->wall_thickness_mm)))
+        return fail(err, err_len, "arena: wall_height_mm and wall_thickness_mm must be > 0");
+    return 1;
+}
+
+static void add_wall(phys_world_t *w, double cx, double cy, double lx, double ly, double h)
+{
+    dGeomID g = dCreateBox(w->space, lx, ly, h);
+    dGeomSetPosition(g, cx, cy, 0.5 * h);
+    dGeomSetCategoryBits(g, CAT_WALL);
+    dGeomSetCollideBits(g, CAT_CHASSIS | CAT_BUMPER);
+    dGeomSetData(g, NULL);
+    w->walls[w->nwalls++] = g;
+}
+
+static void build_robot(phys_world_t *w, robot_t *rb, const phys_robot_cfg_t *c, const phys_pose_t *p)
+{
+    const double r = c->wheel_radius_mm * 1e-3;
+    const double half_base = 0.5 * c->wheel_base_mm * 1e-3;
+    const double ww = c->wheel_width_mm * 1e-3;
+    const double L = c->chassis_length_mm * 1e-3, W = c->chassis_width_mm * 1e-3, H = c->chassis_height_mm * 1e-3;
+    const double mw = WHEEL_MASS_FRACTION * c->mass_kg;
+    const double mc = c->mass_kg - 2 * mw;
+    const double ax = axle_dx_of(c);
+    /* chassis centre at axle height, raised if its bottom would be < 5 mm */
+    const double zc = fmax(r, 0.5 * H + 0.005);
+    const double cr = 0.5 * r;                  /* caster radius */
+    const double th = p->theta_rad, cs = cos(th), sn = sin(th);
+    const double x0 = p->x_mm * 1e-3, y0 = p->y_mm * 1e-3;
+    dMatrix3 R;
+    dMass m;
+
+    memset(rb, 0, sizeof *rb);
+    rb->axle_dx = ax;
+    rb->axle_dz = r - zc;
+    rb->stall_nm = c->stall_torque_mNm * 1e-3;
+    rb->omega0 = c->no_load_speed_mm_s / c->wheel_radius_mm;
+    rb->mu = c->wheel_mu;
+    rb->ticks_per_rev = c->ticks_per_rev;
+
+    dRFromAxisAndAngle(R, 0, 0, 1, th);
+
+    /* chassis: body origin = chassis box centre */
+    rb->chassis = dBodyCreate(w->world);
+    dBodySetPosition(rb->chassis, x0 - cs * ax, y0 - sn * ax, zc);
+    dBodySetRotation(rb->chassis, R);
+    dMassSetBoxTotal(&m, mc, L, W, H);
+    dBodySetMass(rb->chassis, &m);
+
+    rb->g_chassis = dCreateBox(w->space, L, W, H);
+    dGeomSetBody(rb->g_chassis, rb->chassis);
+    dGeomSetCategoryBits(rb->g_chassis, CAT_CHASSIS);
+    dGeomSetCollideBits(rb->g_chassis, CAT_FLOOR | CAT_WALL | CAT_CHASSIS | CAT_BUMPER);
+    dGeomSetData(rb->g_chassis, rb);
+
+    rb->g_caster = dCreateSphere(w->space, cr);
+    dGeomSetBody(rb->g_caster, rb->chassis);
+    dGeomSetOffsetPosition(rb->g_caster, -0.5 * L + cr, 0, cr - zc);
+    dGeomSetCategoryBits(rb->g_caster, CAT_CASTER);
+    dGeomSetCollideBits(rb->g_caster, CAT_FLOOR);
+    dGeomSetData(rb->g_caster, rb);
+
+    for (int k = 0; k < 2; k++) {
+        const double sy = k == 0 ? 1.0 : -1.0;  /* left wheel on +y */
+        const double bx = ax, by = sy * half_base;
+        const double wx = x0 + cs * (bx - ax) - sn * by, wy = y0 + sn * (bx - ax) + cs * by;
+
+        rb->g_bumper[k] = dCreateBox(w->space, 2 * r, ww, 2 * r);
+        dGeomSetBody(rb->g_bumper[k], rb->chassis);
+        dGeomSetOffsetPosition(rb->g_bumper[k], bx, by, r - zc);
+        dGeomSetCategoryBits(rb->g_bumper[k], CAT_BUMPER);
+        dGeomSetCollideBits(rb->g_bumper[k], CAT_WALL | CAT_CHASSIS | CAT_BUMPER);
+        dGeomSetData(rb->g_bumper[k], rb);
+
+        rb->wheel[k] = dBodyCreate(w->world);
+        dBodySetPosition(rb->wheel[k], wx, wy, r);
+        dBodySetRotation(rb->wheel[k], R);
+        dMassSetCylinderTotal(&m, mw, 2 /* axis along body y */, r, ww);
+        dBodySetMass(rb->wheel[k], &m);
+
+        rb->g_wheel[k] = dCreateSphere(w->space, r);
+        dGeomSetBody(rb->g_wheel[k], rb->wheel[k]);
+        dGeomSetCategoryBits(rb->g_wheel[k], CAT_WHEEL);
+        dGeomSetCollideBits(rb->g_wheel[k], CAT_FLOOR);
+        dGeomSetData(rb->g_wheel[k], rb);
+
+        /* body1 = wheel, body2 = chassis: angle/rate = wheel relative to
+         * chassis about +y; rolling forward (+x) is + rotation about +y. */
+        rb->hinge[k] = dJointCreateHinge(w->world, 0);
+        dJointAttach(rb->hinge[k], rb->wheel[k], rb->chassis);
+        dJointSetHingeAnchor(rb->hinge[k], wx, wy, r);
+        dJointSetHingeAxis(rb->hinge[k], -sn, cs, 0);
+        /* Back-EMF: a velocity-proportional torque -c * omega with
+         * c = stall / omega0.  Applied explicitly it is unstable once
+         * h * c / I_wheel > 2 (e.g. 100 mNm, 2 ms: 3.3 -> blows up), so it is
+         * an implicit damper instead: the hinge's motor row with target
+         * velocity 0, no force limit and CFM = 1 / c (ODE: J v = c - cfm
+         * lambda, i.e. lambda = -omega_new / cfm = -c * omega_new). */
+        dJointSetHingeParam(rb->hinge[k], dParamVel, 0.0);
+        dJointSetHingeParam(rb->hinge[k], dParamFMax, dInfinity);
+        dJointSetHingeParam(rb->hinge[k], dParamCFM, rb->omega0 / rb->stall_nm);
+        rb->last_hinge[k] = dJointGetHingeAngle(rb->hinge[k]);
+    }
+}
+
+phys_world_t *phys_create(const phys_arena_cfg_t *arena, int n,
+                          const phys_robot_cfg_t cfg[], const phys_pose_t start[],
+                          char *err, int err_len)
+{
+    if (err && err_len > 0) err[0] = '\0';
+    if (!arena) { fail(err, err_len, "arena config is NULL"); return NULL; }
+    if (n < 0) { fail(err, err_len, "n must be >= 0 (got %d)", n); return NULL; }
+    if (n > 0 && (!cfg || !start)) { fail(err, err_len, "cfg and start must not be NULL when n > 0"); return NULL; }
+    if (!check_arena(arena, err, err_len)) return NULL;
+    for (int i = 0; i < n; i++)
+        if (!check_robot(arena, &cfg[i], &start[i], i, err, err_len)) return NULL;
+
+    if (!ode_ready) {
+        dInitODE2(0);
+        ode_ready = 1;
+    }
+
+    phys_world_t *w = calloc(1, sizeof *w);
+    if (!w) { fail(err, err_len, "out of memory"); return NULL; }
+    w->robots = n > 0 ? calloc((size_t)n, sizeof *w->robots) : NULL;
+    if (n > 0 && !w->robots) { free(w); fail(err, err_len, "out of memory"); return NULL; }
+    w->n = n;
+    w->substep = arena->substep_s;
+    {
+        const double h = w->substep;
+        w->soft_erp = h * CONTACT_KP / (h * CONTACT_KP + CONTACT_KD);
+        w->soft_cfm = 1.0 / (h * CONTACT_KP + CONTACT_KD);
+    }
+    w->seed = 0;
+    w->use_step = 1;
+
+    w->world = dWorldCreate();
+    dWorldSetGravity(w->world, 0, 0, -GRAVITY);
+    dWorldSetQuickStepNumIterations(w->world, QS_ITERATIONS);
+    dWorldSetAutoDisableFlag(w->world, 0);
+    dWorldSetContactSurfaceLayer(w->world, 0.0);
+    w->space = dSimpleSpaceCreate(0);
+    w->contacts = dJointGroupCreate(0);
+
+    w->floor = dCreatePlane(w->space, 0, 0, 1, 0);
+    dGeomSetCategoryBits(w->floor, CAT_FLOOR);
+    dGeomSetCollideBits(w->floor, CAT_WHEEL | CAT_CASTER | CAT_CHASSIS);
+    dGeomSetData(w->floor, NULL);
+
+    if (arena->walls) {
+        const double x0 = arena->x_min_mm * 1e-3, x1 = arena->x_max_mm * 1e-3;
+        const double y0 = arena->y_min_mm * 1e-3, y1 = arena->y_max_mm * 1e-3;
+        const double t = arena->wall_thickness_mm * 1e-3, h = arena->wall_height_mm * 1e-3;
+        const double lx = x1 - x0 + 2 * t, ly = y1 - y0 + 2 * t;
+        add_wall(w, x0 - 0.5 * t, 0.5 * (y0 + y1), t, ly, h);
+        add_wall(w, x1 + 0.5 * t, 0.5 * (y0 + y1), t, ly, h);
+        add_wall(w, 0.5 * (x0 + x1), y0 - 0.5 * t, lx, t, h);
+        add_wall(w, 0.5 * (x0 + x1), y1 + 0.5 * t, lx, t, h);
+    }
+
+    for (int i = 0; i < n; i++) build_robot(w, &w->robots[i], &cfg[i], &start[i]);
+    return w;
+}
+
+void phys_destroy(phys_world_t *w)
+{
+    if (!w) return;
+    dJointGroupDestroy(w->contacts);
+    dSpaceDestroy(w->space);     /* destroys the geoms it holds (cleanup on) */
+    dWorldDestroy(w->world);     /* destroys bodies and joints */
+    free(w->robots);
+    free(w);
+}
+
+void phys_set_duty(phys_world_t *w, int i, double duty_left, double duty_right)
+{
+    if (!w || i < 0 || i >= w->n) return;
+    double d[2] = { duty_left, duty_right };
+    for (int k = 0; k < 2; k++) {
+        double x = d[k];
+        if (!(x == x)) x = 0;    /* NaN -> 0 */
+        w->robots[i].duty[k] = x > 1 ? 1 : x < -1 ? -1 : x;
+    }
+}
+
+static void near_cb(void *data, dGeomID a, dGeomID b)
+{
+    phys_world_t *w = data;
+    dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    if (ba == bb) return;        /* same body (chassis parts) or both static */
+    unsigned long ca = dGeomGetCategoryBits(a), cb = dGeomGetCategoryBits(b);
+
+    dContact c[MAX_CONTACTS];
+    int nc = dCollide(a, b, MAX_CONTACTS, &c[0].geom, sizeof c[0]);
+    if (nc <= 0) return;
+
+    dSurfaceParameters s;
+    memset(&s, 0, sizeof s);
+    s.mode = dContactSoftERP | dContactSoftCFM;
+    s.soft_erp = w->soft_erp;
+    s.soft_cfm = w->soft_cfm;
+    dVector3 fdir = { 0, 0, 0, 0 };
+
+    if ((ca | cb) & CAT_WHEEL) {
+        const robot_t *rb = dGeomGetData((ca & CAT_WHEEL) ? a : b);
+        const dReal *R = dBodyGetRotation(rb->chassis);
+        double hx = R[0], hy = R[4], hn = sqrt(hx * hx + hy * hy);
+        s.mu = rb->mu;
+        s.mode |= dContactApprox1;
+        if (hn > 1e-9) {
+            fdir[0] = hx / hn;
+            fdir[1] = hy / hn;
+            s.mode |= dContactFDir1;
+        }
+    } else if ((ca | cb) & CAT_FLOOR) {
+        s.mu = 0;                /* caster, chassis */
+    } else {
+        s.mu = BUMP_MU;          /* robot-robot, robot-wall */
+        s.mode |= dContactApprox1;
+    }
+
+    for (int k = 0; k < nc; k++) {
+        c[k].surface = s;
+        if (s.mode & dContactFDir1) {
+            c[k].fdir1[0] = fdir[0];
+            c[k].fdir1[1] = fdir[1];
+            c[k].fdir1[2] = 0;
+        }
+        dJointID j = dJointCreateContact(w->world, w->contacts, &c[k]);
+        dJointAttach(j, ba, bb);
+    }
+}
+
+static double wrap_pi(double x)
+{
+    while (x > M_PI) x -= 2 * M_PI;
+    while (x < -M_PI) x += 2 * M_PI;
+    return x;
+}
+
+void phys_advance(phys_world_t *w, double dt_s)
+{
+    if (!w || !(dt_s > 0)) return;
+    long steps = lround(dt_s / w->substep);
+    unsigned long saved_seed = dRandGetSeed();
+    dRandSetSeed(w->seed);
+    for (long s = 0; s < steps; s++) {
+        for (int i = 0; i < w->n; i++) {
+            robot_t *rb = &w->robots[i];
+            /* drive part stall * duty; the back-EMF part -stall * omega /
+             * omega0 is the implicit motor row set up in build_robot() */
+            for (int k = 0; k < 2; k++)
+                dJointAddHingeTorque(rb->hinge[k], rb->stall_nm * rb->duty[k]);
+        }
+        dSpaceCollide(w->space, w, near_cb);
+        if (w->use_step) dWorldStep(w->world, w->substep);
+        else dWorldQuickStep(w->world, w->substep);
+        dJointGroupEmpty(w->contacts);
+        for (int i = 0; i < w->n; i++) {
+            robot_t *rb = &w->robots[i];
+            for (int k = 0; k < 2; k++) {
+                double a = dJointGetHingeAngle(rb->hinge[k]);
+                rb->angle[k] += wrap_pi(a - rb->last_hinge[k]);
+                rb->last_hinge[k] = a;
+            }
+        }
+    }
+    w->seed = dRandGetSeed();
+    dRandSetSeed(saved_seed);
+}
+
+void phys_get_pose(const phys_world_t *w, int i, phys_pose_t *out)
+{
+    if (!w || !out || i < 0 || i >= w->n) return;
+    const robot_t *rb = &w->robots[i];
+    const dReal *R = dBodyGetRotation(rb->chassis);
+    dVector3 p, v;
+    dBodyGetRelPointPos(rb->chassis, rb->axle_dx, 0, rb->axle_dz, p);
+    dBodyGetRelPointVel(rb->chassis, rb->axle_dx, 0, rb->axle_dz, v);
+    double th = atan2(R[4], R[0]);
+    out->x_mm = p[0] * 1e3;
+    out->y_mm = p[1] * 1e3;
+    out->theta_rad = th;
+    out->v_mm_s = (v[0] * cos(th) + v[1] * sin(th)) * 1e3;
+    out->w_rad_s = dBodyGetAngularVel(rb->chassis)[2];
+}
+
+static uint16_t ticks_of(double angle, uint16_t tpr)
+{
+    /* + 0.5: the code wheel starts mid-tick, so a wheel standing still at
+     * its start angle (numerical noise ~1e-12 rad) does not flicker
+     * between 0 and 65535. */
+    double t = floor(angle / (2 * M_PI) * tpr + 0.5);
+    /* reduce modulo 2^16 in floating point first so huge values cannot
+     * overflow the integer conversion */
+    t = fmod(t, 65536.0);
+    if (t < 0) t += 65536.0;
+    return (uint16_t)(uint32_t)t;
+}
+
+void phys_get_encoders(const phys_world_t *w, int i, uint16_t *left, uint16_t *right)
+{
+    if (!w || i < 0 || i >= w->n) return;
+    const robot_t *rb = &w->robots[i];
+    if (left) *left = ticks_of(rb->angle[0], rb->ticks_per_rev);
+    if (right) *right = ticks_of(rb->angle[1], rb->ticks_per_rev);
+}
+
+/* Not in physics.h: solver knob for tools/bench_physics.c only (declare it
+ * there). use_dworldstep = 1 selects the exact (Dantzig LCP) dWorldStep;
+ * qs_iterations > 0 sets the QuickStep iteration count. */
+void phys_tune(phys_world_t *w, int use_dworldstep, int qs_iterations);
+void phys_tune(phys_world_t *w, int use_dworldstep, int qs_iterations)
+{
+    if (!w) return;
+    w->use_step = use_dworldstep != 0;
+    if (qs_iterations > 0) dWorldSetQuickStepNumIterations(w->world, qs_iterations);
+}

@@ -1,0 +1,68 @@
+/* physics: the ODE world of the arena: floor, walls, differential-drive robots.
+ *
+ * Units: SI inside (m, kg, s, rad); the API uses the names' units.
+ * World frame: x east, y north, z up; theta CCW from +x; robot pose is the
+ * axle centre. Deterministic: same inputs, same outputs, bit for bit
+ * (single-threaded ODE, no random numbers here).
+ *
+ * Each robot: a box chassis, two wheels on hinge joints driven by a DC motor
+ * model, a frictionless caster ball at the back. Motor model (per wheel):
+ *   torque = stall_torque * (duty - omega / no_load_omega), duty in [-1, 1]
+ * i.e. a voltage-driven DC motor with back-EMF; duty 0 brakes (short circuit).
+ * Encoders count from the accumulated (unwrapped) wheel joint angle.
+ */
+#ifndef PHYSICS_H
+#define PHYSICS_H
+
+#include <stdint.h>
+
+typedef struct {
+    double wheel_radius_mm;       /* e.g. 30 */
+    double wheel_base_mm;         /* distance between wheel contact points, e.g. 120 */
+    double wheel_width_mm;        /* e.g. 10 */
+    double chassis_length_mm;     /* e.g. 150 (x, body frame) */
+    double chassis_width_mm;      /* e.g. 100 (y) */
+    double chassis_height_mm;     /* e.g. 40 */
+    double mass_kg;               /* whole robot, e.g. 0.5 */
+    double no_load_speed_mm_s;    /* wheel rim speed at duty 1 with no load, e.g. 160 */
+    double stall_torque_mNm;      /* motor torque at the wheel at stall, duty 1, e.g. 100 */
+    double wheel_mu;              /* wheel-floor Coulomb friction, e.g. 1.0 */
+    uint16_t ticks_per_rev;       /* encoder ticks per wheel revolution, e.g. 1440 */
+} phys_robot_cfg_t;
+
+typedef struct {
+    double x_min_mm, x_max_mm, y_min_mm, y_max_mm;  /* floor extent; walls stand on its border */
+    int walls;                    /* 1 = four walls around the floor */
+    double wall_height_mm;        /* e.g. 100 */
+    double wall_thickness_mm;     /* e.g. 20 */
+    double substep_s;             /* ODE step, e.g. 0.001 */
+} phys_arena_cfg_t;
+
+typedef struct {
+    double x_mm, y_mm, theta_rad; /* axle centre, world frame */
+    double v_mm_s;                /* forward speed of the axle centre */
+    double w_rad_s;               /* yaw rate */
+} phys_pose_t;
+
+typedef struct phys_world phys_world_t;
+
+/* Create the world with n robots at the given initial poses. Returns NULL on
+ * a bad configuration (and writes why into err, err_len bytes).
+ * Free with phys_destroy(). */
+phys_world_t *phys_create(const phys_arena_cfg_t *arena, int n,
+                          const phys_robot_cfg_t cfg[], const phys_pose_t start[],
+                          char *err, int err_len);
+void phys_destroy(phys_world_t *w);
+
+/* Hold robot i's duties (each clamped to [-1, 1]) for the next phys_advance(). */
+void phys_set_duty(phys_world_t *w, int i, double duty_left, double duty_right);
+
+/* Integrate dt_s of simulated time in fixed substeps (dt_s is a multiple of
+ * arena->substep_s). */
+void phys_advance(phys_world_t *w, double dt_s);
+
+void phys_get_pose(const phys_world_t *w, int i, phys_pose_t *out);
+/* Encoder counters, 16-bit, wrapping, + = forward wheel rotation. */
+void phys_get_encoders(const phys_world_t *w, int i, uint16_t *left, uint16_t *right);
+
+#endif

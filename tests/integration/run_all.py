@@ -1,0 +1,215 @@
+#!/usr/bin/env python3
+"""Integration tests: whole scenarios through the real launcher, real LCM
+(udpm, ttl=0), real ODE, real lcm-logger, at SPEED=max in lockstep.
+
+Each check prints what it measured beside its limit. Exit 0 if all pass.
+    tests/integration/run_all.py [NAME ...]     (run only the named tests)
+"""
+import glob
+import json
+import os
+import re
+import subprocess
+import sys
+import threading
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+HERE = os.path.join(ROOT, "tests", "integration")
+RUNS = os.path.join(ROOT, "build", "test-runs")
+RUN = [sys.executable, os.path.join(ROOT, "tools", "run.py")]
+
+failures = []
+
+
+def check(ok, what):
+    print("  %s %s" % ("ok  " if ok else "FAIL", what))
+    if not ok:
+        failures.append(what)
+
+
+def run(scenario, *args, env=None, timeout=600):
+    """Run a scenario headless at max speed; return (rc, stdout, stderr, run_dir, summary)."""
+    p = subprocess.run(RUN + [scenario, "--speed", "max", "--quiet", "--runs-dir", RUNS] + list(args),
+                       capture_output=True, text=True, timeout=timeout,
+                       env=dict(os.environ, **(env or {})))
+    m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
+    run_dir = os.path.join(os.getcwd(), m.group(1)) if m else None
+    summary = None
+    if run_dir and os.path.exists(os.path.join(run_dir, "summary.json")):
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            summary = json.load(f)
+    return p.returncode, p.stdout, p.stderr, run_dir, summary
+
+
+def scn(name):
+    return os.path.join(HERE, "scenarios", name + ".yaml")
+
+
+def test_square():
+    """Default scenario: three 1 m squares end on the commanded pose; odometry agrees with truth."""
+    rc, out, err, run_dir, s = run(os.path.join(ROOT, "scenarios", "default.yaml"))
+    check(rc == 0, "default scenario exits 0 (got %d) %s" % (rc, err.strip()[-300:]))
+    if not s:
+        return check(False, "summary.json written")
+    check(s["end_reason"] == "all tasks done", "ends because all tasks are done (%s)" % s["end_reason"])
+    for r in s["robots"]:
+        check(r["tasks_done"] == 8, "R%02d did 8/8 tasks (%d)" % (r["id"], r["tasks_done"]))
+        check(r["end_error_mm"] <= 20, "R%02d true end within 20 mm of commanded: %.1f mm" % (r["id"], r["end_error_mm"]))
+        check(r["end_error_deg"] <= 2, "R%02d true end within 2 deg: %.2f deg" % (r["id"], r["end_error_deg"]))
+        check(r["odom_error_mm"] is not None and r["odom_error_mm"] <= 20,
+              "R%02d odometry within 20 mm of truth: %s mm" % (r["id"], r["odom_error_mm"]))
+        check(r["odom_error_deg"] is not None and r["odom_error_deg"] <= 2,
+              "R%02d odometry within 2 deg of truth: %s deg" % (r["id"], r["odom_error_deg"]))
+    for key in ("sim_time_s", "wall_time_s", "realtime_factor", "seed", "truth_hash", "robots"):
+        check(key in s, "summary.json has %s" % key)
+    for f in ("bus.lcmlog", "scenario.yaml", "summary.json"):
+        check(os.path.exists(os.path.join(run_dir, f)), "run folder holds %s" % f)
+    check(out.strip().splitlines()[-1].startswith("run folder: "), "last line names the run folder")
+    print("    realtime factor %.0fx, %.1f us per tick" % (s["realtime_factor"], s["time_per_tick_us"]["total"]))
+    test_square.run_dir, test_square.summary = run_dir, s
+
+
+def test_log_readable():
+    """The run's log reads with lcm-logplayer and with the PyPI lcm binding."""
+    run_dir = getattr(test_square, "run_dir", None)
+    if not run_dir:
+        return check(False, "needs the square run")
+    log = os.path.join(run_dir, "bus.lcmlog")
+    p = subprocess.run(["lcm-logplayer", "-s", "1000", "-l", "udpm://239.255.99.99:7999?ttl=0", log],
+                       capture_output=True, text=True, timeout=120)
+    check(p.returncode == 0, "lcm-logplayer plays the log (exit %d) %s" % (p.returncode, p.stderr.strip()[-200:]))
+    venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+    p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log_truth.py"), log],
+                       capture_output=True, text=True, timeout=120)
+    check(p.returncode == 0, "PyPI lcm EventLog reads the log (exit %d) %s" % (p.returncode, p.stderr.strip()[-300:]))
+    if p.returncode:
+        return
+    got = json.loads(p.stdout)
+    s = test_square.summary
+    check(got["SIM_TICK"] >= s["ticks"], "log has every SIM_TICK: %d >= %d ticks" % (got["SIM_TICK"], s["ticks"]))
+    for r in s["robots"]:
+        last = got["last_truth"][str(r["id"])]
+        d = ((last[0] - r["true_end"][0]) ** 2 + (last[1] - r["true_end"][1]) ** 2) ** 0.5
+        check(d < 0.01, "R%02d last truth in the log equals the summary's true end (%.4f mm apart)" % (r["id"], d))
+
+
+def test_straight_and_turn():
+    """A straight 1 m ends within 5 mm of 1 m; a 90 degree turn within 1 degree."""
+    rc, out, err, run_dir, s = run(scn("straight"))
+    check(rc == 0 and s is not None, "straight run exits 0 (%d) %s" % (rc, err.strip()[-200:]))
+    if s:
+        r = s["robots"][0]
+        travelled = ((r["true_end"][0] - 300) ** 2 + (r["true_end"][1] - 500) ** 2) ** 0.5
+        check(abs(travelled - 1000) <= 5, "straight travelled 1000 mm +- 5: %.2f mm" % travelled)
+        check(abs(r["true_end"][1] - 500) <= 5, "straight stays on its line: lateral %.2f mm" % (r["true_end"][1] - 500))
+    rc, out, err, run_dir, s = run(scn("turn"))
+    check(rc == 0 and s is not None, "turn run exits 0 (%d) %s" % (rc, err.strip()[-200:]))
+    if s:
+        r = s["robots"][0]
+        check(abs(r["true_end"][2] - 90) <= 1, "turn ends at 90 +- 1 deg: %.3f deg" % r["true_end"][2])
+        moved = ((r["true_end"][0] - 500) ** 2 + (r["true_end"][1] - 500) ** 2) ** 0.5
+        check(moved <= 5, "turn stays in place: centre moved %.2f mm" % moved)
+
+
+def test_determinism():
+    """Same scenario and seed twice: the same ground-truth trace hash."""
+    hashes = []
+    for _ in range(2):
+        rc, out, err, run_dir, s = run(scn("short"))
+        check(rc == 0 and s is not None, "short run exits 0 (%d)" % rc)
+        hashes.append(s["truth_hash"] if s else None)
+    check(hashes[0] is not None and hashes[0] == hashes[1], "same truth hash twice: %s %s" % tuple(hashes))
+    first = getattr(test_square, "summary", None)
+    if first:
+        rc, out, err, run_dir, s = run(os.path.join(ROOT, "scenarios", "default.yaml"))
+        check(s is not None and s["truth_hash"] == first["truth_hash"],
+              "default scenario again: same hash %s == %s" % (first["truth_hash"], s and s["truth_hash"]))
+
+
+def test_bad_scenarios():
+    """Each malformed scenario: file:line: field: message, exit 2, no process started."""
+    before = set(glob.glob(os.path.join(RUNS, "*")))
+    for path in sorted(glob.glob(os.path.join(HERE, "bad", "*.yaml"))):
+        with open(path) as f:
+            expect = re.match(r"# expect: (.*)", f.readline()).group(1)
+        p = subprocess.run(RUN + [path, "--speed", "max", "--runs-dir", RUNS], capture_output=True, text=True,
+                           timeout=30)
+        msg = p.stderr.strip()
+        check(p.returncode == 2 and msg.startswith(path + expect),
+              "%s: exit %d, '%s'" % (os.path.basename(path), p.returncode, msg))
+    check(set(glob.glob(os.path.join(RUNS, "*"))) == before, "no run folder made for a bad scenario")
+
+
+def test_robot_dies():
+    """A robot that dies mid-run stops the run with its name and status; the log stays readable."""
+    rc, out, err, run_dir, s = run(scn("short"), env={"FTB_FAULT_EXIT_R02": "1.5"})
+    check(rc == 1, "run exits 1 when R02 dies (got %d)" % rc)
+    check(re.search(r"R02 \(pid \d+\) exited with status 42", err) is not None,
+          "error names R02 and its status 42: %s" % err.strip().splitlines()[-1:] if err.strip() else "(no stderr)")
+    if run_dir:
+        venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+        p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log_truth.py"), os.path.join(run_dir, "bus.lcmlog")],
+                           capture_output=True, text=True, timeout=60)
+        got = json.loads(p.stdout) if p.returncode == 0 else {}
+        check(p.returncode == 0 and got.get("SIM_TICK", 0) >= 100,
+              "log so far readable: %s SIM_TICK events (>= 100 for 1.5 s)" % got.get("SIM_TICK"))
+
+
+def test_garbage_messages():
+    """Wrong-type packets on our channels are counted and ignored; the run still succeeds."""
+    url = "udpm://239.255.97.%d:%d?ttl=0" % (os.getpid() % 250 + 1, 30000 + os.getpid() % 20000)
+    venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+    stop = threading.Event()
+
+    def spam():
+        code = ("import lcm,time,sys\nl=lcm.LCM(sys.argv[1])\n"
+                "for i in range(400):\n"
+                "  for ch in ('SIM_TICK','SIM_ACK_R01','STATUS_R01','TASK_R01','STATUS_R02','SIM_ACK_CC'):\n"
+                "    l.publish(ch, bytes([i % 256]) * (i % 40))\n"
+                "  time.sleep(0.005)\n")
+        while not stop.is_set():
+            subprocess.run([venv_py, "-c", code, url], timeout=60)
+            break
+    t = threading.Thread(target=spam)
+    p = subprocess.Popen(RUN + [scn("short"), "--speed", "2", "--quiet", "--runs-dir", RUNS, "--lcm-url", url],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(0.5)
+    t.start()
+    out, err = p.communicate(timeout=120)
+    stop.set()
+    t.join()
+    check(p.returncode == 0, "run with garbage on the bus exits 0 (got %d) %s" % (p.returncode, err.strip()[-300:]))
+    check("not the expected type" in err, "garbage is reported: %s" % (err.strip().splitlines()[:1]))
+    m = re.search(r"^run folder: (.*)$", out, re.M)
+    if m:
+        with open(os.path.join(m.group(1), "summary.json")) as f:
+            s = json.load(f)
+        check(s["bad_messages"] > 0, "arena counted %d bad messages" % s["bad_messages"])
+        check(all(r["tasks_done"] == r["tasks_total"] for r in s["robots"]), "robots still finished their tasks")
+
+
+TESTS = [test_square, test_log_readable, test_straight_and_turn, test_determinism, test_bad_scenarios,
+         test_robot_dies, test_garbage_messages]
+
+
+def main():
+    os.makedirs(RUNS, exist_ok=True)
+    names = sys.argv[1:]
+    for t in TESTS:
+        if names and t.__name__ not in names and t.__name__[5:] not in names:
+            continue
+        print("== %s: %s" % (t.__name__, t.__doc__.strip()))
+        t0 = time.monotonic()
+        t()
+        print("   (%.1f s)" % (time.monotonic() - t0))
+    if failures:
+        print("\n%d integration check(s) failed:" % len(failures))
+        for f in failures:
+            print("  - " + f)
+        sys.exit(1)
+    print("\nall integration checks passed")
+
+
+if __name__ == "__main__":
+    main()

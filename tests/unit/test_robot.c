@@ -1,0 +1,282 @@
+/* test_robot: CMocka unit tests of firmware/core/robot: the task queue's
+ * sequence rules (in order accepted, repeats ignored, gaps, full queue, bad
+ * kinds and absurd arguments refused), idle output, and tasks run end to end
+ * through robot_step() on a simple kinematic robot simulated here (ideal
+ * wheels following the duty with a 15 ms first-order lag, 160 mm/s at full
+ * duty, encoders quantised at 1440 ticks/rev). Needs only the core and cmocka.
+ */
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <setjmp.h>
+#include <math.h>
+#include <cmocka.h>
+
+#include "robot.h"
+#include "err.h"
+
+#define PI_F 3.14159265f
+#define DEG_F (PI_F / 180.0f)
+
+static const robot_cfg_t cfg = {
+    {30.0f, 120.0f, 1440, 1, 1, 4},
+    {2.0f, 50.0f, 1.0f, 160.0f, 1000, 30},
+    {120.0f, 80.0f, 140.0f, 400.0f, 10.0f, 6.0f, 600.0f, 0.01f, 30.0f, 0.5f, 0.0015f, 5.0f}
+};
+
+static robot_task_t task(int16_t seq, int8_t kind, int32_t arg, int16_t speed_mm_s)
+{
+    robot_task_t t;
+    t.seq = seq;
+    t.kind = kind;
+    t.arg = arg;
+    t.speed_mm_s = speed_mm_s;
+    return t;
+}
+
+static int offer(robot_t *r, int16_t seq, int8_t kind, int32_t arg, int16_t speed_mm_s)
+{
+    robot_task_t t = task(seq, kind, arg, speed_mm_s);
+    return robot_offer_task(r, &t);
+}
+
+static void assert_near(float got, float want, float tol)
+{
+    if (!(fabsf(got - want) <= tol))
+        fail_msg("got %.5f, want %.5f +- %.5f", (double)got, (double)want, (double)tol);
+}
+
+static void test_init(void **state)
+{
+    robot_t r;
+    robot_cfg_t bad = cfg;
+    robot_status_t s;
+    (void)state;
+    /* GIVEN a cfg with a zero wheel base WHEN robot_init THEN ERR_INVAL */
+    bad.odom.wheel_base_mm = 0.0f;
+    assert_int_equal(robot_init(&r, &bad, 0, 0, 0, 0, 0, 0), ERR_INVAL);
+    /* GIVEN the good cfg WHEN robot_init at (100, 200, 4 rad)
+     * THEN the status shows that pose (theta wrapped to 4 - 2 pi = -2.2832),
+     *      idle, nothing queued, next seq 0 */
+    assert_int_equal(robot_init(&r, &cfg, 100.0f, 200.0f, 4.0f, 123, 456, 1000), ERR_OK);
+    robot_get_status(&r, &s);
+    assert_near(s.x_mm, 100.0f, 1e-6f);
+    assert_near(s.y_mm, 200.0f, 1e-6f);
+    assert_near(s.theta_rad, 4.0f - 2.0f * PI_F, 1e-5f);
+    assert_int_equal(s.active_kind, 0);
+    assert_int_equal(s.queued, 0);
+    assert_int_equal(s.next_task_seq, 0);
+    assert_int_equal(s.rejected, 0);
+    assert_int_equal(s.last_error, 0);
+}
+
+static void test_accept_in_order_and_ignore_repeats(void **state)
+{
+    robot_t r;
+    robot_status_t s;
+    (void)state;
+    assert_int_equal(robot_init(&r, &cfg, 0, 0, 0, 0, 0, 0), ERR_OK);
+    /* GIVEN a fresh robot WHEN tasks 0, 1, 2 arrive in order THEN all queue */
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, 1000, 0), ERR_OK);
+    assert_int_equal(offer(&r, 1, ROBOT_TASK_ROTATE, 1571, 0), ERR_OK);
+    assert_int_equal(offer(&r, 2, ROBOT_TASK_STOP, 500, 0), ERR_OK);
+    /* WHEN task 1 and task 0 arrive again THEN they are ignored (1), not refused */
+    assert_int_equal(offer(&r, 1, ROBOT_TASK_ROTATE, 1571, 0), 1);
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, 1000, 0), 1);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.next_task_seq, 3);
+    assert_int_equal(s.queued, 3);
+    assert_int_equal(s.rejected, 0);
+    assert_int_equal(s.last_error, 0);
+    assert_int_equal(r.queue[r.queue_head].kind, ROBOT_TASK_STRAIGHT);
+}
+
+static void test_gap_refused(void **state)
+{
+    robot_t r;
+    robot_status_t s;
+    (void)state;
+    assert_int_equal(robot_init(&r, &cfg, 0, 0, 0, 0, 0, 0), ERR_OK);
+    /* GIVEN task 0 taken WHEN task 2 arrives (1 was lost)
+     * THEN ERR_SEQ, rejected 1, last_error ERR_SEQ, still expecting 1 */
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, 100, 0), ERR_OK);
+    assert_int_equal(offer(&r, 2, ROBOT_TASK_STRAIGHT, 100, 0), ERR_SEQ);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.rejected, 1);
+    assert_int_equal(s.last_error, ERR_SEQ);
+    assert_int_equal(s.next_task_seq, 1);
+    assert_int_equal(s.queued, 1);
+    /* AND WHEN task 1 then arrives THEN it is taken */
+    assert_int_equal(offer(&r, 1, ROBOT_TASK_STRAIGHT, 100, 0), ERR_OK);
+}
+
+static void test_full_refused(void **state)
+{
+    robot_t r;
+    robot_status_t s;
+    int16_t k;
+    (void)state;
+    assert_int_equal(robot_init(&r, &cfg, 0, 0, 0, 0, 0, 0), ERR_OK);
+    /* GIVEN ROBOT_TASK_QUEUE_LEN (8) tasks queued
+     * WHEN task 8 arrives THEN ERR_FULL and it is not taken (seq stays 8) */
+    for (k = 0; k < ROBOT_TASK_QUEUE_LEN; k++)
+        assert_int_equal(offer(&r, k, ROBOT_TASK_STOP, 10, 0), ERR_OK);
+    assert_int_equal(offer(&r, ROBOT_TASK_QUEUE_LEN, ROBOT_TASK_STOP, 10, 0), ERR_FULL);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.next_task_seq, ROBOT_TASK_QUEUE_LEN);
+    assert_int_equal(s.queued, ROBOT_TASK_QUEUE_LEN);
+    assert_int_equal(s.rejected, 1);
+    assert_int_equal(s.last_error, ERR_FULL);
+}
+
+static void test_bad_kind_and_range_refused(void **state)
+{
+    robot_t r;
+    robot_status_t s;
+    (void)state;
+    assert_int_equal(robot_init(&r, &cfg, 0, 0, 0, 0, 0, 0), ERR_OK);
+    /* GIVEN a fresh robot
+     * WHEN task 0 comes with kind 0, kind 7, straight 100.001 m,
+     *      rotate 62833 mrad (> 10 turns), stop -1 ms, speed -1, speed 1001
+     * THEN each is refused with ERR_KIND / ERR_RANGE and not taken */
+    assert_int_equal(offer(&r, 0, 0, 100, 0), ERR_KIND);
+    assert_int_equal(offer(&r, 0, 7, 100, 0), ERR_KIND);
+    assert_int_equal(r.last_error, ERR_KIND);
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, 100001, 0), ERR_RANGE);
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, -100001, 0), ERR_RANGE);
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_ROTATE, 62833, 0), ERR_RANGE);
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STOP, -1, 0), ERR_RANGE);
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, 100, -1), ERR_RANGE);
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, 100, 1001), ERR_RANGE);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.rejected, 8);
+    assert_int_equal(s.last_error, ERR_RANGE);
+    assert_int_equal(s.next_task_seq, 0);
+    assert_int_equal(s.queued, 0);
+    /* AND the limits themselves are accepted: straight -100 m, rotate -10 turns */
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_STRAIGHT, -100000, 1000), ERR_OK);
+    assert_int_equal(offer(&r, 1, ROBOT_TASK_ROTATE, -62832, 0), ERR_OK);
+}
+
+/* --- closed loop through robot_step --- */
+
+typedef struct {
+    float v_left_mm_s, v_right_mm_s;  /* true rim speeds [mm/s] */
+    float pos_left_mm, pos_right_mm;  /* true wheel travel [mm] */
+    float x_mm, y_mm, theta_rad;      /* true pose */
+    uint32_t now_ms;
+} plant_t;
+
+static uint16_t plant_ticks(float pos_mm)
+{
+    return (uint16_t)(int32_t)floorf(pos_mm / (2.0f * PI_F * 30.0f / 1440.0f));
+}
+
+static void plant_run_10ms(plant_t *p, const robot_output_t *out)
+{
+    int i;
+    for (i = 0; i < 10; i++) {
+        float ds_mm, dth_rad;
+        p->v_left_mm_s += ((float)out->duty_left_permille * 0.16f - p->v_left_mm_s) / 15.0f;
+        p->v_right_mm_s += ((float)out->duty_right_permille * 0.16f - p->v_right_mm_s) / 15.0f;
+        ds_mm = 0.5f * (p->v_left_mm_s + p->v_right_mm_s) * 0.001f;
+        dth_rad = (p->v_right_mm_s - p->v_left_mm_s) / 120.0f * 0.001f;
+        p->x_mm += ds_mm * cosf(p->theta_rad + 0.5f * dth_rad);
+        p->y_mm += ds_mm * sinf(p->theta_rad + 0.5f * dth_rad);
+        p->theta_rad += dth_rad;
+        p->pos_left_mm += p->v_left_mm_s * 0.001f;
+        p->pos_right_mm += p->v_right_mm_s * 0.001f;
+    }
+    p->now_ms += 10;
+}
+
+static void robot_tick(robot_t *r, plant_t *p, const robot_task_t *t, robot_output_t *out)
+{
+    robot_input_t in;
+    in.now_ms = p->now_ms;
+    in.enc_left_ticks = plant_ticks(p->pos_left_mm);
+    in.enc_right_ticks = plant_ticks(p->pos_right_mm);
+    in.has_task = t != NULL;
+    if (t)
+        in.task = *t;
+    else
+        in.task = task(0, 0, 0, 0);
+    robot_step(r, &in, out);
+    plant_run_10ms(p, out);
+}
+
+static void test_idle_holds_duty_zero(void **state)
+{
+    robot_t r;
+    plant_t p = {0};
+    robot_output_t out;
+    int k;
+    (void)state;
+    /* GIVEN a robot with no task WHEN stepped 10 times THEN duty 0 (brake) */
+    assert_int_equal(robot_init(&r, &cfg, 0, 0, 0, 0, 0, 0), ERR_OK);
+    for (k = 0; k < 10; k++) {
+        robot_tick(&r, &p, NULL, &out);
+        assert_int_equal(out.duty_left_permille, 0);
+        assert_int_equal(out.duty_right_permille, 0);
+    }
+}
+
+static void test_tasks_end_to_end(void **state)
+{
+    robot_t r;
+    plant_t p = {0};
+    robot_output_t out;
+    robot_status_t s;
+    robot_task_t t0 = task(0, ROBOT_TASK_STRAIGHT, 500, 0);
+    robot_task_t t1 = task(1, ROBOT_TASK_ROTATE, 1571, 0);
+    robot_task_t t2 = task(2, ROBOT_TASK_STOP, 200, 0);
+    int k;
+    (void)state;
+    assert_int_equal(robot_init(&r, &cfg, 0, 0, 0, 0, 0, 0), ERR_OK);
+    /* GIVEN an idle robot WHEN task 0 (straight 500 mm) arrives in a step
+     * THEN it starts in that same step: active STRAIGHT, forward duty */
+    robot_tick(&r, &p, &t0, &out);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.active_kind, ROBOT_TASK_STRAIGHT);
+    assert_int_equal(s.next_task_seq, 1);
+    assert_true(out.duty_left_permille > 0 && out.duty_right_permille > 0);
+    /* AND task 1 (rotate +90 deg) and task 2 (stop 200 ms) queue behind it,
+     *     the repeated task 1 in the step after is ignored */
+    robot_tick(&r, &p, &t1, &out);
+    robot_tick(&r, &p, &t1, &out);
+    robot_tick(&r, &p, &t2, &out);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.queued, 2);
+    assert_int_equal(s.rejected, 0);
+    /* WHEN the robot runs up to 15 s
+     * THEN all 3 tasks are done, it is idle at (500, 0) within 2 mm facing
+     *      90 deg within 0.5 deg, on odometry and in truth, duty 0 */
+    for (k = 0; k < 1500 && !(r.tasks_done == 3 && r.active_kind == 0); k++)
+        robot_tick(&r, &p, NULL, &out);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.tasks_done, 3);
+    assert_int_equal(s.active_kind, 0);
+    assert_int_equal(s.queued, 0);
+    assert_int_equal(out.duty_left_permille, 0);
+    assert_int_equal(s.duty_right_permille, 0);
+    assert_near(s.x_mm, 500.0f, 2.0f);
+    assert_near(s.y_mm, 0.0f, 2.0f);
+    assert_near(s.theta_rad, PI_F / 2.0f, 0.5f * DEG_F);
+    assert_near(p.x_mm, 500.0f, 2.0f);
+    assert_near(p.theta_rad, PI_F / 2.0f, 0.5f * DEG_F);
+    assert_true(fabsf(s.v_left_mm_s) <= 5.0f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_init),
+        cmocka_unit_test(test_accept_in_order_and_ignore_repeats),
+        cmocka_unit_test(test_gap_refused),
+        cmocka_unit_test(test_full_refused),
+        cmocka_unit_test(test_bad_kind_and_range_refused),
+        cmocka_unit_test(test_idle_holds_duty_zero),
+        cmocka_unit_test(test_tasks_end_to_end),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,83 @@
+/* bench_physics: wall time per 10 ms control tick of the arena physics.
+ *
+ * For each substep (1 ms, 2 ms), solver (dWorldStep, dWorldQuickStep with
+ * 10 and 20 iterations) and robot count (1, 3, 10), prints microseconds of
+ * wall time per 10 ms of simulated time, with every robot driving (a slow
+ * spiral, so there are also a few robot-robot / robot-wall contacts).
+ *
+ * Build and run:
+ *   gcc -std=c99 -Wall -Wextra -Werror -O2 -D_DEFAULT_SOURCE -Isim/arena \
+ *       tools/bench_physics.c sim/arena/physics.c -lode -lm -o /tmp/bench_physics
+ *   /tmp/bench_physics [sim_seconds, default 20]
+ */
+#include "physics.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+/* physics.c's bench-only solver knob (not part of physics.h) */
+void phys_tune(phys_world_t *w, int use_dworldstep, int qs_iterations);
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
+static double bench(int n, double substep, int use_step, int iters, double sim_s)
+{
+    phys_robot_cfg_t cfg[10];
+    phys_pose_t start[10];
+    phys_arena_cfg_t arena = { 0, 3000, 0, 3000, 1, 100, 20, substep };
+    for (int i = 0; i < n; i++) {
+        cfg[i] = (phys_robot_cfg_t){ 30, 120, 10, 150, 100, 40, 0.5, 160, 25, 1.0, 1440 };
+        start[i] = (phys_pose_t){ 400 + 550 * (i % 5), 700 + 1600 * (i / 5), 0.3 * i, 0, 0 };
+    }
+    char err[200];
+    phys_world_t *w = phys_create(&arena, n, cfg, start, err, sizeof err);
+    if (!w) {
+        fprintf(stderr, "phys_create: %s\n", err);
+        exit(1);
+    }
+    phys_tune(w, use_step, iters);
+    int ticks = (int)(sim_s / 0.01 + 0.5);
+    double t0 = now_s();
+    for (int t = 0; t < ticks; t++) {
+        for (int i = 0; i < n; i++) {
+            /* alternate straight runs and turns */
+            int phase = (t / 150 + i) % 3;
+            double l = phase == 0 ? 1.0 : phase == 1 ? 0.4 : -0.6;
+            double r = phase == 0 ? 1.0 : phase == 1 ? 1.0 : 0.6;
+            phys_set_duty(w, i, l, r);
+        }
+        phys_advance(w, 0.01);
+    }
+    double dt = now_s() - t0;
+    phys_destroy(w);
+    return dt / ticks * 1e6;
+}
+
+int main(int argc, char **argv)
+{
+    double sim_s = argc > 1 ? atof(argv[1]) : 20.0;
+    static const int ns[3] = { 1, 3, 10 };
+    static const double subs[2] = { 0.001, 0.002 };
+    static const struct { const char *name; int step, iters; } solvers[] = {
+        { "dWorldStep      ", 1, 0 },
+        { "QuickStep 10 it ", 0, 10 },
+        { "QuickStep 20 it ", 0, 20 },
+    };
+    printf("us of wall time per 10 ms tick (%.0f s simulated each)\n", sim_s);
+    printf("substep  solver             1 robot   3 robots  10 robots\n");
+    for (int s = 0; s < 2; s++)
+        for (size_t k = 0; k < sizeof solvers / sizeof solvers[0]; k++) {
+            printf("%4.0f ms  %s", subs[s] * 1e3, solvers[k].name);
+            for (int j = 0; j < 3; j++)
+                printf(" %9.1f", bench(ns[j], subs[s], solvers[k].step, solvers[k].iters, sim_s));
+            printf("\n");
+            fflush(stdout);
+        }
+    return 0;
+}

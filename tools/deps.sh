@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Install what the testbed needs on Debian/Ubuntu, only what is missing.
+# Usage: tools/deps.sh            (build + run + test packages)
+# As root it runs apt-get; otherwise it uses sudo if that needs no password,
+# else it prints the command to run and exits 1.
+set -euo pipefail
+
+PKGS=(build-essential pkg-config python3 python3-venv
+      liblcm-dev liblcm-bin liblcm-java libode-dev libccd-dev libyaml-dev
+      libcmocka-dev gcc-avr avr-libc binutils-avr simavr libsimavr-dev
+      default-jdk-headless libjchart2d-java)
+
+missing=()
+for p in "${PKGS[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "deps: installing missing Debian packages: ${missing[*]}"
+if [ "$(id -u)" -eq 0 ]; then
+    SUDO=()
+elif sudo -n true 2>/dev/null; then
+    SUDO=(sudo -n)
+else
+    echo "deps: these packages are missing; please run:" >&2
+    echo "    sudo apt-get install -y ${missing[*]}" >&2
+    exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${SUDO[@]}" apt-get update -qq
+"${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

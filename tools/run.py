@@ -1,0 +1,245 @@
+#!/usr/bin/env python3
+"""Launcher: run one scenario with every process it needs, and record it.
+
+    tools/run.py SCENARIO [--speed max|FACTOR] [--duration S] [--seed N]
+                 [--runs-dir DIR] [--quiet] [--lcm-url URL]
+
+It validates the scenario first (exit 2 with file:line: field: message,
+before any process starts), makes runs/<time>-<name>/ holding the scenario
+as run (scenario.yaml, overrides applied), the whole bus recorded by
+lcm-logger (bus.lcmlog) and the arena's summary.json, then starts the
+logger, one robot process per robot, the command center and the arena on a
+private UDP multicast group (ttl=0: this host only), so parallel runs never
+hear each other.
+
+It forwards Ctrl-C, leaves no process behind whatever fails, and exits
+non-zero when the run failed: 1 run failed (a process died or stalled),
+2 bad input, 130 interrupted. The last line printed names the run folder.
+"""
+import argparse
+import datetime
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BIN = os.path.join(ROOT, "build", "bin")
+
+
+def fail(msg, code):
+    print("run: " + msg, file=sys.stderr)
+    sys.exit(code)
+
+
+def scenario_info(path):
+    """Validate with the same C loader the processes use; return its info."""
+    p = subprocess.run([os.path.join(BIN, "scenario-check"), "--info", path],
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.stderr.write(p.stderr)
+        sys.exit(2)
+    info = dict(line.split("=", 1) for line in p.stdout.splitlines() if "=" in line)
+    info["robots"] = [int(x) for x in info["robots"].split()]
+    return info
+
+
+def scenario_as_run(text, seed, duration):
+    """The scenario text with the command-line overrides written in."""
+    for key, val in (("seed", seed), ("duration_s", duration)):
+        if val is None:
+            continue
+        text, n = re.subn(r"(?m)^%s:[^\n#]*" % key, "%s: %s " % (key, val), text, count=1)
+        if n != 1:
+            text += "\n%s: %s\n" % (key, val)
+    return text
+
+
+def make_run_dir(runs_dir, name):
+    stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
+    base = os.path.join(runs_dir, "%s-%s" % (stamp, name))
+    path, n = base, 1
+    while os.path.exists(path):
+        n += 1
+        path = "%s-%d" % (base, n)
+    os.makedirs(path)
+    return path
+
+
+def lcm_url():
+    """A multicast group and port of our own, from the pid (ttl=0: host only)."""
+    pid = os.getpid()
+    return "udpm://239.255.%d.%d:%d?ttl=0" % (76 + (pid >> 16) % 100, (pid >> 8) % 250 + 1,
+                                              20000 + pid % 20000)
+
+
+class Procs:
+    """The run's processes; kill_all() leaves none behind."""
+
+    def __init__(self):
+        self.procs = []          # (name, Popen)
+
+    def start(self, name, argv, **kw):
+        p = subprocess.Popen(argv, start_new_session=True, **kw)
+        self.procs.append((name, p))
+        return p
+
+    def signal_all(self, sig, names=None):
+        for name, p in self.procs:
+            if p.poll() is None and (names is None or name in names):
+                try:
+                    os.killpg(p.pid, sig)
+                except ProcessLookupError:
+                    pass
+
+    def wait_all(self, timeout, names=None):
+        end = time.monotonic() + timeout
+        for name, p in self.procs:
+            if names is not None and name not in names:
+                continue
+            try:
+                p.wait(max(0.0, end - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                pass
+        return all(p.poll() is not None for n, p in self.procs if names is None or n in names)
+
+    def kill_all(self):
+        workers = [n for n, _ in self.procs if n != "lcm-logger"]
+        self.signal_all(signal.SIGTERM, workers)
+        if not self.wait_all(2.0, workers):
+            self.signal_all(signal.SIGKILL, workers)
+            self.wait_all(2.0, workers)
+        # The logger last, with SIGINT so that it flushes and closes the log.
+        self.signal_all(signal.SIGINT, ["lcm-logger"])
+        if not self.wait_all(5.0, ["lcm-logger"]):
+            self.signal_all(signal.SIGKILL)
+            self.wait_all(2.0)
+
+
+def print_summary(summary, out):
+    s = summary
+    print("run %s: %s (%s): %.2f s simulated in %.2f s wall, %.0fx real time, seed %s, "
+          "truth hash %s" % (s["scenario"], s["result"], s["end_reason"], s["sim_time_s"],
+                             s["wall_time_s"], s["realtime_factor"], s["seed"], s["truth_hash"]),
+          file=out)
+    print("  robot  tasks    end error (mm, deg)   odometry error (mm, deg)", file=out)
+    for r in s["robots"]:
+        odo = ("%8.1f %7.2f" % (r["odom_error_mm"], r["odom_error_deg"])
+               if r["odom_error_mm"] is not None else "     n/a     n/a")
+        print("  R%02d   %3d/%-3d  %8.1f %7.2f           %s" % (
+            r["id"], r["tasks_done"], r["tasks_total"], r["end_error_mm"], r["end_error_deg"], odo),
+            file=out)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("scenario")
+    ap.add_argument("--speed", default="1", help="max, or a factor of real time (default 1)")
+    ap.add_argument("--duration", type=float, help="override duration_s [s]")
+    ap.add_argument("--seed", type=int, help="override the master seed")
+    ap.add_argument("--runs-dir", default=os.path.join(ROOT, "runs"))
+    ap.add_argument("--quiet", action="store_true", help="no live progress")
+    ap.add_argument("--lcm-url", help="LCM URL to run on (default: a private udpm group)")
+    a = ap.parse_args()
+    if a.speed != "max":
+        try:
+            if not 0 < float(a.speed) <= 1000:
+                raise ValueError
+        except ValueError:
+            fail("--speed: '%s' is neither max nor a factor in (0, 1000]" % a.speed, 2)
+    for tool in ("scenario-check", "arena", "robot", "cc"):
+        if not os.access(os.path.join(BIN, tool), os.X_OK):
+            fail("%s/%s is missing: run make build" % (BIN, tool), 2)
+
+    info = scenario_info(a.scenario)
+    run_dir = make_run_dir(a.runs_dir, info["name"])
+    scn = os.path.join(run_dir, "scenario.yaml")
+    with open(a.scenario) as f:
+        text = f.read()
+    with open(scn, "w") as f:
+        f.write(scenario_as_run(text, a.seed, a.duration))
+    scenario_info(scn)   # the as-run copy must be as valid as the original
+
+    url = a.lcm_url or lcm_url()
+    env = dict(os.environ, LCM_DEFAULT_URL=url)
+    common = ["--scenario", scn, "--lcm", url]
+    quiet = ["--quiet"] if a.quiet else []
+    procs = Procs()
+    interrupted = []
+
+    def on_sigint(sig, frame):
+        interrupted.append(sig)
+    signal.signal(signal.SIGINT, on_sigint)
+    signal.signal(signal.SIGTERM, on_sigint)
+
+    log = os.path.join(run_dir, "bus.lcmlog")
+    code = 1
+    try:
+        procs.start("lcm-logger", ["lcm-logger", "-q", "-f", "--lcm-url=" + url, log], env=env)
+        t0 = time.monotonic()
+        while not os.path.exists(log) and time.monotonic() - t0 < 5:
+            time.sleep(0.02)
+        if not os.path.exists(log):
+            fail("lcm-logger did not start (no %s after 5 s)" % log, 1)
+        for rid in info["robots"]:
+            procs.start("R%02d" % rid, [os.path.join(BIN, "robot"), "--id", str(rid)] + common,
+                        env=env)
+        procs.start("cc", [os.path.join(BIN, "cc")] + common + quiet, env=env)
+        arena = procs.start("arena", [os.path.join(BIN, "arena"), "--speed", a.speed,
+                                      "--summary", os.path.join(run_dir, "summary.json")]
+                            + common + quiet, env=env)
+        failure = None
+        while failure is None:
+            if interrupted:
+                procs.signal_all(signal.SIGINT, ["arena"])
+                arena.wait(10)
+                failure = "interrupted"
+                break
+            for name, p in procs.procs:
+                rc = p.poll()
+                if rc is None or name == "arena" and rc == 0:
+                    continue
+                what = ("was killed by signal %d" % -rc) if rc < 0 else ("exited with status %d" % rc)
+                if name == "arena" or rc != 0:
+                    failure = "%s (pid %d) %s" % (name, p.pid, what)
+                    break
+            if arena.poll() == 0:
+                break
+            time.sleep(0.05)
+        if failure is None:
+            # The arena ended the run: the others see SIM_TICK -1 and exit.
+            workers = [n for n, _ in procs.procs if n not in ("lcm-logger", "arena")]
+            procs.wait_all(5.0, workers)
+            bad = [(n, p.returncode) for n, p in procs.procs if n in workers and p.returncode]
+            if bad:
+                failure = ", ".join("%s exited with status %s" % b for b in bad)
+        if failure is None:
+            code = 0
+        elif failure == "interrupted":
+            code = 130
+            print("run: interrupted", file=sys.stderr)
+        else:
+            code = 1
+            print("run: run failed: %s" % failure, file=sys.stderr)
+    finally:
+        procs.kill_all()
+
+    summary_path = os.path.join(run_dir, "summary.json")
+    if os.path.exists(summary_path):
+        with open(summary_path) as f:
+            summary = json.load(f)
+        print_summary(summary, sys.stdout)
+        if code == 0 and summary["result"] != "ok":
+            code = 1
+    else:
+        print("run: no summary.json (the arena did not finish)", file=sys.stderr)
+        code = code or 1
+    print("run folder: %s" % os.path.relpath(run_dir, os.getcwd()))
+    sys.exit(code)
+
+
+if __name__ == "__main__":
+    main()

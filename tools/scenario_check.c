@@ -1,0 +1,36 @@
+/* scenario-check: validate a scenario file and print what the launcher needs.
+ *
+ *   scenario-check FILE          exit 0 and print "ok: FILE" if valid
+ *   scenario-check --info FILE   also print name=, seed=, duration_s=, robots= lines
+ *
+ * On an invalid file it prints "file:line: field: what is wrong" and exits 2.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "scenario.h"
+
+int main(int argc, char **argv)
+{
+    static scenario_t s;
+    int info = argc == 3 && strcmp(argv[1], "--info") == 0;
+    if (argc != 2 + info) {
+        fprintf(stderr, "usage: scenario-check [--info] FILE\n");
+        return 2;
+    }
+    char err[512];
+    if (scenario_load(&s, argv[1 + info], err, sizeof err)) {
+        fprintf(stderr, "%s\n", err);
+        return 2;
+    }
+    if (!info) {
+        printf("ok: %s\n", argv[1]);
+        return 0;
+    }
+    printf("name=%s\nseed=%llu\nduration_s=%g\ntick_ms=%d\nrobots=", s.name,
+           (unsigned long long)s.seed, s.duration_s, s.tick_ms);
+    for (int i = 0; i < s.n_robots; i++)
+        printf("%s%d", i ? " " : "", s.robots[i].id);
+    printf("\n");
+    return 0;
+}

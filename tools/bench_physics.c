@@ -1,9 +1,12 @@
 /* bench_physics: wall time per 10 ms control tick of the arena physics.
  *
  * For each substep (1 ms, 2 ms), solver (dWorldStep, dWorldQuickStep with
- * 10 and 20 iterations) and robot count (1, 3, 10), prints microseconds of
+ * 10, 20 and 50 iterations) and robot count (1, 3, 10), prints microseconds of
  * wall time per 10 ms of simulated time, with every robot driving (a slow
- * spiral, so there are also a few robot-robot / robot-wall contacts).
+ * mix of straight runs and turns, so there are also some robot-robot and
+ * robot-wall contacts).  Then, per substep and solver, the accuracy of one
+ * robot: heading drift and lateral drift over a ~1.1 m straight at duty 1,
+ * and how far it creeps standing 10 s at duty 0.
  *
  * Build and run:
  *   gcc -std=c99 -Wall -Wextra -Werror -O2 -D_DEFAULT_SOURCE -Isim/arena \
@@ -12,6 +15,7 @@
  */
 #include "physics.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -26,7 +30,7 @@ static double now_s(void)
     return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
-static double bench(int n, double substep, int use_step, int iters, double sim_s)
+static double bench(int n, double substep, int use_step, int iters, double sim_s, double *best)
 {
     phys_robot_cfg_t cfg[10];
     phys_pose_t start[10];
@@ -42,8 +46,11 @@ static double bench(int n, double substep, int use_step, int iters, double sim_s
         exit(1);
     }
     phys_tune(w, use_step, iters);
-    int ticks = (int)(sim_s / 0.01 + 0.5);
-    double t0 = now_s();
+    /* time in 10 chunks; this machine is a VM with noisy neighbours, so
+     * report the mean and the best chunk */
+    int ticks = (int)(sim_s / 0.01 + 0.5), chunk = ticks / 10 > 0 ? ticks / 10 : 1;
+    double total = 0, t_chunk = now_s();
+    *best = 1e30;
     for (int t = 0; t < ticks; t++) {
         for (int i = 0; i < n; i++) {
             /* alternate straight runs and turns */
@@ -53,10 +60,36 @@ static double bench(int n, double substep, int use_step, int iters, double sim_s
             phys_set_duty(w, i, l, r);
         }
         phys_advance(w, 0.01);
+        if ((t + 1) % chunk == 0) {
+            double t1 = now_s(), us = (t1 - t_chunk) / chunk * 1e6;
+            if (us < *best) *best = us;
+            total += t1 - t_chunk;
+            t_chunk = t1;
+        }
     }
-    double dt = now_s() - t0;
     phys_destroy(w);
-    return dt / ticks * 1e6;
+    return total / (ticks / chunk * chunk) * 1e6;
+}
+
+static void accuracy(double substep, int use_step, int iters)
+{
+    phys_robot_cfg_t cfg = { 30, 120, 10, 150, 100, 40, 0.5, 160, 25, 1.0, 1440 };
+    phys_arena_cfg_t arena = { 0, 3000, 0, 3000, 1, 100, 20, substep };
+    phys_pose_t start = { 500, 1500, 0, 0, 0 }, p0, p;
+    phys_world_t *w = phys_create(&arena, 1, &cfg, &start, NULL, 0);
+    phys_tune(w, use_step, iters);
+    phys_advance(w, 0.5);
+    phys_get_pose(w, 0, &p0);
+    phys_advance(w, 10.0);
+    phys_get_pose(w, 0, &p);
+    double creep = hypot(p.x_mm - p0.x_mm, p.y_mm - p0.y_mm);
+    p0 = p;
+    phys_set_duty(w, 0, 1, 1);
+    phys_advance(w, 7.0);
+    phys_get_pose(w, 0, &p);
+    printf("   heading drift %8.2e deg, lateral %8.2e mm over %.0f mm; standing creep %8.2e mm / 10 s\n",
+           fabs(p.theta_rad - p0.theta_rad) * 180 / M_PI, fabs(p.y_mm - p0.y_mm), p.x_mm - p0.x_mm, creep);
+    phys_destroy(w);
 }
 
 int main(int argc, char **argv)
@@ -68,16 +101,26 @@ int main(int argc, char **argv)
         { "dWorldStep      ", 1, 0 },
         { "QuickStep 10 it ", 0, 10 },
         { "QuickStep 20 it ", 0, 20 },
+        { "QuickStep 50 it ", 0, 50 },
     };
-    printf("us of wall time per 10 ms tick (%.0f s simulated each)\n", sim_s);
-    printf("substep  solver             1 robot   3 robots  10 robots\n");
+    printf("us of wall time per 10 ms tick, mean / best of 10 chunks (%.0f s simulated each)\n", sim_s);
+    printf("default in physics.c: dWorldStep, substep as configured (2 ms recommended)\n");
+    printf("substep  solver              1 robot       3 robots      10 robots\n");
     for (int s = 0; s < 2; s++)
         for (size_t k = 0; k < sizeof solvers / sizeof solvers[0]; k++) {
             printf("%4.0f ms  %s", subs[s] * 1e3, solvers[k].name);
-            for (int j = 0; j < 3; j++)
-                printf(" %9.1f", bench(ns[j], subs[s], solvers[k].step, solvers[k].iters, sim_s));
+            for (int j = 0; j < 3; j++) {
+                double best, mean = bench(ns[j], subs[s], solvers[k].step, solvers[k].iters, sim_s, &best);
+                printf("  %5.1f /%5.1f", mean, best);
+            }
             printf("\n");
             fflush(stdout);
+        }
+    printf("\naccuracy, 1 robot\n");
+    for (int s = 0; s < 2; s++)
+        for (size_t k = 0; k < sizeof solvers / sizeof solvers[0]; k++) {
+            printf("%4.0f ms  %s", subs[s] * 1e3, solvers[k].name);
+            accuracy(subs[s], solvers[k].step, solvers[k].iters);
         }
     return 0;
 }

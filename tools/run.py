@@ -28,6 +28,12 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "build", "bin")
+# The simulation runs niced below lcm-logger: at SPEED=max the lockstep
+# processes keep both cores busy, and a logger that is not scheduled for a
+# few milliseconds overflows LCM's 30-message subscription queue and drops
+# a burst of messages. Niced, the logger wins every wakeup and keeps up.
+SIM_NICE = 10
+LOGGER_PREFIX = os.environ.get("LOGGER_PREFIX", "").split()
 
 
 def fail(msg, code):
@@ -82,8 +88,9 @@ class Procs:
     def __init__(self):
         self.procs = []          # (name, Popen)
 
-    def start(self, name, argv, **kw):
-        p = subprocess.Popen(argv, start_new_session=True, **kw)
+    def start(self, name, argv, nice=0, **kw):
+        p = subprocess.Popen(argv, start_new_session=True,
+                             preexec_fn=(lambda: os.nice(nice)) if nice else None, **kw)
         self.procs.append((name, p))
         return p
 
@@ -178,7 +185,7 @@ def main():
     log = os.path.join(run_dir, "bus.lcmlog")
     code = 1
     try:
-        procs.start("lcm-logger", ["lcm-logger", "-q", "-f", "--lcm-url=" + url, log], env=env)
+        procs.start("lcm-logger", LOGGER_PREFIX + ["lcm-logger", "-q", "-f", "--lcm-url=" + url, log], env=env)
         t0 = time.monotonic()
         while not os.path.exists(log) and time.monotonic() - t0 < 5:
             time.sleep(0.02)
@@ -186,11 +193,11 @@ def main():
             fail("lcm-logger did not start (no %s after 5 s)" % log, 1)
         for rid in info["robots"]:
             procs.start("R%02d" % rid, [os.path.join(BIN, "robot"), "--id", str(rid)] + common,
-                        env=env)
-        procs.start("cc", [os.path.join(BIN, "cc")] + common + quiet, env=env)
+                        nice=SIM_NICE, env=env)
+        procs.start("cc", [os.path.join(BIN, "cc")] + common + quiet, nice=SIM_NICE, env=env)
         arena = procs.start("arena", [os.path.join(BIN, "arena"), "--speed", a.speed,
                                       "--summary", os.path.join(run_dir, "summary.json")]
-                            + common + quiet, env=env)
+                            + common + quiet, nice=SIM_NICE, env=env)
         failure = None
         while failure is None:
             if interrupted:

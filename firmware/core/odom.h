@@ -15,7 +15,7 @@
  * quantised to ~13 mm/s, useless for a speed loop. odom measures each
  * wheel's speed over a moving window of the last cfg->speed_window updates
  * (ticks over elapsed time across the window): an FIR box filter whose
- * resolution is mm_per_tick / window_time (1.6 mm/s for 8 x 10 ms) and whose
+ * resolution is mm_per_tick / window_time (3.3 mm/s for 4 x 10 ms) and whose
  * delay is half the window (speed_window * period / 2, e.g. 20 ms for
  * 4 x 10 ms). Until the window has filled it spans the time since init.
  *
@@ -32,7 +32,7 @@
 #include <stdint.h>
 
 /* Largest speed window [updates]. RAM cost: 6 bytes per entry. */
-#define ODOM_SPEED_WINDOW_MAX 8
+#define ODOM_SPEED_WINDOW_MAX 4
 
 typedef struct {
     float wheel_radius_mm;      /* wheel radius [mm], > 0 */

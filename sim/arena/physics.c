@@ -12,10 +12,11 @@
  *    mu = 0 against the floor, i.e. an ideal ball caster.
  *  - Wheels: SPHERE geoms on their own bodies, hinged to the chassis about
  *    body +y.  A sphere touching a plane always gives exactly one contact
- *    straight below its centre, so the rolling radius is exactly the radius
- *    minus the (tiny) contact sink, independent of camber/roll, and the
- *    contact points sit exactly at +-wheel_base/2 (this is what makes the
- *    encoder odometry match truth).  A cylinder lying on a plane gives two
+ *    straight below its centre, at centre - r * normal (ODE's sphere-plane
+ *    collider), so the rolling radius is exactly wheel_radius whatever the
+ *    (tiny) contact sink or any camber/roll, and the contact points sit
+ *    exactly at +-wheel_base/2 (this is what makes the encoder odometry
+ *    match truth).  A cylinder lying on a plane gives two
  *    rim contacts wheel_width apart that scrub when turning and chatter
  *    between 1 and 2 contacts; not worth it.  Because a sphere of radius r
  *    is much wider than the real wheel, the wheel spheres collide with the
@@ -31,16 +32,26 @@
  *    erp = h kp / (h kp + kd), cfm = 1 / (h kp + kd): a wheel loaded with
  *    ~2 N sinks ~2 um, 0.007 % of a 30 mm radius.
  *  - Motor: torque = stall * (duty - omega / omega0) on the hinge (wheel
- *    relative to chassis), omega0 = no_load_speed / radius; applied with
- *    dJointAddHingeTorque every substep.
+ *    relative to chassis), omega0 = no_load_speed / radius.  The drive part
+ *    stall * duty is applied with dJointAddHingeTorque every substep; the
+ *    back-EMF part -stall * omega / omega0 is an implicit damper (the hinge
+ *    motor row, see build_robot()), because applied explicitly it blows up
+ *    at 100 mNm with a 2 ms substep.
  *  - Encoders: the hinge angle (wheel relative to chassis, wraps at +-pi)
  *    is unwrapped every substep into a double; ticks = floor(angle / 2pi *
- *    ticks_per_rev), reported modulo 2^16.
- *  - Solver: dWorldQuickStep, QS_ITERATIONS iterations (tools/bench_physics
- *    compares it with dWorldStep).  QuickStep shuffles constraints with
- *    ODE's global dRand() generator; each world keeps its own seed and
- *    swaps it in around its steps, so worlds are deterministic and
- *    independent of each other (not thread safe: one thread drives ODE).
+ *    ticks_per_rev + 1/2), reported modulo 2^16.
+ *  - Solver: dWorldStep (exact LCP; each robot is its own small island).
+ *    tools/bench_physics.c measured it against dWorldQuickStep: at 2 ms it
+ *    is as fast as QuickStep with 10 iterations, and QuickStep (10..50
+ *    iterations) creeps 0.2..5 mm per 10 s standing still and drifts in
+ *    heading (its randomised, unconverged SOR is not left/right symmetric),
+ *    while dWorldStep gives ~1e-9 mm and ~1e-14 deg.  QuickStep still uses
+ *    ODE's global dRand() to shuffle constraints; each world keeps its own
+ *    seed and swaps it in around its steps, so worlds stay deterministic
+ *    and independent of each other if a bench selects QuickStep.
+ *    Not thread safe: one thread drives ODE.
+ *  - Collision: one dSimpleSpace (faster than hash / SAP spaces below
+ *    ~10 robots), category bits keep the pairs to those above.
  */
 #include "physics.h"
 
@@ -52,7 +63,7 @@
 
 #include <ode/ode.h>
 
-#define QS_ITERATIONS 10
+#define QS_ITERATIONS 10         /* only if phys_tune() selects QuickStep */
 #define GRAVITY       9.81
 #define CONTACT_KP    1.0e6     /* N/m   */
 #define CONTACT_KD    1.0e3     /* N s/m */

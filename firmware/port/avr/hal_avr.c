@@ -38,7 +38,7 @@
 #define AVR_BAUD 38400UL
 #define AVR_UBRR ((uint16_t)((F_CPU + 4UL * AVR_BAUD) / (8UL * AVR_BAUD) - 1UL))
 /* Ring sizes [bytes], powers of two; RAM cost is their sum. */
-#define AVR_RX_RING 64u
+#define AVR_RX_RING 32u
 #define AVR_TX_RING 64u
 
 #if defined(__AVR_ATmega16A__) || defined(__AVR_ATmega16__)

@@ -11,6 +11,7 @@
 #include "err.h"
 #include "ftb_sim_ack_t.h"
 #include "ftb_sim_tick_t.h"
+#include "ftb_task_t.h"
 
 #define RX_SLOTS 16
 #define RX_BYTES 64
@@ -161,12 +162,24 @@ void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
     H.ack.motor.duty_right_permille = duty_right_permille;
 }
 
+/* Lockstep rule: at tick k the robot sees only the tasks the command center
+ * sent before k (task.utime < tick k's utime). One sent during k may or may
+ * not have arrived yet, depending on scheduling; it waits for tick k+1, so
+ * every run sees every task at the same tick. */
+static int sent_before_this_tick(const uint8_t *data, int len)
+{
+    ftb_task_t t;
+    if (ftb_task_t_decode(data, 0, len, &t) < 0)
+        return 1;   /* undecodable: let the firmware count and drop it */
+    return t.utime < H.utime;
+}
+
 int hal_radio_recv(hal_channel_t ch, uint8_t *buf, uint16_t max_len)
 {
     if (ch != HAL_CH_TASK)
         return 0;
     rx_queue_t *q = &H.rx_task;
-    if (q->count == 0)
+    if (q->count == 0 || !sent_before_this_tick(q->data[q->head], q->len[q->head]))
         return 0;
     int len = q->len[q->head];
     if (len <= max_len)

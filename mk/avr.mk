@@ -1,0 +1,133 @@
+# ATmega firmware build (avr-gcc, avr-libc). Included by the top-level Makefile,
+# which defines BUILD, LCM_STAMP and CORE_SRC.
+#
+#   make firmware [TARGET=atmega16|atmega328p]   build/avr/<target>/robot.elf, .hex, sizes
+#   make firmware-check                          both targets, plus the atmega16 budget
+#
+# The build proves the firmware rules of docs/architecture.md section 5: it
+# fails if a firmware/core object references the heap, stdio or OS calls, or
+# has mutable static data (.data/.bss/common symbols).
+
+AVR_TARGETS := atmega16 atmega328p
+TARGET ?= atmega16
+
+# per target: -mmcu, F_CPU [Hz], flash and RAM of the chip [bytes]
+AVR_MCU_atmega16     := atmega16a
+AVR_FCPU_atmega16    := 8000000UL
+AVR_FLASH_atmega16   := 16384
+AVR_RAM_atmega16     := 1024
+AVR_MCU_atmega328p   := atmega328p
+AVR_FCPU_atmega328p  := 16000000UL
+AVR_FLASH_atmega328p := 32768
+AVR_RAM_atmega328p   := 2048
+# atmega16 budget checked by firmware-check [bytes]; over it is a warning,
+# or an error with AVR_BUDGET_STRICT=1 (the current image is over: see the report)
+AVR_BUDGET_FLASH := 8192
+AVR_BUDGET_RAM   := 512
+AVR_BUDGET_STRICT ?= 0
+
+AVR_CC      := avr-gcc
+AVR_OBJCOPY := avr-objcopy
+AVR_NM      := avr-nm
+AVR_SIZE    := avr-size
+
+AVR_DIR   := $(BUILD)/avr/$(TARGET)
+AVR_INC   := $(BUILD)/avr-include
+AVR_LCMC  := $(BUILD)/lcmtypes/c-nopubsub
+AVR_CFLAGS_BASE = -mmcu=$(AVR_MCU_$(TARGET)) -DF_CPU=$(AVR_FCPU_$(TARGET)) -Os -std=c99 \
+                  -ffunction-sections -fdata-sections -mcall-prologues -mrelax \
+                  -Ifirmware/core -Ifirmware/hal -Ifirmware/port -Ifirmware/port/avr \
+                  -I$(AVR_LCMC) -isystem $(AVR_INC)
+AVR_CFLAGS  = $(AVR_CFLAGS_BASE) -Wall -Wextra -Werror
+AVR_LDFLAGS = -mmcu=$(AVR_MCU_$(TARGET)) -mrelax -Wl,--gc-sections
+
+# Symbols no firmware/core object may reference (heap, stdio, OS, process).
+AVR_FORBIDDEN := malloc calloc realloc free strdup \
+    printf sprintf snprintf vprintf vsprintf vsnprintf fprintf vfprintf dprintf \
+    puts fputs putchar fputc putc getchar fgetc getc gets fgets \
+    scanf sscanf fscanf vfscanf fopen fdopen fclose fwrite fread fflush fseek ftell \
+    perror fdevopen exit abort atexit system getenv time clock sleep usleep
+
+# The lcm-gen types the firmware encodes / decodes.
+AVR_LCM_TYPES := ftb_task_t ftb_robot_status_t
+
+AVR_CORE_SRC  := $(CORE_SRC)
+AVR_LCM_SRC   := $(addprefix $(AVR_LCMC)/,$(addsuffix .c,$(AVR_LCM_TYPES)))
+AVR_PORT_SRC  := $(sort $(wildcard firmware/port/avr/*.c))
+AVR_LOOP_SRC  := $(wildcard firmware/port/robot_loop.c)
+AVR_OBJ        = $(patsubst %.c,$(AVR_DIR)/obj/%.o,$(1))
+AVR_CORE_OBJ  := $(call AVR_OBJ,$(AVR_CORE_SRC))
+AVR_ALL_OBJ   := $(AVR_CORE_OBJ) $(call AVR_OBJ,$(AVR_PORT_SRC) $(AVR_LOOP_SRC) $(AVR_LCM_SRC))
+
+.PHONY: firmware firmware-check avr-target-ok
+
+avr-target-ok:
+	@case " $(AVR_TARGETS) " in *" $(TARGET) "*) ;; \
+	 *) echo "firmware: unknown TARGET '$(TARGET)'; valid targets: $(AVR_TARGETS)" >&2; exit 2;; esac
+	@command -v $(AVR_CC) >/dev/null || { echo "firmware: $(AVR_CC) not found (apt-get install gcc-avr avr-libc)" >&2; exit 2; }
+
+firmware: avr-target-ok ## build the ATmega image (TARGET=atmega16|atmega328p): build/avr/<target>/robot.hex
+	@$(MAKE) --no-print-directory $(AVR_DIR)/robot.hex
+	@$(MAKE) --no-print-directory avr-size-report
+
+firmware-check: ## build the firmware for every ATmega target; check core rules and the atmega16 budget
+	@set -e; for t in $(AVR_TARGETS); do $(MAKE) --no-print-directory firmware TARGET=$$t; done
+	@$(MAKE) --no-print-directory avr-budget TARGET=atmega16
+
+# lcm_coretypes.h from the host's LCM, usable by avr-gcc: avr-libc has the
+# stdio.h/stdlib.h it includes; its unused static inline helpers (the ones
+# that call malloc) are dropped by the compiler.
+$(AVR_INC)/lcm/lcm_coretypes.h: /usr/include/lcm/lcm_coretypes.h
+	@mkdir -p $(dir $@)
+	cp $< $@
+
+$(AVR_DIR)/obj/%.o: %.c | $(LCM_STAMP) $(AVR_INC)/lcm/lcm_coretypes.h
+	@mkdir -p $(dir $@)
+	$(AVR_CC) $(AVR_CFLAGS) -MMD -MP -c $< -o $@
+# lcm-gen's C is not ours: no -Werror
+$(AVR_DIR)/obj/$(AVR_LCMC)/%.o: $(AVR_LCMC)/%.c $(LCM_STAMP) | $(AVR_INC)/lcm/lcm_coretypes.h
+	@mkdir -p $(dir $@)
+	$(AVR_CC) $(AVR_CFLAGS_BASE) -w -c $< -o $@
+$(AVR_LCM_SRC): $(LCM_STAMP)
+
+# firmware/core rules, checked on the AVR objects
+$(AVR_DIR)/core-check.ok: $(AVR_CORE_OBJ)
+	@bad=0; for o in $^; do \
+	  for s in $$($(AVR_NM) -u $$o | awk '{print $$NF}'); do \
+	    case " $(AVR_FORBIDDEN) " in *" $$s "*) \
+	      echo "firmware: $$o references forbidden symbol '$$s' (no heap, stdio or OS calls in firmware/core)" >&2; bad=1;; esac; \
+	  done; \
+	  for s in $$($(AVR_NM) $$o | awk '$$2 ~ /^[bBdDC]$$/ {print $$3}'); do \
+	    echo "firmware: $$o defines mutable static data '$$s' (no mutable file-scope statics in firmware/core)" >&2; bad=1; \
+	  done; \
+	done; test $$bad = 0
+	@touch $@
+
+$(AVR_DIR)/robot.elf: $(AVR_ALL_OBJ) $(AVR_DIR)/core-check.ok
+	$(AVR_CC) $(AVR_LDFLAGS) $(AVR_ALL_OBJ) -lm -Wl,-Map,$(AVR_DIR)/robot.map -o $@
+
+$(AVR_DIR)/robot.hex: $(AVR_DIR)/robot.elf
+	$(AVR_OBJCOPY) -O ihex -R .eeprom $< $@
+
+# flash = .text + .data (initial values); static RAM = .data + .bss + .noinit
+AVR_SIZES = $(AVR_SIZE) -A $(AVR_DIR)/robot.elf | \
+  awk '$$1==".text"{t=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} $$1==".noinit"{n=$$2} \
+       END{print t+d, d+b+n}'
+
+.PHONY: avr-size-report avr-budget
+avr-size-report:
+	@$(AVR_SIZE) $(AVR_DIR)/robot.elf
+	@set -- $$($(AVR_SIZES)); \
+	 awk -v t=$(TARGET) -v m=$(AVR_MCU_$(TARGET)) -v f=$$1 -v r=$$2 \
+	     -v F=$(AVR_FLASH_$(TARGET)) -v R=$(AVR_RAM_$(TARGET)) 'BEGIN{ \
+	   printf "%s (%s): flash %d / %d B (%.1f %%), static RAM %d / %d B (%.1f %%; the stack uses the rest)\n", \
+	          t, m, f, F, 100*f/F, r, R, 100*r/R }'
+
+avr-budget:
+	@set -- $$($(AVR_SIZES)); \
+	 if [ $$1 -gt $(AVR_BUDGET_FLASH) ] || [ $$2 -gt $(AVR_BUDGET_RAM) ]; then \
+	   echo "firmware: $(TARGET) over budget: flash $$1 B (max $(AVR_BUDGET_FLASH)), static RAM $$2 B (max $(AVR_BUDGET_RAM))" >&2; \
+	   test "$(AVR_BUDGET_STRICT)" != 1; \
+	 else echo "$(TARGET) within budget: flash $$1 <= $(AVR_BUDGET_FLASH) B, static RAM $$2 <= $(AVR_BUDGET_RAM) B"; fi
+
+-include $(shell find $(BUILD)/avr -name '*.d' 2>/dev/null)

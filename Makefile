@@ -114,8 +114,8 @@ replay: $(DEPS_STAMP) ## replay LOG with lcm-logplayer (watch it with make spy)
 	@test -r "$(LOG)" || { echo "replay: cannot read $(LOG)" >&2; exit 2; }
 	lcm-logplayer $(LOG)
 
-bench: build ## speed benchmark: realtime factor and where the time per tick goes
-	@tools/bench.sh
+bench: build $(BUILD)/bin/bench-physics ## speed benchmark: realtime factor and where the time per tick goes
+	@python3 tools/bench.py
 
 clean: ## remove build/ (runs/ is kept)
 	rm -rf $(BUILD)

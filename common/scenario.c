@@ -232,7 +232,7 @@ static int load_model(ld_t *L, const yaml_node_t *root, scn_robot_model_t *m)
         get_num(L, n, p, "chassis_height_mm", 0, 40, 5, 1000, &m->chassis_height_mm) ||
         get_num(L, n, p, "mass_kg", 0, 0.5, 0.01, 100, &m->mass_kg) ||
         get_num(L, n, p, "no_load_speed_mm_s", 0, 160, 10, 5000, &m->no_load_speed_mm_s) ||
-        get_num(L, n, p, "stall_torque_mNm", 0, 100, 1, 1e5, &m->stall_torque_mNm) ||
+        get_num(L, n, p, "stall_torque_mNm", 0, 25, 1, 1e5, &m->stall_torque_mNm) ||
         get_num(L, n, p, "wheel_mu", 0, 1.0, 0.05, 5, &m->wheel_mu) ||
         get_int(L, n, p, "ticks_per_rev", 0, 1440, 4, 65535, &tpr) ||
         get_num(L, n, p, "cruise_speed_mm_s", 0, 120, 5, 5000, &m->cruise_speed_mm_s))

@@ -19,7 +19,7 @@ robot_model:            # every field optional; these are the defaults
   ticks_per_rev: 1440
   mass_kg: 0.5
   no_load_speed_mm_s: 160   # the papers' robots top out near 15-16 cm/s
-  stall_torque_mNm: 100
+  stall_torque_mNm: 25      # at the wheel; more would spin the wheels (1.6 N on each, mu 1)
   cruise_speed_mm_s: 120
 
 robots:

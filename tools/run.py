@@ -2,15 +2,16 @@
 """Launcher: run one scenario with every process it needs, and record it.
 
     tools/run.py SCENARIO [--speed max|FACTOR] [--duration S] [--seed N]
-                 [--runs-dir DIR] [--quiet] [--lcm-url URL]
+                 [--runs-dir DIR] [--quiet] [--lcm-url URL | --private-bus]
 
 It validates the scenario first (exit 2 with file:line: field: message,
 before any process starts), makes runs/<time>-<name>/ holding the scenario
 as run (scenario.yaml, overrides applied), the whole bus recorded by
 lcm-logger (bus.lcmlog) and the arena's summary.json, then starts the
-logger, one robot process per robot, the command center and the arena on a
-private UDP multicast group (ttl=0: this host only), so parallel runs never
-hear each other.
+logger, one robot process per robot, the command center and the arena on one
+LCM bus (UDP multicast, ttl=0: this host only): LCM's default one, so that
+`make spy` sees the run, or with --private-bus a group of its own, so that
+parallel runs (tests) never hear each other.
 
 It forwards Ctrl-C, leaves no process behind whatever fails, and exits
 non-zero when the run failed: 1 run failed (a process died or stalled),
@@ -75,7 +76,7 @@ def make_run_dir(runs_dir, name):
     return path
 
 
-def lcm_url():
+def private_lcm_url():
     """A multicast group and port of our own, from the pid (ttl=0: host only)."""
     pid = os.getpid()
     return "udpm://239.255.%d.%d:%d?ttl=0" % (76 + (pid >> 16) % 100, (pid >> 8) % 250 + 1,
@@ -149,7 +150,10 @@ def main():
     ap.add_argument("--seed", type=int, help="override the master seed")
     ap.add_argument("--runs-dir", default=os.path.join(ROOT, "runs"))
     ap.add_argument("--quiet", action="store_true", help="no live progress")
-    ap.add_argument("--lcm-url", help="LCM URL to run on (default: a private udpm group)")
+    ap.add_argument("--lcm-url", help="LCM URL to run on (default: LCM_DEFAULT_URL, else LCM's "
+                                      "default udpm://239.255.76.67:7667?ttl=0, which make spy watches)")
+    ap.add_argument("--private-bus", action="store_true",
+                    help="run on a multicast group of its own, so parallel runs never meet (tests)")
     a = ap.parse_args()
     if a.speed != "max":
         try:
@@ -170,7 +174,8 @@ def main():
         f.write(scenario_as_run(text, a.seed, a.duration))
     scenario_info(scn)   # the as-run copy must be as valid as the original
 
-    url = a.lcm_url or lcm_url()
+    url = a.lcm_url or (private_lcm_url() if a.private_bus else
+                        os.environ.get("LCM_DEFAULT_URL", "udpm://239.255.76.67:7667?ttl=0"))
     env = dict(os.environ, LCM_DEFAULT_URL=url)
     common = ["--scenario", scn, "--lcm", url]
     quiet = ["--quiet"] if a.quiet else []
@@ -184,6 +189,7 @@ def main():
 
     log = os.path.join(run_dir, "bus.lcmlog")
     code = 1
+    failure = None
     try:
         procs.start("lcm-logger", LOGGER_PREFIX + ["lcm-logger", "-q", "-f", "--lcm-url=" + url, log], env=env)
         t0 = time.monotonic()
@@ -238,6 +244,11 @@ def main():
     if os.path.exists(summary_path):
         with open(summary_path) as f:
             summary = json.load(f)
+        if failure not in (None, "interrupted"):
+            # The arena was stopped by us: say why in the record of the run.
+            summary["result"], summary["end_reason"] = "failed", failure
+            with open(summary_path, "w") as f:
+                json.dump(summary, f, indent=2)
         print_summary(summary, sys.stdout)
         if code == 0 and summary["result"] != "ok":
             code = 1

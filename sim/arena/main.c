@@ -163,7 +163,8 @@ static int all_acked(char *missing, size_t len)
 }
 
 typedef struct {
-    double sim_s, wall_s, wait_s, physics_s;   /* [s] */
+    double sim_s, wall_s, wait_s, physics_s;   /* [s]; wall_s from the end of tick 0 */
+    double startup_s;                         /* until every participant acked tick 0 [s] */
     long ticks;
     uint64_t hash;
     const char *result, *reason;
@@ -181,8 +182,9 @@ static void write_summary(const char *path, const run_stats_t *st)
             A.scn.name, st->result, st->reason);
     fprintf(f, "  \"seed\": %llu,\n  \"ticks\": %ld,\n  \"tick_ms\": %d,\n",
             (unsigned long long)A.scn.seed, st->ticks, A.scn.tick_ms);
-    fprintf(f, "  \"sim_time_s\": %.3f,\n  \"wall_time_s\": %.3f,\n  \"realtime_factor\": %.1f,\n",
-            st->sim_s, st->wall_s, st->wall_s > 0 ? st->sim_s / st->wall_s : 0.0);
+    fprintf(f, "  \"sim_time_s\": %.3f,\n  \"wall_time_s\": %.3f,\n  \"realtime_factor\": %.1f,\n"
+               "  \"startup_s\": %.3f,\n",
+            st->sim_s, st->wall_s, st->wall_s > 0 ? st->sim_s / st->wall_s : 0.0, st->startup_s);
     fprintf(f, "  \"time_per_tick_us\": {\"publish_and_wait_for_acks\": %.1f, \"physics\": %.1f, "
                "\"other\": %.1f, \"total\": %.1f},\n",
             st->wait_s * per_tick, st->physics_s * per_tick,
@@ -285,7 +287,7 @@ int main(int argc, char **argv)
         /* The first tick also waits for every process to come up. */
         double timeout = A.tick == 0 ? 10.0 + A.scn.ack_timeout_s : A.scn.ack_timeout_s;
         while (!all_acked(missing, sizeof missing) && !interrupted) {
-            if (lcm_handle_timeout(A.lcm, 20) < 0) {
+            if (lcm_handle_timeout(A.lcm, 20) < 0 && !interrupted) {
                 fprintf(stderr, "arena: LCM receive failed\n");
                 return 3;
             }
@@ -306,6 +308,10 @@ int main(int argc, char **argv)
         if (exit_code || interrupted)
             break;
         double t1 = bus_wall_s();
+        if (A.tick == 0) {   /* tick 0 waited for the processes to start: not run time */
+            st.startup_s = t1 - t0;
+            wall0 = t0 = t1;
+        }
         for (int i = 0; i < A.n_parts; i++) {
             part_t *p = &A.parts[i];
             if (p->robot_index >= 0)

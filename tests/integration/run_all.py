@@ -30,7 +30,7 @@ def check(ok, what):
 
 def run(scenario, *args, env=None, timeout=600):
     """Run a scenario headless at max speed; return (rc, stdout, stderr, run_dir, summary)."""
-    p = subprocess.run(RUN + [scenario, "--speed", "max", "--quiet", "--runs-dir", RUNS] + list(args),
+    p = subprocess.run(RUN + [scenario, "--speed", "max", "--quiet", "--private-bus", "--runs-dir", RUNS] + list(args),
                        capture_output=True, text=True, timeout=timeout,
                        env=dict(os.environ, **(env or {})))
     m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
@@ -133,7 +133,7 @@ def test_bad_scenarios():
     for path in sorted(glob.glob(os.path.join(HERE, "bad", "*.yaml"))):
         with open(path) as f:
             expect = re.match(r"# expect: (.*)", f.readline()).group(1)
-        p = subprocess.run(RUN + [path, "--speed", "max", "--runs-dir", RUNS], capture_output=True, text=True,
+        p = subprocess.run(RUN + [path, "--speed", "max", "--private-bus", "--runs-dir", RUNS], capture_output=True, text=True,
                            timeout=30)
         msg = p.stderr.strip()
         check(p.returncode == 2 and msg.startswith(path + expect),
@@ -145,8 +145,11 @@ def test_robot_dies():
     """A robot that dies mid-run stops the run with its name and status; the log stays readable."""
     rc, out, err, run_dir, s = run(scn("short"), env={"FTB_FAULT_EXIT_R02": "1.5"})
     check(rc == 1, "run exits 1 when R02 dies (got %d)" % rc)
-    check(re.search(r"R02 \(pid \d+\) exited with status 42", err) is not None,
-          "error names R02 and its status 42: %s" % err.strip().splitlines()[-1:] if err.strip() else "(no stderr)")
+    line = [l for l in err.splitlines() if "run failed" in l]
+    check(re.search(r"run failed: R02 \(pid \d+\) exited with status 42", err) is not None,
+          "error names R02 and its status 42: %s" % line)
+    check(s is not None and s["result"] == "failed" and "R02" in s["end_reason"],
+          "summary.json records the failure: %s" % (s and s["end_reason"]))
     if run_dir:
         venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
         p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log_truth.py"), os.path.join(run_dir, "bus.lcmlog")],

@@ -1,4 +1,4 @@
-# expect: :4: duration_s: missing (required)
+# expect: :3: duration_s: missing (required)
 # The required duration_s is absent; the error points at the top mapping.
 name: bad
 seed: 1

@@ -1,4 +1,4 @@
-# expect: :6: (yaml): did not find expected
+# expect: :7: (yaml): did not find expected ',' or '}' while parsing a flow mapping
 name: bad
 seed: 1
 duration_s: 10

@@ -101,7 +101,12 @@ $(VENV)/.ok:
 	$(VENV)/bin/pip install -q --disable-pip-version-check lcm==1.5.3
 	@touch $@
 
-integration: build $(VENV)/.ok ## run the integration tests (whole scenarios in lockstep)
+SPYCHECK := $(BUILD)/java-tools/SpyCheck.class
+$(SPYCHECK): tools/SpyCheck.java $(BUILD)/ftb_types.jar
+	@mkdir -p $(dir $@)
+	javac -nowarn -cp $(BUILD)/ftb_types.jar:/usr/share/java/lcm.jar -d $(dir $@) $<
+
+integration: build $(VENV)/.ok $(SPYCHECK) ## run the integration tests (whole scenarios in lockstep)
 	@python3 tests/integration/run_all.py
 
 test: unit integration firmware-check ## everything CI runs: unit + integration + AVR build check

@@ -43,7 +43,13 @@ void cli_parse(cli_t *c, int argc, char **argv, const char *prog)
         switch (ch) {
         case 's': c->scenario = optarg; break;
         case 'l': c->lcm_url = optarg; break;
-        case 'i': c->id = (int)number(prog, "--id", optarg, 1, 99); break;
+        case 'i':
+            for (char *tok = strtok(optarg, ","); tok; tok = strtok(NULL, ",")) {
+                if (c->n_ids == SCN_MAX_ROBOTS)
+                    usage(prog, "--id: too many robots");
+                c->ids[c->n_ids++] = (int)number(prog, "--id", tok, 1, 99);
+            }
+            break;
         case 'v': c->speed = strcmp(optarg, "max") ? number(prog, "--speed", optarg, 0.01, 1000) : 0; break;
         case 'd': c->duration_s = number(prog, "--duration", optarg, 0.01, 86400); break;
         case 'e': c->seed = (long long)number(prog, "--seed", optarg, 0, 4294967295.0); break;

@@ -3,7 +3,7 @@
  *
  *   --scenario FILE   scenario to load (required)
  *   --lcm URL         LCM provider URL (default: LCM_DEFAULT_URL or udpm ttl=0)
- *   --id N            robot id (robot processes)
+ *   --id N[,N...]     robot id(s) this process hosts (robot processes)
  *   --speed S         "max" or a factor of real time (arena)
  *   --duration S      override duration_s (arena)
  *   --seed N          override seed (arena)
@@ -18,7 +18,8 @@
 typedef struct {
     const char *scenario;
     const char *lcm_url;
-    int id;
+    int ids[SCN_MAX_ROBOTS];   /* --id list */
+    int n_ids;
     double speed;          /* 0 = max */
     double duration_s;     /* < 0: scenario's */
     long long seed;        /* < 0: scenario's */

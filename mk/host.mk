@@ -11,7 +11,13 @@ $(BIN)/%:
 	@mkdir -p $(dir $@)
 	$(CC) $(filter %.o,$^) $(HOST_LIBS) $(HOST_LDLIBS) -o $@
 
-HOST_BINS := $(BIN)/robot $(BIN)/arena $(BIN)/cc $(BIN)/scenario-check
+# LD_PRELOAD shim that keeps lcm-logger from dropping messages (see the file)
+$(BUILD)/lib/liblogger_unbounded.so: tools/logger_unbounded.c
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC $< -o $@ -ldl -llcm
+
+HOST_BINS := $(BIN)/robot $(BIN)/arena $(BIN)/cc $(BIN)/scenario-check \
+             $(BUILD)/lib/liblogger_unbounded.so
 
 # ---- unit tests: tests/unit/test_<module>.c, one executable each ----
 UNIT_SRC  := $(sort $(wildcard tests/unit/test_*.c))

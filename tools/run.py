@@ -27,14 +27,25 @@ import subprocess
 import sys
 import time
 
+import lcmlog
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BIN = os.path.join(ROOT, "build", "bin")
-# The simulation runs niced below lcm-logger: at SPEED=max the lockstep
-# processes keep both cores busy, and a logger that is not scheduled for a
-# few milliseconds overflows LCM's 30-message subscription queue and drops
-# a burst of messages. Niced, the logger wins every wakeup and keeps up.
-SIM_NICE = 10
-LOGGER_PREFIX = os.environ.get("LOGGER_PREFIX", "").split()
+LOGGER_SHIM = os.path.join(ROOT, "build", "lib", "liblogger_unbounded.so")
+# CPU placement. Lockstep is a ping-pong of small UDP messages between the
+# processes of a run; on this 2-core VM it goes faster on one core than
+# spread over two (cross-core wakeups cost more than they gain), and
+# lcm-logger, which must take every message of the bus, keeps up only when
+# it has a core of its own: LCM's udpm queue holds 30 messages and drops the
+# newest when the logger is not scheduled in time. So the lockstep processes
+# share all CPUs but the last, and the logger gets the last. FTB_PIN=none
+# turns this off. (Measured on this machine: 3 robots at SPEED=max, 34x
+# spread over both cores, 75-95x split.)
+_cpus = sorted(os.sched_getaffinity(0))
+if os.environ.get("FTB_PIN", "split") == "split" and len(_cpus) >= 2:
+    SIM_CPUS, LOGGER_CPUS = set(_cpus[:-1]), {_cpus[-1]}
+else:
+    SIM_CPUS = LOGGER_CPUS = None
 
 
 def fail(msg, code):
@@ -89,9 +100,9 @@ class Procs:
     def __init__(self):
         self.procs = []          # (name, Popen)
 
-    def start(self, name, argv, nice=0, **kw):
+    def start(self, name, argv, cpus=None, **kw):
         p = subprocess.Popen(argv, start_new_session=True,
-                             preexec_fn=(lambda: os.nice(nice)) if nice else None, **kw)
+                             preexec_fn=(lambda: os.sched_setaffinity(0, cpus)) if cpus else None, **kw)
         self.procs.append((name, p))
         return p
 
@@ -152,6 +163,9 @@ def main():
     ap.add_argument("--quiet", action="store_true", help="no live progress")
     ap.add_argument("--lcm-url", help="LCM URL to run on (default: LCM_DEFAULT_URL, else LCM's "
                                       "default udpm://239.255.76.67:7667?ttl=0, which make spy watches)")
+    ap.add_argument("--robots-per-process", type=int, default=0, metavar="N",
+                    help="robots hosted by each robot process (default 0: all in one, the fastest; "
+                         "1: a process per robot, as on hardware)")
     ap.add_argument("--private-bus", action="store_true",
                     help="run on a multicast group of its own, so parallel runs never meet (tests)")
     a = ap.parse_args()
@@ -161,9 +175,9 @@ def main():
                 raise ValueError
         except ValueError:
             fail("--speed: '%s' is neither max nor a factor in (0, 1000]" % a.speed, 2)
-    for tool in ("scenario-check", "arena", "robot", "cc"):
-        if not os.access(os.path.join(BIN, tool), os.X_OK):
-            fail("%s/%s is missing: run make build" % (BIN, tool), 2)
+    for path in [os.path.join(BIN, t) for t in ("scenario-check", "arena", "robot", "cc")] + [LOGGER_SHIM]:
+        if not os.path.exists(path):
+            fail("%s is missing: run make build" % path, 2)
 
     info = scenario_info(a.scenario)
     run_dir = make_run_dir(a.runs_dir, info["name"])
@@ -191,19 +205,26 @@ def main():
     code = 1
     failure = None
     try:
-        procs.start("lcm-logger", LOGGER_PREFIX + ["lcm-logger", "-q", "-f", "--lcm-url=" + url, log], env=env)
+        # LCM 1.3.1's lcm-logger drops messages whenever its 30-message queue
+        # fills; the preloaded shim lifts that limit (tools/logger_unbounded.c).
+        logger_env = dict(env, LD_PRELOAD=LOGGER_SHIM)
+        procs.start("lcm-logger", ["lcm-logger", "-q", "-f", "--lcm-url=" + url, log],
+                    cpus=LOGGER_CPUS, env=logger_env, stdout=subprocess.DEVNULL)
         t0 = time.monotonic()
         while not os.path.exists(log) and time.monotonic() - t0 < 5:
             time.sleep(0.02)
         if not os.path.exists(log):
             fail("lcm-logger did not start (no %s after 5 s)" % log, 1)
-        for rid in info["robots"]:
-            procs.start("R%02d" % rid, [os.path.join(BIN, "robot"), "--id", str(rid)] + common,
-                        nice=SIM_NICE, env=env)
-        procs.start("cc", [os.path.join(BIN, "cc")] + common + quiet, nice=SIM_NICE, env=env)
+        ids = info["robots"]
+        per = a.robots_per_process or len(ids)
+        for group in (ids[i:i + per] for i in range(0, len(ids), per)):
+            name = "R%02d" % group[0] if len(group) == 1 else "R%02d-R%02d" % (group[0], group[-1])
+            procs.start(name, [os.path.join(BIN, "robot"), "--id", ",".join(map(str, group))]
+                        + common, cpus=SIM_CPUS, env=env)
+        procs.start("cc", [os.path.join(BIN, "cc")] + common + quiet, cpus=SIM_CPUS, env=env)
         arena = procs.start("arena", [os.path.join(BIN, "arena"), "--speed", a.speed,
                                       "--summary", os.path.join(run_dir, "summary.json")]
-                            + common + quiet, nice=SIM_NICE, env=env)
+                            + common + quiet, cpus=SIM_CPUS, env=env)
         failure = None
         while failure is None:
             if interrupted:
@@ -247,8 +268,18 @@ def main():
         if failure not in (None, "interrupted"):
             # The arena was stopped by us: say why in the record of the run.
             summary["result"], summary["end_reason"] = "failed", failure
-            with open(summary_path, "w") as f:
-                json.dump(summary, f, indent=2)
+        # Did lcm-logger keep up? Every tick, plus the end-of-run ticks.
+        try:
+            recorded = lcmlog.channel_counts(log).get("SIM_TICK", 0)
+        except (OSError, lcmlog.LogError) as e:
+            print("run: warning: %s" % e, file=sys.stderr)
+            recorded = 0
+        summary["log_ticks_recorded"] = recorded
+        if recorded < summary["ticks"]:
+            print("run: warning: bus.lcmlog holds %d of the %d ticks: lcm-logger fell behind"
+                  % (recorded, summary["ticks"]), file=sys.stderr)
+        with open(summary_path, "w") as f:
+            json.dump(summary, f, indent=2)
         print_summary(summary, sys.stdout)
         if code == 0 and summary["result"] != "ok":
             code = 1

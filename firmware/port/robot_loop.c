@@ -1,25 +1,110 @@
-/* robot_loop: see robot_loop.h. */
+/* robot_loop: see robot_loop.h.
+ *
+ * The two radio messages are packed and unpacked here field by field, in
+ * LCM's wire format: the 8-byte type hash, then each field of the .lcm in
+ * order, big-endian, floats as their IEEE 754 bits. That is byte for byte
+ * what lcm-gen's ftb_robot_status_t_encode() / ftb_task_t_decode() do, but
+ * those cost ~1.5 KB of the ATmega16's 8 KB budget (a call and its checks
+ * per field, 64-bit arithmetic). The type hashes still come from the
+ * generated code, so a change to the .lcm changes the hash the peers check:
+ * on the host from __<type>_get_hash(), on the AVR as the constants of
+ * ftb_hashes.h, which the build prints from those same functions (mk/avr.mk),
+ * so the image needs no 64-bit arithmetic and no generated code. The hash
+ * is compared and written as two 32-bit halves. The field lists below must
+ * follow lcmtypes/robot_status_t.lcm and
+ * lcmtypes/task_t.lcm. The host robot runs this same code against the
+ * command center's generated decoder/encoder, so every sim run checks it.
+ */
 #include "robot_loop.h"
+
+#include <string.h>
 
 #include "err.h"
 #include "hal.h"
+#ifdef __AVR__
+#include "ftb_hashes.h"         /* generated: FTB_*_HASH constants */
+#else
 #include "ftb_robot_status_t.h"
 #include "ftb_task_t.h"
+#define FTB_TASK_T_HASH ((uint64_t)__ftb_task_t_get_hash())
+#define FTB_ROBOT_STATUS_T_HASH ((uint64_t)__ftb_robot_status_t_get_hash())
+#endif
+/* high and low 32 bits of a hash (constants on the AVR) */
+#define HASH_HI(h) ((uint32_t)((h) >> 32))
+#define HASH_LO(h) ((uint32_t)(h))
 
-/* Largest radio message: an encoded ftb_task_t is 8 (hash) + 17 bytes. */
+/* Encoded ftb_task_t [bytes]: hash 8, utime 8, seq 2, kind 1, arg 4, speed 2. */
+#define TASK_MSG_LEN 25
+/* Encoded ftb_robot_status_t [bytes]: hash 8, utime 8, robot_id 2, 5 floats
+ * 20, 4 int16 8, 2 int8 2, 2 int16 4. */
+#define STATUS_MSG_LEN 52
+/* Largest radio message we take [bytes] (longer ones count as decode errors). */
 #define RADIO_BUF_LEN 48
+
+/* Write the low n bytes of v at p, most significant first; returns p + n. */
+static uint8_t *put_be(uint8_t *p, uint32_t v, uint8_t n)
+{
+    while (n-- > 0)
+        *p++ = (uint8_t)(v >> (8u * n));
+    return p;
+}
+
+/* utime [us] = now_ms * 1000 as LCM's 8-byte big-endian int64, without
+ * 64-bit arithmetic: long multiplication by 1000, one byte of now_ms at a
+ * time from the least significant; the carry stays below 2^18. */
+static uint8_t *put_utime_us(uint8_t *p, uint32_t now_ms)
+{
+    uint32_t carry = 0;
+    uint8_t i = 8;
+    while (i-- > 0) {
+        carry += (uint16_t)((uint8_t)now_ms) * 1000UL;
+        now_ms >>= 8;
+        p[i] = (uint8_t)carry;
+        carry >>= 8;
+    }
+    return p + 8;
+}
+
+static uint8_t *put_float(uint8_t *p, float f)
+{
+    uint32_t bits;
+    memcpy(&bits, &f, sizeof bits);
+    return put_be(p, bits, 4);
+}
+
+/* Read n bytes at p, most significant first. */
+static uint32_t get_be(const uint8_t *p, uint8_t n)
+{
+    uint32_t v = 0;
+    while (n-- > 0)
+        v = (v << 8) | *p++;
+    return v;
+}
+
+/* Unpack an encoded ftb_task_t; ERR_DECODE if it is short or not a task_t. */
+static int task_unpack(const uint8_t *buf, int len, robot_task_t *t)
+{
+    if (len < TASK_MSG_LEN || get_be(buf, 4) != HASH_HI(FTB_TASK_T_HASH) ||
+        get_be(buf + 4, 4) != HASH_LO(FTB_TASK_T_HASH))
+        return ERR_DECODE;
+    /* buf + 8: utime, not used by the robot */
+    t->seq = (int16_t)get_be(buf + 16, 2);
+    t->kind = (int8_t)buf[18];
+    t->arg = (int32_t)get_be(buf + 19, 4);
+    t->speed_mm_s = (int16_t)get_be(buf + 23, 2);
+    return ERR_OK;
+}
 
 static void receive_tasks(robot_loop_t *lp)
 {
     uint8_t buf[RADIO_BUF_LEN];
     int len;
     while ((len = hal_radio_recv(HAL_CH_TASK, buf, sizeof buf)) != 0) {
-        ftb_task_t msg;
-        if (len < 0 || ftb_task_t_decode(buf, 0, len, &msg) < 0) {
+        robot_task_t t;
+        if (len < 0 || task_unpack(buf, len, &t) != ERR_OK) {
             lp->decode_errors++;
             continue;
         }
-        robot_task_t t = { msg.seq, msg.kind, msg.arg, msg.speed_mm_s };
         (void)robot_offer_task(&lp->robot, &t);   /* refusals show in the status */
     }
 }
@@ -27,52 +112,77 @@ static void receive_tasks(robot_loop_t *lp)
 static void send_status(robot_loop_t *lp, uint32_t now_ms)
 {
     robot_status_t s;
+    uint8_t buf[STATUS_MSG_LEN];
+    uint8_t *p = buf;
+
     robot_get_status(&lp->robot, &s);
-    ftb_robot_status_t m = {
-        .utime = (int64_t)now_ms * 1000,
-        .robot_id = hal_robot_id(),
-        .x_mm = s.x_mm, .y_mm = s.y_mm, .theta_rad = s.theta_rad,
-        .v_left_mm_s = s.v_left_mm_s, .v_right_mm_s = s.v_right_mm_s,
-        .duty_left_permille = s.duty_left_permille, .duty_right_permille = s.duty_right_permille,
-        .next_task_seq = s.next_task_seq, .tasks_done = s.tasks_done,
-        .active_kind = s.active_kind, .queued = s.queued,
-        .last_error = lp->decode_errors && !s.last_error ? ERR_DECODE : s.last_error,
-        .rejected = (int16_t)(s.rejected + lp->decode_errors),
-    };
-    uint8_t buf[64];
-    int len = ftb_robot_status_t_encode(buf, 0, sizeof buf, &m);
-    if (len > 0)
-        hal_radio_send(HAL_CH_STATUS, buf, (uint16_t)len);
+    if (lp->decode_errors) {
+        if (!s.last_error)
+            s.last_error = ERR_DECODE;
+        s.rejected = (int16_t)(s.rejected + lp->decode_errors);
+    }
+    /* fields in the order of lcmtypes/robot_status_t.lcm */
+    p = put_be(p, HASH_HI(FTB_ROBOT_STATUS_T_HASH), 4);
+    p = put_be(p, HASH_LO(FTB_ROBOT_STATUS_T_HASH), 4);
+    p = put_utime_us(p, now_ms);                               /* utime [us] */
+    p = put_be(p, hal_robot_id(), 2);                          /* robot_id */
+    p = put_float(p, s.x_mm);
+    p = put_float(p, s.y_mm);
+    p = put_float(p, s.theta_rad);
+    p = put_float(p, s.v_left_mm_s);
+    p = put_float(p, s.v_right_mm_s);
+    p = put_be(p, (uint16_t)s.duty_left_permille, 2);
+    p = put_be(p, (uint16_t)s.duty_right_permille, 2);
+    p = put_be(p, (uint16_t)s.next_task_seq, 2);
+    p = put_be(p, (uint16_t)s.tasks_done, 2);
+    p = put_be(p, (uint8_t)s.active_kind, 1);
+    p = put_be(p, (uint8_t)s.queued, 1);
+    p = put_be(p, (uint16_t)s.last_error, 2);
+    p = put_be(p, (uint16_t)s.rejected, 2);
+    hal_radio_send(HAL_CH_STATUS, buf, (uint16_t)(p - buf));
+}
+
+void robot_loop_reset(robot_loop_t *lp)
+{
+    lp->started = 0;
+    lp->decode_errors = 0;
+}
+
+int robot_loop_step(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_cfg_t *lcfg)
+{
+    robot_input_t in = { 0 };
+    robot_output_t out;
+    in.now_ms = hal_time_ms();
+    hal_encoders_read(&in.enc_left_ticks, &in.enc_right_ticks);
+    if (!lp->started) {
+        int rc = robot_init(&lp->robot, cfg, lcfg->start_x_mm, lcfg->start_y_mm,
+                            lcfg->start_theta_rad, in.enc_left_ticks, in.enc_right_ticks,
+                            in.now_ms);
+        if (rc != ERR_OK) {
+            hal_fault((int16_t)rc);
+            return rc;
+        }
+        lp->started = 1;
+        lp->last_status_ms = in.now_ms - lcfg->status_period_ms;   /* report at once */
+    }
+    receive_tasks(lp);
+    robot_step(&lp->robot, &in, &out);
+    hal_motors_set(out.duty_left_permille, out.duty_right_permille);
+    if ((uint32_t)(in.now_ms - lp->last_status_ms) >= lcfg->status_period_ms) {
+        send_status(lp, in.now_ms);
+        lp->last_status_ms = in.now_ms;
+    }
+    hal_tick_done();
+    return ERR_OK;
 }
 
 int robot_loop_run(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_cfg_t *lcfg)
 {
-    lp->started = 0;
-    lp->decode_errors = 0;
+    robot_loop_reset(lp);
     while (hal_wait_tick() == 0) {
-        robot_input_t in = { 0 };
-        robot_output_t out;
-        in.now_ms = hal_time_ms();
-        hal_encoders_read(&in.enc_left_ticks, &in.enc_right_ticks);
-        if (!lp->started) {
-            int rc = robot_init(&lp->robot, cfg, lcfg->start_x_mm, lcfg->start_y_mm,
-                                lcfg->start_theta_rad, in.enc_left_ticks, in.enc_right_ticks,
-                                in.now_ms);
-            if (rc != ERR_OK) {
-                hal_fault((int16_t)rc);
-                return rc;
-            }
-            lp->started = 1;
-            lp->last_status_ms = in.now_ms - lcfg->status_period_ms;   /* report at once */
-        }
-        receive_tasks(lp);
-        robot_step(&lp->robot, &in, &out);
-        hal_motors_set(out.duty_left_permille, out.duty_right_permille);
-        if ((uint32_t)(in.now_ms - lp->last_status_ms) >= lcfg->status_period_ms) {
-            send_status(lp, in.now_ms);
-            lp->last_status_ms = in.now_ms;
-        }
-        hal_tick_done();
+        int rc = robot_loop_step(lp, cfg, lcfg);
+        if (rc != ERR_OK)
+            return rc;
     }
     return ERR_OK;
 }

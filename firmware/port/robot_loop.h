@@ -28,4 +28,10 @@ typedef struct {
 /* Run until hal_wait_tick() says stop. Returns 0, or a negative ERR_*. */
 int robot_loop_run(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_cfg_t *lcfg);
 
+/* The pieces of robot_loop_run(), for a port that hosts several robots in
+ * one thread (the simulator): reset once, then one step per tick, after the
+ * tick has started. The first step initialises the robot from the HAL. */
+void robot_loop_reset(robot_loop_t *lp);
+int robot_loop_step(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_cfg_t *lcfg);
+
 #endif

@@ -46,6 +46,7 @@ typedef struct {
     ftb_robot_status_t pending;  /* newest status received; may be from the current tick */
     double sent_at_s[SCN_MAX_TASKS];   /* < 0: never sent */
     int16_t rejected_seen;
+    double next_reject_report_s; /* rate limit of the refusal messages [sim s] */
     int silent;
 } cc_robot_t;
 
@@ -216,6 +217,12 @@ int main(int argc, char **argv)
         if (!C.have_tick)
             continue;
         C.have_tick = 0;
+        if (C.tick == 0) {   /* the start barrier (see sim_tick_t.lcm): ack only */
+            C.ack = (ftb_sim_ack_t){ .utime = C.utime, .tick = 0 };
+            ftb_sim_ack_t_publish(C.lcm, "SIM_ACK_CC", &C.ack);
+            C.acked_tick = 0;
+            continue;
+        }
         double now_s = (double)C.utime * 1e-6;
         int all_done = 1;
         for (int i = 0; i < C.scn.n_robots; i++) {
@@ -228,10 +235,12 @@ int main(int argc, char **argv)
                 r->silent = 1;
                 failed = 1;
             }
-            if (r->have_status && r->st.rejected != r->rejected_seen) {
+            /* at most one line a second per robot */
+            if (r->have_status && r->st.rejected != r->rejected_seen && now_s >= r->next_reject_report_s) {
                 fprintf(stderr, "cc: robot R%02d refused a task (error %d, %d refused so far)\n",
                         r->r->id, r->st.last_error, r->st.rejected);
                 r->rejected_seen = r->st.rejected;
+                r->next_reject_report_s = now_s + 1.0;
             }
             feed(r, now_s);
             all_done &= robot_done(r);

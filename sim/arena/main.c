@@ -35,6 +35,8 @@
 #define MAX_PARTS (SCN_MAX_ROBOTS + 1)
 #define RETRANSMIT_S 0.2
 
+/* A participant of the lockstep: each robot (whatever process hosts it),
+ * then the command center. parts[i] is robot i of the scenario; the last is CC. */
 typedef struct {
     char name[8];             /* R01.. or CC */
     int robot_index;          /* index into scenario robots, -1 for CC */
@@ -64,6 +66,19 @@ static struct {
     long unknown_acks;
 } A;
 
+static void take_ack(part_t *p, const ftb_sim_ack_t *m, int k)
+{
+    p->acked_tick = m->tick;
+    p->flags = m->flags;
+    if (k >= 0) {
+        p->duty_l = m->motors[k].duty_left_permille;
+        p->duty_r = m->motors[k].duty_right_permille;
+    }
+}
+
+/* An ack names the robots it carries commands for (a robot process may host
+ * several); the command center's carries none. Acks of other ticks (late
+ * repeats) are ignored. */
 static void on_ack(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
     (void)user;
@@ -72,21 +87,19 @@ static void on_ack(const lcm_recv_buf_t *rb, const char *channel, void *user)
         bus_bad_message("arena", channel, (int)rb->data_size);
         return;
     }
-    const char *who = channel + strlen("SIM_ACK_");
-    for (int i = 0; i < A.n_parts; i++) {
-        part_t *p = &A.parts[i];
-        if (strcmp(p->name, who) == 0) {
-            if (m.tick == A.tick) {
-                p->acked_tick = m.tick;
-                p->flags = m.flags;
-                p->duty_l = m.motor.duty_left_permille;
-                p->duty_r = m.motor.duty_right_permille;
-            }
-            return;
+    if (m.tick == A.tick) {
+        if (strcmp(channel, "SIM_ACK_CC") == 0)
+            take_ack(&A.parts[A.n_parts - 1], &m, -1);
+        for (int k = 0; k < m.n_robots; k++) {
+            int idx = scenario_robot_index(&A.scn, m.robot_ids[k]);
+            if (idx >= 0)
+                take_ack(&A.parts[idx], &m, k);
+            else if (A.unknown_acks++ < 3)
+                fprintf(stderr, "arena: %s: ack for robot %d, which is not in the scenario\n",
+                        channel, m.robot_ids[k]);
         }
     }
-    if (A.unknown_acks++ < 3)
-        fprintf(stderr, "arena: %s: ack from a participant not in the scenario, ignored\n", channel);
+    ftb_sim_ack_t_decode_cleanup(&m);
 }
 
 static void on_status(const lcm_recv_buf_t *rb, const char *channel, void *user)

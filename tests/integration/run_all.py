@@ -94,6 +94,24 @@ def test_log_readable():
         check(d < 0.01, "R%02d last truth in the log equals the summary's true end (%.4f mm apart)" % (r["id"], d))
 
 
+def test_spy_decodes():
+    """lcm-spy's own type database (lcm.spy.LCMTypeDatabase) finds and decodes every message of the log."""
+    run_dir = getattr(test_square, "run_dir", None)
+    if not run_dir:
+        return check(False, "needs the square run")
+    b = os.path.join(ROOT, "build")
+    cp = ":".join([os.path.join(b, "ftb_types.jar"), "/usr/share/java/lcm.jar",
+                   "/usr/share/java/jchart2d.jar", os.path.join(b, "java-tools")])
+    p = subprocess.run(["java", "-cp", cp, "SpyCheck", os.path.join(run_dir, "bus.lcmlog")],
+                       capture_output=True, text=True, timeout=120)
+    rows = [l.split() for l in p.stdout.splitlines() if len(l.split()) == 3]
+    ours = {ch: (int(n), t) for ch, n, t in rows if ch != "LCM_SELF_TEST"}   # LCM's own probe
+    robot_acks = [ch for ch in ours if ch.startswith("SIM_ACK_R")]   # SIM_ACK_R01-R03: one robot process
+    for ch in ["SIM_TICK", "SIM_ACK_CC", "STATUS_R01", "TASK_R01"] + robot_acks[:1]:
+        check(ch in ours and ours[ch][1].startswith("ftb."), "spy decodes %s as %s" % (ch, ours.get(ch)))
+    check(all(t != "UNKNOWN" for n, t in ours.values()), "no channel of ours has an unknown type")
+
+
 def test_straight_and_turn():
     """A straight 1 m ends within 5 mm of 1 m; a 90 degree turn within 1 degree."""
     rc, out, err, run_dir, s = run(scn("straight"))
@@ -127,6 +145,18 @@ def test_determinism():
               "default scenario again: same hash %s == %s" % (first["truth_hash"], s and s["truth_hash"]))
 
 
+def test_process_layouts_agree():
+    """A process per robot or all robots in one process: the same run, bit for bit."""
+    hashes = {}
+    for per in ("0", "1"):
+        rc, out, err, run_dir, s = run(os.path.join(ROOT, "scenarios", "default.yaml"), "--robots-per-process", per)
+        hashes[per] = s and s["truth_hash"]
+        if s:
+            print("    robots per process %s: %.0fx real time" % (per if per != "0" else "all", s["realtime_factor"]))
+    check(hashes["0"] is not None and hashes["0"] == hashes["1"],
+          "same truth hash in both layouts: %s %s" % (hashes["0"], hashes["1"]))
+
+
 def test_bad_scenarios():
     """Each malformed scenario: file:line: field: message, exit 2, no process started."""
     before = set(glob.glob(os.path.join(RUNS, "*")))
@@ -143,7 +173,8 @@ def test_bad_scenarios():
 
 def test_robot_dies():
     """A robot that dies mid-run stops the run with its name and status; the log stays readable."""
-    rc, out, err, run_dir, s = run(scn("short"), env={"FTB_FAULT_EXIT_R02": "1.5"})
+    rc, out, err, run_dir, s = run(scn("short"), "--robots-per-process", "1",
+                                   env={"FTB_FAULT_EXIT_R02": "1.5"})
     check(rc == 1, "run exits 1 when R02 dies (got %d)" % rc)
     line = [l for l in err.splitlines() if "run failed" in l]
     check(re.search(r"run failed: R02 \(pid \d+\) exited with status 42", err) is not None,
@@ -157,6 +188,11 @@ def test_robot_dies():
         got = json.loads(p.stdout) if p.returncode == 0 else {}
         check(p.returncode == 0 and got.get("SIM_TICK", 0) >= 100,
               "log so far readable: %s SIM_TICK events (>= 100 for 1.5 s)" % got.get("SIM_TICK"))
+    # The same with both robots in one process: the process is named.
+    rc, out, err, run_dir, s = run(scn("short"), env={"FTB_FAULT_EXIT_R02": "1.5"})
+    line = [l for l in err.splitlines() if "run failed" in l or "fault injection" in l]
+    check(rc == 1 and re.search(r"run failed: R01-R02 \(pid \d+\) exited with status 42", err) is not None
+          and "R02: fault injection" in err, "grouped: names the process R01-R02 and robot R02: %s" % line)
 
 
 def test_garbage_messages():
@@ -192,7 +228,7 @@ def test_garbage_messages():
         check(all(r["tasks_done"] == r["tasks_total"] for r in s["robots"]), "robots still finished their tasks")
 
 
-TESTS = [test_square, test_log_readable, test_straight_and_turn, test_determinism, test_bad_scenarios,
+TESTS = [test_square, test_log_readable, test_spy_decodes, test_straight_and_turn, test_determinism, test_process_layouts_agree, test_bad_scenarios,
          test_robot_dies, test_garbage_messages]
 
 

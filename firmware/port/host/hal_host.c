@@ -1,5 +1,5 @@
-/* hal_host: see hal_host.h. One robot per process, so the port's state is
- * one file-scope struct (allowed in port/, never in core/). */
+/* hal_host: see hal_host.h. One process, so the port's state is one
+ * file-scope struct (allowed in port/, never in core/). */
 #include "hal.h"
 #include "hal_host.h"
 
@@ -20,25 +20,33 @@ typedef struct {
     uint8_t data[RX_SLOTS][RX_BYTES];
     int len[RX_SLOTS];
     int head, count;
-    long overflow;
 } rx_queue_t;
+
+typedef struct {               /* one hosted robot */
+    int id;
+    char name[8];              /* "R03" */
+    char ch_status[16];
+    int32_t enc_left, enc_right;
+    double fault_exit_s;       /* < 0: none */
+    rx_queue_t rx_task;
+} hosted_t;
 
 static struct {
     lcm_t *lcm;
-    int id;
-    char name[8];              /* "R03" */
-    char ch_tick_ack[24], ch_task[24], ch_status[24];
+    char name[24];             /* process name */
+    char ch_ack[32];
+    int n, cur;
+    hosted_t r[HAL_HOST_MAX_ROBOTS];
     double idle_timeout_s;
-    double fault_exit_s;       /* < 0: none */
     int have_tick;             /* a new tick arrived and waits to be run */
     int32_t tick;              /* last tick run (-1 before the first) */
     int64_t utime;
-    int32_t enc_left, enc_right;
-    int ended;                 /* arena said the run is over */
+    int ended;                 /* the arena said the run is over */
     int exit_status;
     int acked;                 /* ack for .tick already sent */
+    int16_t ack_ids[HAL_HOST_MAX_ROBOTS];
+    ftb_motor_cmd_t ack_motors[HAL_HOST_MAX_ROBOTS];
     ftb_sim_ack_t ack;
-    rx_queue_t rx_task;
 } H;
 
 static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -52,19 +60,22 @@ static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
     if (t.tick < 0) {
         H.ended = 1;
     } else if (t.tick == H.tick && H.acked) {
-        ftb_sim_ack_t_publish(H.lcm, H.ch_tick_ack, &H.ack);   /* our ack went missing */
+        ftb_sim_ack_t_publish(H.lcm, H.ch_ack, &H.ack);   /* our ack went missing */
     } else if (t.tick > H.tick) {
         int found = 0;
-        for (int i = 0; i < t.n_robots; i++) {
-            if (t.robots[i].robot_id == H.id) {
-                H.enc_left = t.robots[i].encoder.left_ticks;
-                H.enc_right = t.robots[i].encoder.right_ticks;
-                found = 1;
+        for (int k = 0; k < H.n; k++) {
+            for (int i = 0; i < t.n_robots; i++) {
+                if (t.robots[i].robot_id == H.r[k].id) {
+                    H.r[k].enc_left = t.robots[i].encoder.left_ticks;
+                    H.r[k].enc_right = t.robots[i].encoder.right_ticks;
+                    found++;
+                    break;
+                }
             }
         }
-        if (!found) {
-            fprintf(stderr, "%s: SIM_TICK %d has no sensor entry for robot %d\n",
-                    H.name, (int)t.tick, H.id);
+        if (found < H.n) {
+            fprintf(stderr, "%s: SIM_TICK %d lacks the sensors of %d of our robots\n",
+                    H.name, (int)t.tick, H.n - found);
             H.exit_status = 3;
             H.ended = 1;
         } else {
@@ -79,12 +90,11 @@ static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
 
 static void on_task(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
-    (void)channel;
-    rx_queue_t *q = user;
+    hosted_t *r = user;
+    rx_queue_t *q = &r->rx_task;
     if (q->count == RX_SLOTS || rb->data_size > RX_BYTES) {
-        q->overflow++;
         fprintf(stderr, "%s: %s: dropped a %u-byte message (queue full or too long)\n",
-                H.name, channel, (unsigned)rb->data_size);
+                r->name, channel, (unsigned)rb->data_size);
         return;
     }
     int slot = (q->head + q->count) % RX_SLOTS;
@@ -93,32 +103,41 @@ static void on_task(const lcm_recv_buf_t *rb, const char *channel, void *user)
     q->count++;
 }
 
-int hal_host_setup(lcm_t *lcm, int robot_id, double idle_timeout_s)
+int hal_host_setup(lcm_t *lcm, const char *name, const int ids[], int n, double idle_timeout_s)
 {
+    if (n < 1 || n > HAL_HOST_MAX_ROBOTS)
+        return -1;
     memset(&H, 0, sizeof H);
     H.lcm = lcm;
-    H.id = robot_id;
+    H.n = n;
     H.tick = -1;
     H.idle_timeout_s = idle_timeout_s;
-    snprintf(H.name, sizeof H.name, "R%02d", robot_id);
-    snprintf(H.ch_tick_ack, sizeof H.ch_tick_ack, "SIM_ACK_R%02d", robot_id);
-    snprintf(H.ch_task, sizeof H.ch_task, "TASK_R%02d", robot_id);
-    snprintf(H.ch_status, sizeof H.ch_status, "STATUS_R%02d", robot_id);
-    char env[32];
-    snprintf(env, sizeof env, "FTB_FAULT_EXIT_R%02d", robot_id);
-    H.fault_exit_s = getenv(env) ? atof(getenv(env)) : -1.0;
+    snprintf(H.name, sizeof H.name, "%s", name);
+    snprintf(H.ch_ack, sizeof H.ch_ack, "SIM_ACK_%s", name);
     lcm_subscribe(lcm, "SIM_TICK", on_tick, NULL);
-    lcm_subscribe(lcm, H.ch_task, on_task, &H.rx_task);
+    for (int k = 0; k < n; k++) {
+        hosted_t *r = &H.r[k];
+        char env[32], ch_task[16];
+        r->id = ids[k];
+        snprintf(r->name, sizeof r->name, "R%02d", ids[k]);
+        snprintf(r->ch_status, sizeof r->ch_status, "STATUS_R%02d", ids[k]);
+        snprintf(ch_task, sizeof ch_task, "TASK_R%02d", ids[k]);
+        snprintf(env, sizeof env, "FTB_FAULT_EXIT_R%02d", ids[k]);
+        r->fault_exit_s = getenv(env) ? atof(getenv(env)) : -1.0;
+        lcm_subscribe(lcm, ch_task, on_task, r);
+        H.ack_ids[k] = (int16_t)ids[k];
+    }
+    H.ack.n_robots = (int16_t)n;
+    H.ack.robot_ids = H.ack_ids;
+    H.ack.motors = H.ack_motors;
     return 0;
 }
 
 int hal_host_exit_status(void) { return H.exit_status; }
 
-int hal_init(void) { return H.lcm ? 0 : ERR_INVAL; }
+void hal_host_select(int i) { H.cur = i; }
 
-uint8_t hal_robot_id(void) { return (uint8_t)H.id; }
-
-int hal_wait_tick(void)
+int hal_host_wait_tick(void)
 {
     double last = bus_wall_s();
     while (!H.have_tick && !H.ended) {
@@ -140,29 +159,64 @@ int hal_wait_tick(void)
     if (H.ended)
         return -1;
     H.have_tick = 0;
-    if (H.fault_exit_s >= 0 && (double)H.utime * 1e-6 >= H.fault_exit_s) {
-        fprintf(stderr, "%s: fault injection: exiting with status 42 at t=%.2f s\n",
-                H.name, (double)H.utime * 1e-6);
-        exit(42);
+    if (H.tick == 0) {
+        /* Tick 0 is the start barrier: ack only. Until everyone has acked
+         * it, some process may not be listening yet, so nothing sent then
+         * can be relied on to reach it. The firmware starts at tick 1. */
+        hal_host_send_ack();
+        return hal_host_wait_tick();
+    }
+    for (int k = 0; k < H.n; k++) {
+        if (H.r[k].fault_exit_s >= 0 && (double)H.utime * 1e-6 >= H.r[k].fault_exit_s) {
+            fprintf(stderr, "%s: fault injection: exiting with status 42 at t=%.2f s\n",
+                    H.r[k].name, (double)H.utime * 1e-6);
+            exit(42);
+        }
     }
     return 0;
+}
+
+void hal_host_send_ack(void)
+{
+    H.ack.utime = H.utime;
+    H.ack.tick = H.tick;
+    H.ack.flags = 0;
+    for (int k = 0; k < H.n; k++)
+        H.ack_motors[k].utime = H.utime;
+    ftb_sim_ack_t_publish(H.lcm, H.ch_ack, &H.ack);
+    H.acked = 1;
+}
+
+/* ---- hal.h, for the selected robot ---- */
+
+int hal_init(void) { return H.lcm ? 0 : ERR_INVAL; }
+
+uint8_t hal_robot_id(void) { return (uint8_t)H.r[H.cur].id; }
+
+/* Single-robot loops (robot_loop_run) wait here; the multi-robot host calls
+ * hal_host_wait_tick() once for all. */
+int hal_wait_tick(void)
+{
+    if (H.acked == 0 && H.tick >= 0)
+        hal_host_send_ack();
+    return hal_host_wait_tick();
 }
 
 uint32_t hal_time_ms(void) { return (uint32_t)(H.utime / 1000); }
 
 void hal_encoders_read(uint16_t *left_ticks, uint16_t *right_ticks)
 {
-    *left_ticks = (uint16_t)H.enc_left;
-    *right_ticks = (uint16_t)H.enc_right;
+    *left_ticks = (uint16_t)H.r[H.cur].enc_left;
+    *right_ticks = (uint16_t)H.r[H.cur].enc_right;
 }
 
 void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
 {
-    H.ack.motor.duty_left_permille = duty_left_permille;
-    H.ack.motor.duty_right_permille = duty_right_permille;
+    H.ack_motors[H.cur].duty_left_permille = duty_left_permille;
+    H.ack_motors[H.cur].duty_right_permille = duty_right_permille;
 }
 
-/* Lockstep rule: at tick k the robot sees only the tasks the command center
+/* Lockstep rule: at tick k a robot sees only the tasks the command center
  * sent before k (task.utime < tick k's utime). One sent during k may or may
  * not have arrived yet, depending on scheduling; it waits for tick k+1, so
  * every run sees every task at the same tick. */
@@ -178,7 +232,7 @@ int hal_radio_recv(hal_channel_t ch, uint8_t *buf, uint16_t max_len)
 {
     if (ch != HAL_CH_TASK)
         return 0;
-    rx_queue_t *q = &H.rx_task;
+    rx_queue_t *q = &H.r[H.cur].rx_task;
     if (q->count == 0 || !sent_before_this_tick(q->data[q->head], q->len[q->head]))
         return 0;
     int len = q->len[q->head];
@@ -193,20 +247,13 @@ int hal_radio_send(hal_channel_t ch, const uint8_t *buf, uint16_t len)
 {
     if (ch != HAL_CH_STATUS)
         return ERR_INVAL;
-    return lcm_publish(H.lcm, H.ch_status, buf, len) == 0 ? 0 : ERR_INVAL;
+    return lcm_publish(H.lcm, H.r[H.cur].ch_status, buf, len) == 0 ? 0 : ERR_INVAL;
 }
 
-void hal_tick_done(void)
-{
-    H.ack.utime = H.utime;
-    H.ack.tick = H.tick;
-    H.ack.flags = 0;
-    H.ack.motor.utime = H.utime;
-    ftb_sim_ack_t_publish(H.lcm, H.ch_tick_ack, &H.ack);
-    H.acked = 1;
-}
+/* The ack goes out once per tick for all hosted robots: hal_host_send_ack(). */
+void hal_tick_done(void) {}
 
 void hal_fault(int16_t err)
 {
-    fprintf(stderr, "%s: firmware fault %d\n", H.name, (int)err);
+    fprintf(stderr, "%s: firmware fault %d\n", H.r[H.cur].name, (int)err);
 }

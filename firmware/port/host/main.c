@@ -1,12 +1,13 @@
-/* robot (host port): one simulated robot's firmware as a process.
+/* robot (host port): simulated robots' firmware as a process.
  *
  * The same core and the same robot_loop as on the ATmega run here; only the
- * HAL differs (hal_host.c: LCM in lockstep with the arena). The robot's
- * configuration comes from the scenario's robot_model, as it would be
- * compiled into a real robot's flash.
+ * HAL differs (hal_host.c: LCM in lockstep with the arena). One process
+ * hosts one robot (--id 3) or several (--id 1,2,3), each with its own
+ * firmware state; each robot's configuration comes from the scenario's
+ * robot_model, as it would be compiled into a real robot's flash.
  *
  * Exit status: 0 when the arena ends the run, 2 bad arguments or scenario,
- * 3 lost the arena or LCM, other values = firmware faults.
+ * 3 lost the arena or LCM, 10 a firmware fault.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,35 +17,58 @@
 #include "robot_cfg_host.h"
 #include "robot_loop.h"
 
+typedef struct {
+    robot_cfg_t cfg;
+    robot_loop_cfg_t lcfg;
+    robot_loop_t loop;
+} hosted_robot_t;
+
 int main(int argc, char **argv)
 {
-    static scenario_t scn;        /* ~60 KB: not on the stack */
-    static robot_cfg_t cfg;
-    static robot_loop_t loop;
+    static scenario_t scn;                          /* ~60 KB: not on the stack */
+    static hosted_robot_t robots[HAL_HOST_MAX_ROBOTS];
     cli_t cli;
-    char prog[16] = "robot";
-    cli_parse(&cli, argc, argv, prog);
-    snprintf(prog, sizeof prog, "R%02d", cli.id);
-    cli_load_scenario(&cli, &scn, prog);
-    int idx = scenario_robot_index(&scn, cli.id);
-    if (cli.id == 0 || idx < 0) {
-        fprintf(stderr, "%s: --id %d is not a robot of %s\n", prog, cli.id, scn.file);
+    char name[24] = "robot";
+    cli_parse(&cli, argc, argv, name);
+    if (cli.n_ids == 0) {
+        fprintf(stderr, "robot: --id is required\n");
         return 2;
     }
-    const scn_robot_t *me = &scn.robots[idx];
-    robot_cfg_from_model(&cfg, &scn.model, scn.tick_ms);
-    robot_loop_cfg_t lcfg = { (float)me->x_mm, (float)me->y_mm, (float)me->theta_rad,
-                              (uint16_t)scn.status_period_ms };
+    if (cli.n_ids == 1)
+        snprintf(name, sizeof name, "R%02d", cli.ids[0]);
+    else
+        snprintf(name, sizeof name, "R%02d-R%02d", cli.ids[0], cli.ids[cli.n_ids - 1]);
+    cli_load_scenario(&cli, &scn, name);
+    for (int k = 0; k < cli.n_ids; k++) {
+        int idx = scenario_robot_index(&scn, cli.ids[k]);
+        if (idx < 0) {
+            fprintf(stderr, "%s: --id %d is not a robot of %s\n", name, cli.ids[k], scn.file);
+            return 2;
+        }
+        const scn_robot_t *me = &scn.robots[idx];
+        hosted_robot_t *h = &robots[k];
+        robot_cfg_from_model(&h->cfg, &scn.model, scn.tick_ms);
+        h->lcfg = (robot_loop_cfg_t){ (float)me->x_mm, (float)me->y_mm, (float)me->theta_rad,
+                                      (uint16_t)scn.status_period_ms };
+        robot_loop_reset(&h->loop);
+    }
     lcm_t *lcm = lcm_create(cli.lcm_url);
     if (!lcm) {
-        fprintf(stderr, "%s: cannot open LCM at %s\n", prog, cli.lcm_url);
+        fprintf(stderr, "%s: cannot open LCM at %s\n", name, cli.lcm_url);
         return 3;
     }
-    hal_host_setup(lcm, cli.id, 10.0 + scn.ack_timeout_s);
-    int rc = robot_loop_run(&loop, &cfg, &lcfg);
+    hal_host_setup(lcm, name, cli.ids, cli.n_ids, 10.0 + scn.ack_timeout_s);
+    int rc = 0;
+    while (rc == 0 && hal_host_wait_tick() == 0) {
+        for (int k = 0; k < cli.n_ids && rc == 0; k++) {
+            hal_host_select(k);
+            rc = robot_loop_step(&robots[k].loop, &robots[k].cfg, &robots[k].lcfg);
+        }
+        hal_host_send_ack();
+    }
     lcm_destroy(lcm);
     if (rc != 0) {
-        fprintf(stderr, "%s: firmware stopped with error %d\n", prog, rc);
+        fprintf(stderr, "%s: firmware stopped with error %d\n", name, rc);
         return 10;
     }
     return hal_host_exit_status();

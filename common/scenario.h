@@ -17,6 +17,9 @@
 
 #include <stdint.h>
 
+#include "scenario_camera.h"
+#include "scenario_sensors.h"
+
 #define SCN_MAX_ROBOTS 32
 #define SCN_MAX_TASKS  256   /* per robot, after expanding tasks_repeat */
 #define SCN_NAME_LEN   64
@@ -42,9 +45,11 @@ typedef struct {
     double mass_kg, no_load_speed_mm_s, stall_torque_mNm, wheel_mu;
     int ticks_per_rev;
     double cruise_speed_mm_s;   /* firmware default cruise wheel speed */
+    int n_ranges;               /* range sensors (IR or sonar rays) */
+    scn_range_t ranges[SCN_MAX_RANGES];
 } scn_robot_model_t;
 
-typedef struct {
+typedef struct scenario {
     char file[256];        /* path it was loaded from */
     char name[SCN_NAME_LEN];
     uint64_t seed;         /* master seed */
@@ -58,6 +63,10 @@ typedef struct {
     scn_robot_model_t model;
     int n_robots;
     scn_robot_t robots[SCN_MAX_ROBOTS];
+    scn_grid_t grid;       /* cell grid, if any (scenario_sensors.h) */
+    scn_rfid_t rfid;       /* floor tags and readers, if any */
+    scn_faults_t faults;   /* encoder faults and disturbances */
+    scn_camera_t camera;   /* overhead camera, if any (scenario_camera.h) */
 } scenario_t;
 
 /* Load and validate path into s. Returns 0, or -1 with the message

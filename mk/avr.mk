@@ -34,12 +34,25 @@ AVR_SIZE    := avr-size
 AVR_DIR   := $(BUILD)/avr/$(TARGET)
 AVR_INC   := $(BUILD)/avr-include
 AVR_LCMC  := $(BUILD)/lcmtypes/c-nopubsub
-AVR_CFLAGS_BASE = -mmcu=$(AVR_MCU_$(TARGET)) -DF_CPU=$(AVR_FCPU_$(TARGET)) -Os -std=c99 \
+# Size: -Os plus link-time optimisation. The objects are fat (-ffat-lto-objects:
+# machine code besides the GIMPLE), so the core-check below still reads real
+# symbols with avr-nm; the link itself optimises the whole image at once
+# (inlining across files, dropping unused code), which -ffunction-sections
+# and --gc-sections alone cannot. -mstrict-X: X only for plain indirect
+# addressing, which saves ~70 B of pointer arithmetic. The -fno-* below
+# undo -Os passes that grow this float-heavy code on avr-gcc 5.4 (measured
+# on the atmega16 image: wide-type splitting and small-function inlining
+# ~250 B, loop-invariant motion ~110 B, IV canonicalisation ~70 B, SCEV
+# constant propagation ~25 B); drop any that stops paying on a newer gcc.
+AVR_OPT = -Os -flto -ffat-lto-objects -mstrict-X \
+          -fno-split-wide-types -fno-inline-small-functions -fno-move-loop-invariants \
+          -fno-tree-loop-ivcanon -fno-tree-scev-cprop
+AVR_CFLAGS_BASE = -mmcu=$(AVR_MCU_$(TARGET)) -DF_CPU=$(AVR_FCPU_$(TARGET)) $(AVR_OPT) -std=c99 \
                   -ffunction-sections -fdata-sections -mcall-prologues -mrelax \
                   -Ifirmware/core -Ifirmware/hal -Ifirmware/port -Ifirmware/port/avr \
-                  -I$(AVR_LCMC) -isystem $(AVR_INC)
+                  -isystem $(AVR_INC)
 AVR_CFLAGS  = $(AVR_CFLAGS_BASE) -Wall -Wextra -Werror
-AVR_LDFLAGS = -mmcu=$(AVR_MCU_$(TARGET)) -mrelax -Wl,--gc-sections
+AVR_LDFLAGS = -mmcu=$(AVR_MCU_$(TARGET)) $(AVR_OPT) -mcall-prologues -mrelax -Wl,--gc-sections
 
 # Symbols no firmware/core object may reference (heap, stdio, OS, process).
 AVR_FORBIDDEN := malloc calloc realloc free strdup \
@@ -48,16 +61,13 @@ AVR_FORBIDDEN := malloc calloc realloc free strdup \
     scanf sscanf fscanf vfscanf fopen fdopen fclose fwrite fread fflush fseek ftell \
     perror fdevopen exit abort atexit system getenv time clock sleep usleep
 
-# The lcm-gen types the firmware encodes / decodes.
-AVR_LCM_TYPES := ftb_task_t ftb_robot_status_t
-
 AVR_CORE_SRC  := $(CORE_SRC)
-AVR_LCM_SRC   := $(addprefix $(AVR_LCMC)/,$(addsuffix .c,$(AVR_LCM_TYPES)))
-AVR_PORT_SRC  := $(sort $(wildcard firmware/port/avr/*.c))
+# hashgen_host.c runs on the build machine (see the ftb_hashes.h rule)
+AVR_PORT_SRC  := $(filter-out firmware/port/avr/hashgen_host.c,$(sort $(wildcard firmware/port/avr/*.c)))
 AVR_LOOP_SRC  := $(wildcard firmware/port/robot_loop.c)
 AVR_OBJ        = $(patsubst %.c,$(AVR_DIR)/obj/%.o,$(1))
 AVR_CORE_OBJ  := $(call AVR_OBJ,$(AVR_CORE_SRC))
-AVR_ALL_OBJ   := $(AVR_CORE_OBJ) $(call AVR_OBJ,$(AVR_PORT_SRC) $(AVR_LOOP_SRC) $(AVR_LCM_SRC))
+AVR_ALL_OBJ   := $(AVR_CORE_OBJ) $(call AVR_OBJ,$(AVR_PORT_SRC) $(AVR_LOOP_SRC))
 
 .PHONY: firmware firmware-check avr-target-ok
 
@@ -74,21 +84,20 @@ firmware-check: ## build the firmware for every ATmega target; check core rules 
 	@set -e; for t in $(AVR_TARGETS); do $(MAKE) --no-print-directory firmware TARGET=$$t; done
 	@$(MAKE) --no-print-directory avr-budget TARGET=atmega16
 
-# lcm_coretypes.h from the host's LCM, usable by avr-gcc: avr-libc has the
-# stdio.h/stdlib.h it includes; its unused static inline helpers (the ones
-# that call malloc) are dropped by the compiler.
-$(AVR_INC)/lcm/lcm_coretypes.h: /usr/include/lcm/lcm_coretypes.h
-	@mkdir -p $(dir $@)
-	cp $< $@
+# The LCM type hashes of the radio messages as constants (robot_loop.c on
+# the AVR): printed by a host program from lcm-gen's __<type>_get_hash(),
+# regenerated whenever lcm-gen runs, so a .lcm change changes them. The AVR
+# image links none of lcm-gen's C.
+AVR_HASHES_H := $(AVR_INC)/ftb_hashes.h
+$(AVR_HASHES_H): firmware/port/avr/hashgen_host.c $(LCM_STAMP)
+	@mkdir -p $(dir $@) $(BUILD)/avr/hashgen
+	$(CC) -std=c99 -O1 -w -I$(AVR_LCMC) $< $(AVR_LCMC)/ftb_task_t.c \
+	    $(AVR_LCMC)/ftb_robot_status_t.c -o $(BUILD)/avr/hashgen/hashgen
+	$(BUILD)/avr/hashgen/hashgen > $@.tmp && mv $@.tmp $@
 
-$(AVR_DIR)/obj/%.o: %.c | $(LCM_STAMP) $(AVR_INC)/lcm/lcm_coretypes.h
+$(AVR_DIR)/obj/%.o: %.c | $(AVR_HASHES_H)
 	@mkdir -p $(dir $@)
 	$(AVR_CC) $(AVR_CFLAGS) -MMD -MP -c $< -o $@
-# lcm-gen's C is not ours: no -Werror
-$(AVR_DIR)/obj/$(AVR_LCMC)/%.o: $(AVR_LCMC)/%.c $(LCM_STAMP) | $(AVR_INC)/lcm/lcm_coretypes.h
-	@mkdir -p $(dir $@)
-	$(AVR_CC) $(AVR_CFLAGS_BASE) -w -c $< -o $@
-$(AVR_LCM_SRC): $(LCM_STAMP)
 
 # firmware/core rules, checked on the AVR objects
 $(AVR_DIR)/core-check.ok: $(AVR_CORE_OBJ)
@@ -97,7 +106,7 @@ $(AVR_DIR)/core-check.ok: $(AVR_CORE_OBJ)
 	    case " $(AVR_FORBIDDEN) " in *" $$s "*) \
 	      echo "firmware: $$o references forbidden symbol '$$s' (no heap, stdio or OS calls in firmware/core)" >&2; bad=1;; esac; \
 	  done; \
-	  for s in $$($(AVR_NM) $$o | awk '$$2 ~ /^[bBdDC]$$/ {print $$3}'); do \
+	  for s in $$($(AVR_NM) $$o | awk '$$2 ~ /^[bBdDC]$$/ && $$3 !~ /^__gnu_lto_/ {print $$3}'); do \
 	    echo "firmware: $$o defines mutable static data '$$s' (no mutable file-scope statics in firmware/core)" >&2; bad=1; \
 	  done; \
 	done; test $$bad = 0

@@ -31,6 +31,6 @@ int main(int argc, char **argv)
            (unsigned long long)s.seed, s.duration_s, s.tick_ms);
     for (int i = 0; i < s.n_robots; i++)
         printf("%s%d", i ? " " : "", s.robots[i].id);
-    printf("\n");
+    printf("\ncamera=%d\n", s.camera.enabled);
     return 0;
 }

@@ -5,6 +5,7 @@
 #include "err.h"
 
 #include <math.h>
+#include <string.h>
 
 /* Longest step used for the acceleration ramp [ms]; a late step must not
  * let the profile jump. */
@@ -21,45 +22,54 @@ static float motion_clampf(float v, float lim)
     return v;
 }
 
+/* motion_init's check of the cfg, which is 12 floats in a row (asserted
+ * below): bit i set = field i may be 0, else it must be > 0. One loop
+ * instead of 12 float compares in line (~300 B less on the AVR). */
+#define MOTION_CFG_N_FLOATS 12
+#define MOTION_CFG_ZERO_OK ((1u << 4) |   /* min_speed_mm_s */       \
+                            (1u << 6) |   /* kp_heading_mm_s_rad */  \
+                            (1u << 7) |   /* kp_lateral_rad_mm */    \
+                            (1u << 8))    /* max_steer_mm_s */
+typedef char motion_cfg_is_floats[sizeof(motion_cfg_t) ==
+                                  MOTION_CFG_N_FLOATS * sizeof(float) ? 1 : -1];
+
 int motion_init(motion_t *m, const motion_cfg_t *cfg)
 {
+    const float *f;
+    uint8_t i;
+
     if (!m || !cfg)
         return ERR_INVAL;
-    if (!(cfg->cruise_mm_s > 0.0f) || !(cfg->rotate_mm_s > 0.0f) ||
-        !(cfg->max_speed_mm_s > 0.0f) || !(cfg->accel_mm_s2 > 0.0f) ||
-        !(cfg->min_speed_mm_s >= 0.0f) || !(cfg->kp_dist_1_s > 0.0f) ||
-        !(cfg->kp_heading_mm_s_rad >= 0.0f) || !(cfg->kp_lateral_rad_mm >= 0.0f) ||
-        !(cfg->max_steer_mm_s >= 0.0f) || !(cfg->tol_dist_mm > 0.0f) ||
-        !(cfg->tol_angle_rad > 0.0f) || !(cfg->settle_speed_mm_s > 0.0f))
-        return ERR_INVAL;
+    f = &cfg->cruise_mm_s;
+    for (i = 0; i < MOTION_CFG_N_FLOATS; i++)
+        if (!(f[i] > 0.0f) && !(f[i] == 0.0f && (MOTION_CFG_ZERO_OK & (1u << i))))
+            return ERR_INVAL;   /* also NaN */
+    memset(m, 0, sizeof *m);    /* all fields 0 (0.0f is all-zero bits) */
     m->cfg = cfg;
     m->kind = MOTION_IDLE;
     m->done = 1;
-    m->target = 0.0f;
-    m->speed_mm_s = 0.0f;
-    m->v_prof_mm_s = 0.0f;
-    m->lateral_mm = 0.0f;
-    m->last_dist_mm = 0.0f;
-    m->start_left_ticks = 0;
-    m->start_right_ticks = 0;
-    m->start_ms = 0;
-    m->last_ms = 0;
-    m->hold_ms = 0;
     return ERR_OK;
 }
 
-static int motion_begin(motion_t *m, const odom_t *o, uint8_t kind,
-                        float speed_mm_s, float dflt_mm_s, uint32_t now_ms)
+/* Start a primitive: the one body behind the three motion_start_*().
+ * Kept to six arguments, which avr-gcc passes all in registers. */
+/* noinline: LTO otherwise copies it into robot_start_next() per task kind
+ * (~100 B more on the AVR). */
+__attribute__((noinline))
+static int motion_begin(motion_t *m, const odom_t *o, uint8_t kind, float target,
+                        float speed_mm_s, uint32_t now_ms)
 {
+    const motion_cfg_t *cfg = m->cfg;
     if (speed_mm_s < 0.0f)
         return ERR_INVAL;
     if (speed_mm_s == 0.0f)
-        speed_mm_s = dflt_mm_s;
-    if (speed_mm_s > m->cfg->max_speed_mm_s)
-        speed_mm_s = m->cfg->max_speed_mm_s;
+        speed_mm_s = kind == MOTION_ROTATE ? cfg->rotate_mm_s : cfg->cruise_mm_s;
+    if (speed_mm_s > cfg->max_speed_mm_s)
+        speed_mm_s = cfg->max_speed_mm_s;
     m->kind = kind;
     m->done = 0;
-    m->speed_mm_s = speed_mm_s;
+    m->target = target;
+    m->speed_mm_s = speed_mm_s;      /* STOP: not used */
     m->v_prof_mm_s = 0.0f;
     m->lateral_mm = 0.0f;
     m->last_dist_mm = 0.0f;
@@ -74,48 +84,38 @@ static int motion_begin(motion_t *m, const odom_t *o, uint8_t kind,
 int motion_start_straight(motion_t *m, const odom_t *o, float dist_mm,
                           float speed_mm_s, uint32_t now_ms)
 {
-    int rc = motion_begin(m, o, MOTION_STRAIGHT, speed_mm_s, m->cfg->cruise_mm_s, now_ms);
-    m->target = dist_mm;
-    return rc;
+    return motion_begin(m, o, MOTION_STRAIGHT, dist_mm, speed_mm_s, now_ms);
 }
 
 int motion_start_rotate(motion_t *m, const odom_t *o, float angle_rad,
                         float speed_mm_s, uint32_t now_ms)
 {
-    int rc = motion_begin(m, o, MOTION_ROTATE, speed_mm_s, m->cfg->rotate_mm_s, now_ms);
-    m->target = angle_rad;
-    return rc;
+    return motion_begin(m, o, MOTION_ROTATE, angle_rad, speed_mm_s, now_ms);
 }
 
 int motion_start_stop(motion_t *m, const odom_t *o, uint32_t hold_ms,
                       uint32_t now_ms)
 {
     int rc = motion_begin(m, o, MOTION_STOP, 0.0f, 0.0f, now_ms);
-    m->target = 0.0f;
     m->hold_ms = hold_ms;
     return rc;
 }
 
 float motion_progress_mm(const motion_t *m, const odom_t *o)
 {
-    int32_t dl_ticks = o->total_left_ticks - m->start_left_ticks;
-    int32_t dr_ticks = o->total_right_ticks - m->start_right_ticks;
-    return 0.5f * o->mm_per_tick * ((float)dl_ticks + (float)dr_ticks);
+    return odom_travel_mm(o, m->start_left_ticks, m->start_right_ticks);
 }
 
 float motion_progress_rad(const motion_t *m, const odom_t *o)
 {
-    int32_t dl_ticks = o->total_left_ticks - m->start_left_ticks;
-    int32_t dr_ticks = o->total_right_ticks - m->start_right_ticks;
-    return o->mm_per_tick * ((float)dr_ticks - (float)dl_ticks) / o->cfg->wheel_base_mm;
+    return odom_turn_rad(o, m->start_left_ticks, m->start_right_ticks);
 }
 
-/* Signed profile speed [mm/s] for a remaining distance rem_mm (0 inside
- * the tolerance tol_mm), advancing the ramp state. */
-static float motion_profile(motion_t *m, float rem_mm, float tol_mm, float dt_s)
+/* Profile speed magnitude [mm/s] for a remaining distance of magnitude
+ * mag_mm (0 inside the tolerance tol_mm), advancing the ramp state. */
+static float motion_profile(motion_t *m, float mag_mm, float tol_mm, float dt_s)
 {
     const motion_cfg_t *cfg = m->cfg;
-    float mag_mm = fabsf(rem_mm);
     float v = m->speed_mm_s;
     float v_ramp = m->v_prof_mm_s + cfg->accel_mm_s2 * dt_s;
     float v_brake = sqrtf(2.0f * cfg->accel_mm_s2 * mag_mm);
@@ -132,7 +132,7 @@ static float motion_profile(motion_t *m, float rem_mm, float tol_mm, float dt_s)
     if (mag_mm <= tol_mm)
         v = 0.0f;
     m->v_prof_mm_s = v;
-    return rem_mm < 0.0f ? -v : v;
+    return v;
 }
 
 static int motion_slow(const motion_cfg_t *cfg, const odom_t *o)
@@ -146,7 +146,8 @@ int motion_step(motion_t *m, const odom_t *o, uint32_t now_ms,
 {
     const motion_cfg_t *cfg = m->cfg;
     uint32_t dt_ms = now_ms - m->last_ms;
-    float dt_s, d_mm, a_rad, rem, v, steer;
+    float d_mm, a_rad, rem_mm, tol_mm, v, fwd_mm_s, turn_mm_s;
+    int done;
 
     *v_left_mm_s = 0.0f;
     *v_right_mm_s = 0.0f;
@@ -154,60 +155,58 @@ int motion_step(motion_t *m, const odom_t *o, uint32_t now_ms,
         return 1;
     if (dt_ms > MOTION_MAX_DT_MS)
         dt_ms = MOTION_MAX_DT_MS;
-    dt_s = (float)dt_ms * 0.001f;
     m->last_ms = now_ms;
     d_mm = motion_progress_mm(m, o);
     a_rad = motion_progress_rad(m, o);
 
-    switch (m->kind) {
-    case MOTION_STRAIGHT:
+    /* remaining distance and tolerance [mm]: along the path for a straight,
+     * on the wheel arc (angle * wheel_base / 2) for a rotation */
+    if (m->kind == MOTION_STRAIGHT) {
         /* lateral drift from the start line, integrated on the way */
         m->lateral_mm += (d_mm - m->last_dist_mm) * sinf(a_rad);
         m->last_dist_mm = d_mm;
-        rem = m->target - d_mm;
-        if (fabsf(rem) <= cfg->tol_dist_mm && motion_slow(cfg, o)) {
-            m->done = 1;
-            return 1;
-        }
-        v = motion_profile(m, rem, cfg->tol_dist_mm, dt_s);
-        {
-            /* heading the robot should have: back towards the start line,
-             * in the direction of travel */
-            float want_rad = motion_clampf(cfg->kp_lateral_rad_mm * m->lateral_mm,
-                                           MOTION_MAX_LATERAL_HEADING_RAD);
-            if (v < 0.0f)
-                want_rad = -want_rad;
-            else if (v == 0.0f)
-                want_rad = 0.0f;
-            steer = motion_clampf(cfg->kp_heading_mm_s_rad * (a_rad + want_rad),
-                                  cfg->max_steer_mm_s);
-        }
-        /* steer > 0: turned CCW too far, so the left wheel goes faster */
-        *v_left_mm_s = v + steer;
-        *v_right_mm_s = v - steer;
-        return 0;
-
-    case MOTION_ROTATE: {
+        rem_mm = m->target - d_mm;
+        tol_mm = cfg->tol_dist_mm;
+    } else if (m->kind == MOTION_ROTATE) {
         float half_base_mm = 0.5f * o->cfg->wheel_base_mm;
-        rem = m->target - a_rad;
-        if (fabsf(rem) <= cfg->tol_angle_rad && motion_slow(cfg, o)) {
-            m->done = 1;
-            return 1;
-        }
-        /* profile on the remaining wheel arc */
-        v = motion_profile(m, rem * half_base_mm, cfg->tol_angle_rad * half_base_mm, dt_s);
-        steer = motion_clampf(-cfg->kp_dist_1_s * d_mm, cfg->max_steer_mm_s);
-        *v_left_mm_s = steer - v;
-        *v_right_mm_s = steer + v;
-        return 0;
+        rem_mm = (m->target - a_rad) * half_base_mm;
+        tol_mm = cfg->tol_angle_rad * half_base_mm;
+    } else {
+        /* MOTION_STOP: hold zero setpoints */
+        rem_mm = 0.0f;
+        tol_mm = 0.0f;
     }
 
-    case MOTION_STOP:
-    default:
-        if (now_ms - m->start_ms >= m->hold_ms && motion_slow(cfg, o)) {
-            m->done = 1;
-            return 1;
-        }
-        return 0;
+    done = motion_slow(cfg, o) &&
+           (m->kind == MOTION_STOP ? now_ms - m->start_ms >= m->hold_ms
+                                   : fabsf(rem_mm) <= tol_mm);
+    if (done || m->kind == MOTION_STOP) {
+        m->done = (uint8_t)done;
+        return done;
     }
+
+    v = motion_profile(m, fabsf(rem_mm), tol_mm, (float)dt_ms * 0.001f);
+    if (rem_mm < 0.0f)
+        v = -v;
+    if (m->kind == MOTION_STRAIGHT) {
+        /* heading the robot should have: back towards the start line, in the
+         * direction of travel; a steer > 0 (turned CCW too far) makes the
+         * left wheel faster */
+        float want_rad = motion_clampf(cfg->kp_lateral_rad_mm * m->lateral_mm,
+                                       MOTION_MAX_LATERAL_HEADING_RAD);
+        if (v < 0.0f)
+            want_rad = -want_rad;
+        else if (v == 0.0f)
+            want_rad = 0.0f;
+        fwd_mm_s = v;
+        turn_mm_s = -motion_clampf(cfg->kp_heading_mm_s_rad * (a_rad + want_rad),
+                                   cfg->max_steer_mm_s);
+    } else {
+        /* rotate: the profile turns, a P term on d holds the axle centre */
+        fwd_mm_s = motion_clampf(-cfg->kp_dist_1_s * d_mm, cfg->max_steer_mm_s);
+        turn_mm_s = v;
+    }
+    *v_left_mm_s = fwd_mm_s - turn_mm_s;
+    *v_right_mm_s = fwd_mm_s + turn_mm_s;
+    return 0;
 }

@@ -8,17 +8,23 @@
 
 #define ODOM_PI_F     3.14159265f
 #define ODOM_2PI_F    6.28318531f
-/* Below this |dtheta| per update [rad] the arc is integrated with the
- * midpoint form (the exact form divides ds by dtheta). */
-#define ODOM_DTH_SMALL_RAD 1.0e-4f
+/* odom_wrap_rad() leaves larger |angles| alone [rad] (1000 turns) */
+#define ODOM_WRAP_MAX_RAD 6283.0f
+/* 1000 ms/s * 65536: the Q16 reciprocal of the speed window time is
+ * ODOM_MS_Q16 / win_dt_ms [1/s, Q16], an integer division (see
+ * odom_update) instead of a float one, which the AVR image then does not
+ * link (~250 B). Fits uint32. */
+#define ODOM_MS_Q16 65536000UL
 
 float odom_wrap_rad(float a_rad)
 {
-    if (a_rad > ODOM_PI_F || a_rad <= -ODOM_PI_F) {
-        a_rad = fmodf(a_rad, ODOM_2PI_F);        /* (-2pi, 2pi) */
-        if (a_rad > ODOM_PI_F)
+    /* whole turns off, one at a time: an update turns by far less than a
+     * turn, so this loops at most once there (and costs less flash than
+     * fmodf). Non-finite angles are returned as they are: no endless loop. */
+    if (fabsf(a_rad) < ODOM_WRAP_MAX_RAD) {
+        while (a_rad > ODOM_PI_F)
             a_rad -= ODOM_2PI_F;
-        else if (a_rad <= -ODOM_PI_F)
+        while (a_rad <= -ODOM_PI_F)
             a_rad += ODOM_2PI_F;
     }
     return a_rad;
@@ -50,6 +56,7 @@ int odom_init(odom_t *o, const odom_cfg_t *cfg, uint16_t left_ticks,
 
     o->cfg = cfg;
     o->mm_per_tick = ODOM_2PI_F * cfg->wheel_radius_mm / (float)cfg->ticks_per_rev;
+    o->rad_per_tick = o->mm_per_tick / cfg->wheel_base_mm;
     o->x_mm = 0.0f;
     o->y_mm = 0.0f;
     o->theta_rad = 0.0f;
@@ -71,55 +78,57 @@ void odom_set_pose(odom_t *o, float x_mm, float y_mm, float theta_rad)
     o->theta_rad = odom_wrap_rad(theta_rad);
 }
 
+/* Sign-corrected 16-bit difference a - b [ticks] (counter wrap: see odom.h). */
+static int16_t odom_delta(uint16_t a, uint16_t b, int8_t sign)
+{
+    int16_t d = (int16_t)(uint16_t)(a - b);
+    return sign < 0 ? (int16_t)-d : d;
+}
+
 void odom_update(odom_t *o, uint16_t left_ticks, uint16_t right_ticks,
                  uint32_t now_ms)
 {
     const odom_cfg_t *cfg = o->cfg;
-    int16_t dl_ticks = (int16_t)(uint16_t)(left_ticks - o->last_left_ticks);
-    int16_t dr_ticks = (int16_t)(uint16_t)(right_ticks - o->last_right_ticks);
-    float dl_mm, dr_mm, ds_mm, dth_rad, th_rad;
+    int16_t dl_ticks = odom_delta(left_ticks, o->last_left_ticks, cfg->left_sign);
+    int16_t dr_ticks = odom_delta(right_ticks, o->last_right_ticks, cfg->right_sign);
+    float ds_mm, half_dth_rad, h2, mid_rad;
     odom_sample_t *old;
     uint16_t win_dt_ms;
 
-    if (cfg->left_sign < 0)
-        dl_ticks = (int16_t)-dl_ticks;
-    if (cfg->right_sign < 0)
-        dr_ticks = (int16_t)-dr_ticks;
     o->last_left_ticks = left_ticks;
     o->last_right_ticks = right_ticks;
     o->total_left_ticks += dl_ticks;
     o->total_right_ticks += dr_ticks;
 
-    /* pose: exact arc with constant wheel speeds over the period */
-    dl_mm = (float)dl_ticks * o->mm_per_tick;
-    dr_mm = (float)dr_ticks * o->mm_per_tick;
-    ds_mm = 0.5f * (dl_mm + dr_mm);
-    dth_rad = (dr_mm - dl_mm) / cfg->wheel_base_mm;
-    th_rad = o->theta_rad;
-    if (fabsf(dth_rad) < ODOM_DTH_SMALL_RAD) {
-        float mid_rad = th_rad + 0.5f * dth_rad;
-        o->x_mm += ds_mm * cosf(mid_rad);
-        o->y_mm += ds_mm * sinf(mid_rad);
-    } else {
-        float r_mm = ds_mm / dth_rad;   /* signed radius of the arc */
-        o->x_mm += r_mm * (sinf(th_rad + dth_rad) - sinf(th_rad));
-        o->y_mm -= r_mm * (cosf(th_rad + dth_rad) - cosf(th_rad));
-    }
-    o->theta_rad = odom_wrap_rad(th_rad + dth_rad);
+    /* pose: exact arc with constant wheel speeds over the period. The arc of
+     * length ds turning by dth = 2h moves the axle centre along the chord,
+     * of length ds * sin(h) / h, in the mean direction theta + h (the same
+     * as R * (sin(th + dth) - sin(th)), ... with R = ds / dth, but one
+     * sin/cos pair and no cancellation when dth is small). */
+    ds_mm = 0.5f * o->mm_per_tick * (float)((int32_t)dl_ticks + dr_ticks);
+    half_dth_rad = 0.5f * o->rad_per_tick * (float)((int32_t)dr_ticks - dl_ticks);
+    /* chord factor sin(h) / h by its Taylor series 1 - h^2/6 + h^4/120: no
+     * division, no small-h special case; relative error < h^6 / 5040, i.e.
+     * < 3e-6 for |h| <= 0.5 rad (a wheel difference of 60 mm in one update
+     * here; a 10 ms update at full speed turns by less than 0.03 rad) */
+    h2 = half_dth_rad * half_dth_rad;
+    ds_mm *= 1.0f + h2 * (h2 * (1.0f / 120.0f) - (1.0f / 6.0f));
+    mid_rad = o->theta_rad + half_dth_rad;
+    o->x_mm += ds_mm * cosf(mid_rad);
+    o->y_mm += ds_mm * sinf(mid_rad);
+    o->theta_rad = odom_wrap_rad(mid_rad + half_dth_rad);
 
     /* speed: ticks over time across the last speed_window updates */
     old = &o->win[o->win_idx];
     win_dt_ms = (uint16_t)((uint16_t)now_ms - old->t_ms);
     if (win_dt_ms > 0) {
-        int16_t wl_ticks = (int16_t)(uint16_t)(left_ticks - old->left_ticks);
-        int16_t wr_ticks = (int16_t)(uint16_t)(right_ticks - old->right_ticks);
-        float k_mm_s = o->mm_per_tick * 1000.0f / (float)win_dt_ms;
-        if (cfg->left_sign < 0)
-            wl_ticks = (int16_t)-wl_ticks;
-        if (cfg->right_sign < 0)
-            wr_ticks = (int16_t)-wr_ticks;
-        o->v_left_mm_s = (float)wl_ticks * k_mm_s;
-        o->v_right_mm_s = (float)wr_ticks * k_mm_s;
+        /* mm_per_tick * 1000 / win_dt_ms [mm/s per tick], the division in
+         * integers: Q16 reciprocal, exact when win_dt_ms divides 65536000
+         * (e.g. 10, 20, 40, 50 ms), else within 1.6e-5 relative */
+        float k_mm_s = o->mm_per_tick * (float)(ODOM_MS_Q16 / win_dt_ms) *
+                       (1.0f / 65536.0f);
+        o->v_left_mm_s = (float)odom_delta(left_ticks, old->left_ticks, cfg->left_sign) * k_mm_s;
+        o->v_right_mm_s = (float)odom_delta(right_ticks, old->right_ticks, cfg->right_sign) * k_mm_s;
     }
     old->left_ticks = left_ticks;
     old->right_ticks = right_ticks;
@@ -132,13 +141,25 @@ void odom_update(odom_t *o, uint16_t left_ticks, uint16_t right_ticks,
 
 float odom_distance_mm(const odom_t *o)
 {
-    return 0.5f * o->mm_per_tick *
-           ((float)o->total_left_ticks + (float)o->total_right_ticks);
+    return odom_travel_mm(o, 0, 0);
 }
 
 float odom_heading_acc_rad(const odom_t *o)
 {
-    return o->mm_per_tick *
-           ((float)o->total_right_ticks - (float)o->total_left_ticks) /
-           o->cfg->wheel_base_mm;
+    return odom_turn_rad(o, 0, 0);
+}
+
+float odom_travel_mm(const odom_t *o, int32_t from_left_ticks, int32_t from_right_ticks)
+{
+    /* integer sum first: exact, and one int -> float conversion */
+    return 0.5f * o->mm_per_tick *
+           (float)((o->total_left_ticks - from_left_ticks) +
+                   (o->total_right_ticks - from_right_ticks));
+}
+
+float odom_turn_rad(const odom_t *o, int32_t from_left_ticks, int32_t from_right_ticks)
+{
+    return o->rad_per_tick *
+           (float)((o->total_right_ticks - from_right_ticks) -
+                   (o->total_left_ticks - from_left_ticks));
 }

@@ -52,6 +52,8 @@ typedef struct {
 typedef struct {
     const odom_cfg_t *cfg;      /* not owned; must outlive the odom_t */
     float mm_per_tick;          /* wheel travel per tick [mm/tick], from cfg */
+    float rad_per_tick;         /* heading change per tick of wheel difference
+                                   [rad/tick] = mm_per_tick / wheel_base_mm, from cfg */
     float x_mm;                 /* axle centre, world frame [mm] */
     float y_mm;                 /* [mm] */
     float theta_rad;            /* heading, CCW from +x [rad], (-pi, pi] */
@@ -72,7 +74,8 @@ int odom_init(odom_t *o, const odom_cfg_t *cfg, uint16_t left_ticks,
               uint16_t right_ticks, uint32_t now_ms);
 
 /* Set the pose estimate (e.g. start pose, or a fix from an RFID tag);
- * theta is wrapped to (-pi, pi]. Totals and speeds are not touched. */
+ * theta is wrapped to (-pi, pi] (see odom_wrap_rad()). Totals and speeds
+ * are not touched. */
 void odom_set_pose(odom_t *o, float x_mm, float y_mm, float theta_rad);
 
 /* Integrate the counters read at now_ms. Call once per control period. */
@@ -85,7 +88,14 @@ float odom_distance_mm(const odom_t *o);
 /* Unwrapped heading change since init [rad] (+ = CCW). */
 float odom_heading_acc_rad(const odom_t *o);
 
-/* Wrap an angle to (-pi, pi] [rad]. */
+/* Distance [mm] and heading change [rad] since the totals were
+ * (from_left_ticks, from_right_ticks), e.g. at the start of a motion
+ * primitive; from the integer tick differences, so no float drift. */
+float odom_travel_mm(const odom_t *o, int32_t from_left_ticks, int32_t from_right_ticks);
+float odom_turn_rad(const odom_t *o, int32_t from_left_ticks, int32_t from_right_ticks);
+
+/* Wrap an angle to (-pi, pi] [rad]; |a_rad| of 1000 turns (6283 rad) or
+ * more, and non-finite values, are returned unchanged. */
 float odom_wrap_rad(float a_rad);
 
 #endif

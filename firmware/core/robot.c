@@ -44,31 +44,25 @@ static int robot_refuse(robot_t *r, int err)
 
 int robot_offer_task(robot_t *r, const robot_task_t *t)
 {
-    int32_t mag;
+    int32_t max_arg, min_arg;
     uint8_t tail;
 
     if (t->seq < r->next_task_seq)
         return 1;                              /* repeat: already taken */
     if (t->seq > r->next_task_seq)
         return robot_refuse(r, ERR_SEQ);
-    mag = t->arg < 0 ? -t->arg : t->arg;
-    switch (t->kind) {
-    case ROBOT_TASK_STRAIGHT:
-        if (mag > ROBOT_MAX_STRAIGHT_MM)
-            return robot_refuse(r, ERR_RANGE);
-        break;
-    case ROBOT_TASK_ROTATE:
-        if (mag > ROBOT_MAX_ROTATE_MRAD)
-            return robot_refuse(r, ERR_RANGE);
-        break;
-    case ROBOT_TASK_STOP:
-        if (t->arg < 0 || t->arg > ROBOT_MAX_STOP_MS)
-            return robot_refuse(r, ERR_RANGE);
-        break;
-    default:
+    /* allowed arg range per kind: STRAIGHT / ROTATE +-max, STOP 0..max */
+    if (t->kind == ROBOT_TASK_STRAIGHT)
+        max_arg = ROBOT_MAX_STRAIGHT_MM;
+    else if (t->kind == ROBOT_TASK_ROTATE)
+        max_arg = ROBOT_MAX_ROTATE_MRAD;
+    else if (t->kind == ROBOT_TASK_STOP)
+        max_arg = ROBOT_MAX_STOP_MS;
+    else
         return robot_refuse(r, ERR_KIND);
-    }
-    if (t->speed_mm_s < 0 || t->speed_mm_s > ROBOT_MAX_SPEED_MM_S)
+    min_arg = t->kind == ROBOT_TASK_STOP ? 0 : -max_arg;
+    if (t->arg < min_arg || t->arg > max_arg ||
+        t->speed_mm_s < 0 || t->speed_mm_s > ROBOT_MAX_SPEED_MM_S)
         return robot_refuse(r, ERR_RANGE);
     if (r->queue_count >= ROBOT_TASK_QUEUE_LEN)
         return robot_refuse(r, ERR_FULL);

@@ -65,16 +65,18 @@ typedef struct {
     int16_t rejected;                    /* task messages refused so far */
 } robot_status_t;
 
+/* The small fields first: on the AVR a field within 63 bytes of the
+ * struct's start is one 2-byte instruction away from the pointer. */
 typedef struct {
     const robot_cfg_t *cfg;              /* not owned; must outlive the robot */
-    odom_t odom;
-    speedctl_t speed_left, speed_right;
-    motion_t motion;
-    robot_task_t queue[ROBOT_TASK_QUEUE_LEN];
     uint8_t queue_head, queue_count;
     int8_t active_kind;
     int16_t next_task_seq, tasks_done, last_error, rejected;
     robot_output_t last_out;
+    speedctl_t speed_left, speed_right;
+    motion_t motion;
+    odom_t odom;
+    robot_task_t queue[ROBOT_TASK_QUEUE_LEN];
 } robot_t;
 
 /* Initialise at pose (x_mm, y_mm, theta_rad) with encoder counters as read

@@ -12,6 +12,8 @@ int speedctl_init(speedctl_t *c, const speedctl_cfg_t *cfg)
         cfg->duty_max_permille < 1 || cfg->duty_max_permille > 1000)
         return ERR_INVAL;
     c->cfg = cfg;
+    /* feed-forward per mm/s of setpoint: ff * 1000 / no_load [permille/(mm/s)] */
+    c->ff_permille_per_mm_s = cfg->ff * 1000.0f / cfg->no_load_speed_mm_s;
     speedctl_reset(c);
     return ERR_OK;
 }
@@ -23,40 +25,46 @@ void speedctl_reset(speedctl_t *c)
     c->duty_permille = 0;
 }
 
+static float speedctl_clampf(float v, float lim)
+{
+    if (v > lim)
+        return lim;
+    if (v < -lim)
+        return -lim;
+    return v;
+}
+
 int16_t speedctl_step(speedctl_t *c, float setpoint_mm_s, float measured_mm_s,
                       uint16_t dt_ms)
 {
     const speedctl_cfg_t *cfg = c->cfg;
     const float max_permille = (float)cfg->duty_max_permille;
+    const float dt_f_ms = (float)dt_ms;
     float e_mm_s, base_permille, di_permille, u_permille;
 
     /* reference model: first-order lag, backward Euler (stable for any dt) */
     if (cfg->ref_lag_ms == 0)
         c->ref_mm_s = setpoint_mm_s;
-    else
-        c->ref_mm_s += (setpoint_mm_s - c->ref_mm_s) * (float)dt_ms /
-                       ((float)cfg->ref_lag_ms + (float)dt_ms);
+    else {
+        /* gain dt / (lag + dt) as Q16 by integer division, < 1 since
+         * lag >= 1: no float division, which the AVR image then does not
+         * link (~250 B); error < 2^-16 */
+        uint16_t k_q16 = (uint16_t)(((uint32_t)dt_ms << 16) /
+                                    ((uint32_t)cfg->ref_lag_ms + dt_ms));
+        c->ref_mm_s += (setpoint_mm_s - c->ref_mm_s) * (float)k_q16 * (1.0f / 65536.0f);
+    }
     e_mm_s = c->ref_mm_s - measured_mm_s;
-    base_permille = cfg->ff * setpoint_mm_s * 1000.0f / cfg->no_load_speed_mm_s +
+    base_permille = c->ff_permille_per_mm_s * setpoint_mm_s +
                     cfg->kp_permille_per_mm_s * e_mm_s;
-    di_permille = cfg->ki_permille_per_mm * e_mm_s * (float)dt_ms * 0.001f;
+    di_permille = cfg->ki_permille_per_mm * e_mm_s * dt_f_ms * 0.001f;
     u_permille = base_permille + c->integ_permille + di_permille;
 
     /* conditional integration: take the increment unless it pushes an
      * already saturated output further into saturation */
     if (!((u_permille > max_permille && di_permille > 0.0f) ||
-          (u_permille < -max_permille && di_permille < 0.0f))) {
-        c->integ_permille += di_permille;
-        if (c->integ_permille > max_permille)
-            c->integ_permille = max_permille;
-        else if (c->integ_permille < -max_permille)
-            c->integ_permille = -max_permille;
-    }
-    u_permille = base_permille + c->integ_permille;
-    if (u_permille > max_permille)
-        u_permille = max_permille;
-    else if (u_permille < -max_permille)
-        u_permille = -max_permille;
+          (u_permille < -max_permille && di_permille < 0.0f)))
+        c->integ_permille = speedctl_clampf(c->integ_permille + di_permille, max_permille);
+    u_permille = speedctl_clampf(base_permille + c->integ_permille, max_permille);
     /* round to nearest */
     c->duty_permille = (int16_t)(u_permille >= 0.0f ? u_permille + 0.5f
                                                     : u_permille - 0.5f);

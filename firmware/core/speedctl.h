@@ -36,6 +36,7 @@ typedef struct {
 
 typedef struct {
     const speedctl_cfg_t *cfg;       /* not owned; must outlive the controller */
+    float ff_permille_per_mm_s;      /* ff * 1000 / no_load_speed, from cfg [permille/(mm/s)] */
     float integ_permille;            /* integrator state [permille] */
     float ref_mm_s;                  /* lagged setpoint the PI compares with [mm/s] */
     int16_t duty_permille;           /* last output [permille] */

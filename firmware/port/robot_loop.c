@@ -17,7 +17,7 @@
  */
 #include "robot_loop.h"
 
-#include <string.h>
+#include <stddef.h>
 
 #include "err.h"
 #include "hal.h"
@@ -65,13 +65,6 @@ static uint8_t *put_utime_us(uint8_t *p, uint32_t now_ms)
     return p + 8;
 }
 
-static uint8_t *put_float(uint8_t *p, float f)
-{
-    uint32_t bits;
-    memcpy(&bits, &f, sizeof bits);
-    return put_be(p, bits, 4);
-}
-
 /* Read n bytes at p, most significant first. */
 static uint32_t get_be(const uint8_t *p, uint8_t n)
 {
@@ -109,11 +102,30 @@ static void receive_tasks(robot_loop_t *lp)
     }
 }
 
+/* robot_status_t, x_mm to rejected, has the same fields in the same order
+ * as lcmtypes/robot_status_t.lcm after robot_id: 5 float, 4 int16, 2 int8,
+ * 2 int16. send_status() writes each one byte-reversed from memory:
+ * big-endian on the wire from a little-endian CPU, floats as their IEEE
+ * 754 bits. One loop instead of a call per field. The checks below hold
+ * the struct to that layout. */
+#define STATUS_N_FIELDS 13
+/* size of field i [bytes] */
+#define STATUS_FIELD_LEN(i) ((i) < 5 ? 4u : ((i) == 9 || (i) == 10) ? 1u : 2u)
+#if !defined(__BYTE_ORDER__) || __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "send_status() packs robot_status_t from little-endian memory"
+#endif
+typedef char status_is_packed[offsetof(robot_status_t, duty_left_permille) == 20 &&
+                              offsetof(robot_status_t, active_kind) == 28 &&
+                              offsetof(robot_status_t, last_error) == 30 &&
+                              offsetof(robot_status_t, rejected) == 32 ? 1 : -1];
+
 static void send_status(robot_loop_t *lp, uint32_t now_ms)
 {
     robot_status_t s;
     uint8_t buf[STATUS_MSG_LEN];
     uint8_t *p = buf;
+    const uint8_t *f = (const uint8_t *)&s;
+    uint8_t i;
 
     robot_get_status(&lp->robot, &s);
     if (lp->decode_errors) {
@@ -126,19 +138,13 @@ static void send_status(robot_loop_t *lp, uint32_t now_ms)
     p = put_be(p, HASH_LO(FTB_ROBOT_STATUS_T_HASH), 4);
     p = put_utime_us(p, now_ms);                               /* utime [us] */
     p = put_be(p, hal_robot_id(), 2);                          /* robot_id */
-    p = put_float(p, s.x_mm);
-    p = put_float(p, s.y_mm);
-    p = put_float(p, s.theta_rad);
-    p = put_float(p, s.v_left_mm_s);
-    p = put_float(p, s.v_right_mm_s);
-    p = put_be(p, (uint16_t)s.duty_left_permille, 2);
-    p = put_be(p, (uint16_t)s.duty_right_permille, 2);
-    p = put_be(p, (uint16_t)s.next_task_seq, 2);
-    p = put_be(p, (uint16_t)s.tasks_done, 2);
-    p = put_be(p, (uint8_t)s.active_kind, 1);
-    p = put_be(p, (uint8_t)s.queued, 1);
-    p = put_be(p, (uint16_t)s.last_error, 2);
-    p = put_be(p, (uint16_t)s.rejected, 2);
+    for (i = 0; i < STATUS_N_FIELDS; i++) {                    /* x_mm .. rejected */
+        const uint8_t *end = f + STATUS_FIELD_LEN(i);
+        const uint8_t *next = end;
+        while (end != f)
+            *p++ = *--end;
+        f = next;
+    }
     hal_radio_send(HAL_CH_STATUS, buf, (uint16_t)(p - buf));
 }
 

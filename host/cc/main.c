@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "bus.h"
+#include "lockstep.h"
 #include "cli.h"
 #include "ftb_robot_status_t.h"
 #include "ftb_sim_ack_t.h"
@@ -55,7 +56,6 @@ static struct {
     lcm_t *lcm;
     cc_robot_t robots[SCN_MAX_ROBOTS];
     int have_tick, ended;
-    int32_t every_ticks;         /* we take part in every n-th tick */
     int32_t tick, acked_tick;
     int64_t utime;
     ftb_sim_ack_t ack;
@@ -79,7 +79,7 @@ static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
         C.ended = 1;
     else if (t.tick == C.acked_tick)
         ftb_sim_ack_t_publish(C.lcm, "SIM_ACK_CC", &C.ack);   /* our ack went missing */
-    else if (t.tick > C.tick && t.tick % C.every_ticks == 0) {
+    else if (t.tick > C.tick && lockstep_takes_part(t.tick, C.scn.tick_ms, C.scn.status_period_ms)) {
         C.tick = t.tick;
         C.utime = t.utime;
         C.have_tick = 1;
@@ -193,7 +193,6 @@ int main(int argc, char **argv)
         return 3;
     }
     C.tick = C.acked_tick = -1;
-    C.every_ticks = C.scn.status_period_ms / C.scn.tick_ms;
     lcm_subscribe(C.lcm, "SIM_TICK", on_tick, NULL);
     lcm_subscribe(C.lcm, "STATUS_R.*", on_status, NULL);
     int tty = isatty(STDOUT_FILENO);

@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "bus.h"
+#include "lockstep.h"
 #include "cli.h"
 #include "ftb_robot_status_t.h"
 #include "ftb_sim_ack_t.h"
@@ -36,12 +37,13 @@
 #define RETRANSMIT_S 0.2
 
 /* A participant of the lockstep: each robot (whatever process hosts it),
- * then the command center. parts[i] is robot i of the scenario; the last is CC. */
+ * then the camera (if any), then the command center. parts[i] is robot i of
+ * the scenario; the last is CC. */
 typedef struct {
     char name[8];             /* R01.. or CC */
     int robot_index;          /* index into scenario robots, -1 for CC */
     int32_t acked_tick;       /* last tick acknowledged */
-    int32_t every_ticks;      /* it takes part in every n-th tick only (1 = all) */
+    double period_ms;         /* it takes part in the ticks lockstep_takes_part() names */
     int8_t flags;
     int16_t duty_l, duty_r;   /* [permille] */
 } part_t;
@@ -88,8 +90,9 @@ static void on_ack(const lcm_recv_buf_t *rb, const char *channel, void *user)
         return;
     }
     if (m.tick == A.tick) {
-        if (strcmp(channel, "SIM_ACK_CC") == 0)
-            take_ack(&A.parts[A.n_parts - 1], &m, -1);
+        for (int i = A.scn.n_robots; i < A.n_parts; i++)   /* CAMERA, CC */
+            if (strcmp(channel + strlen("SIM_ACK_"), A.parts[i].name) == 0)
+                take_ack(&A.parts[i], &m, -1);
         for (int k = 0; k < m.n_robots; k++) {
             int idx = scenario_robot_index(&A.scn, m.robot_ids[k]);
             if (idx >= 0)
@@ -165,7 +168,7 @@ static int all_acked(char *missing, size_t len)
     missing[0] = '\0';
     for (int i = 0; i < A.n_parts; i++) {
         const part_t *p = &A.parts[i];
-        if (A.tick % p->every_ticks == 0 && p->acked_tick != A.tick) {
+        if (lockstep_takes_part(A.tick, A.scn.tick_ms, p->period_ms) && p->acked_tick != A.tick) {
             if (!ok)
                 strncat(missing, ", ", len - strlen(missing) - 1);
             strncat(missing, A.parts[i].name, len - strlen(missing) - 1);
@@ -267,7 +270,14 @@ int main(int argc, char **argv)
         snprintf(p->name, sizeof p->name, "R%02d", A.scn.robots[i].id);
         p->robot_index = i;
         p->acked_tick = -1;
-        p->every_ticks = 1;
+        p->period_ms = A.scn.tick_ms;
+    }
+    if (A.scn.camera.enabled) {   /* the camera emulator acks the ticks its frames fall in */
+        part_t *cam = &A.parts[A.n_parts++];
+        snprintf(cam->name, sizeof cam->name, "CAMERA");
+        cam->robot_index = -1;
+        cam->acked_tick = -1;
+        cam->period_ms = 1000.0 / A.scn.camera.fps;
     }
     part_t *cc = &A.parts[A.n_parts++];
     snprintf(cc->name, sizeof cc->name, "CC");
@@ -275,7 +285,7 @@ int main(int argc, char **argv)
     cc->acked_tick = -1;
     /* The command center acts at the robots' status rate: one ack fewer on
      * the bus in most ticks (see host/cc/main.c). */
-    cc->every_ticks = A.scn.status_period_ms / A.scn.tick_ms;
+    cc->period_ms = A.scn.status_period_ms;
 
     A.lcm = lcm_create(cli.lcm_url);
     if (!A.lcm) {

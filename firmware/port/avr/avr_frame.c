@@ -16,15 +16,9 @@ void avr_frame_parser_init(avr_frame_parser_t *p)
 
 void avr_frame_sum(uint8_t *c1, uint8_t *c2, uint8_t b)
 {
-    uint16_t s1 = (uint16_t)(*c1 + b);
-    uint16_t s2;
-    if (s1 >= 255u)
-        s1 = (uint16_t)(s1 - 255u);
-    s2 = (uint16_t)(*c2 + s1);
-    if (s2 >= 255u)
-        s2 = (uint16_t)(s2 - 255u);
-    *c1 = (uint8_t)s1;
-    *c2 = (uint8_t)s2;
+    /* uint8_t arithmetic wraps: the sums are mod 256 by construction */
+    *c1 = (uint8_t)(*c1 + b);
+    *c2 = (uint8_t)(*c2 + *c1);
 }
 
 int avr_frame_parse_byte(avr_frame_parser_t *p, uint8_t b)

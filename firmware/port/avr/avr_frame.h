@@ -3,7 +3,10 @@
  * One frame on the wire (all bytes, no escaping):
  *   0xA5 | channel id (hal_channel_t) | length n | n payload bytes | c1 | c2
  * The payload is the LCM-encoded message (hash + fields), n <= 255.
- * c1, c2 are Fletcher-16 over (channel, length, payload), both sums mod 255:
+ * c1, c2 are a Fletcher-style checksum over (channel, length, payload),
+ * both sums mod 256 (not Fletcher-16's mod 255: no reduction step, so it
+ * is a few instructions per byte on the AVR; it still catches every
+ * single-byte error and most swaps and bursts):
  *   c1 = sum of bytes, c2 = sum of the running c1, sent c1 first.
  * A receiver hunts for 0xA5, so after a lost or bad byte it resynchronises
  * on the next sync byte; a wrong checksum or an over-long frame drops the
@@ -27,7 +30,7 @@ typedef struct {
     uint8_t ch;                             /* channel of the frame being read / read */
     uint8_t len;                            /* its payload length [bytes] */
     uint8_t pos;                            /* payload bytes read so far [bytes] */
-    uint8_t c1, c2;                         /* running Fletcher-16 sums */
+    uint8_t c1, c2;                         /* running checksum sums */
     uint8_t buf[AVR_FRAME_MAX_PAYLOAD];     /* payload of the frame */
 } avr_frame_parser_t;
 
@@ -39,7 +42,7 @@ void avr_frame_parser_init(avr_frame_parser_t *p);
  * (bad checksum or too long). */
 int avr_frame_parse_byte(avr_frame_parser_t *p, uint8_t b);
 
-/* Fletcher-16 step over one byte, sums mod 255. */
+/* Checksum step over one byte, sums mod 256. */
 void avr_frame_sum(uint8_t *c1, uint8_t *c2, uint8_t b);
 
 #endif

@@ -224,12 +224,20 @@ void hal_encoders_read(uint16_t *left_ticks, uint16_t *right_ticks)
     }
 }
 
+/* OCR1x per permille of duty, Q16: (TOP + 1) / 1000 * 65536, rounded up so
+ * that 1000 permille gives exactly TOP + 1 (always high). Exact for every
+ * duty: (TOP + 1) / 1000 is 0.4 or 0.8 here, so the true product's fraction
+ * is a multiple of 0.2 and the Q16 excess (< 0.01) never carries it over. */
+#define AVR_OCR_PER_PERMILLE_Q16 \
+    ((uint16_t)((((uint32_t)AVR_PWM_TOP + 1UL) * 65536UL + 999UL) / 1000UL))
+
 static uint16_t avr_duty_to_ocr(int16_t duty_permille)
 {
     uint16_t mag = (uint16_t)(duty_permille < 0 ? -duty_permille : duty_permille);
     if (mag > 1000u)
         mag = 1000u;
-    return (uint16_t)(((uint32_t)mag * ((uint32_t)AVR_PWM_TOP + 1UL)) / 1000UL);
+    /* 16 x 16 -> 32-bit multiply and a shift: no 32-bit division */
+    return (uint16_t)(((uint32_t)mag * AVR_OCR_PER_PERMILLE_Q16) >> 16);
 }
 
 void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)

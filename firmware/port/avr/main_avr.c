@@ -34,9 +34,14 @@ static robot_loop_t avr_loop;
 
 int main(void)
 {
+    robot_loop_t *lp = &avr_loop;
     int rc = hal_init();
+    /* Hide the address of avr_loop from the optimiser: otherwise link-time
+     * constant propagation turns every robot_t field access into a 4-byte
+     * absolute lds/sts instead of a 2-byte ldd/std through a pointer. */
+    __asm__("" : "+r"(lp));
     if (rc == 0)
-        rc = robot_loop_run(&avr_loop, &avr_robot_cfg, &avr_loop_cfg);
+        rc = robot_loop_run(lp, &avr_robot_cfg, &avr_loop_cfg);
     hal_fault((int16_t)rc);
     for (;;)
         ;

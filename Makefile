@@ -3,6 +3,7 @@ SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
 BUILD    ?= build
+VENV     := $(BUILD)/venv
 CC       ?= gcc
 HOST_CFLAGS := -std=c99 -Wall -Wextra -Werror -Wno-format-truncation -O2 -g -D_DEFAULT_SOURCE -MMD -MP \
                -Ifirmware/core -Ifirmware/hal -Ifirmware/port -Icommon -Isim/arena \
@@ -87,7 +88,7 @@ deps: $(DEPS_STAMP) ## install missing Debian packages (apt-get; asks for sudo i
 
 build: $(DEPS_STAMP) $(HOST_BINS) ## build every host program into build/bin
 
-sim: build ## run SCENARIO (default scenarios/default.yaml) with SPEED, DURATION, SEED
+sim: build $(VENV)/.ok ## run SCENARIO (default scenarios/default.yaml) with SPEED, DURATION, SEED
 	@python3 tools/run.py $(SCENARIO) --speed $(SPEED) \
 	    $(if $(DURATION),--duration $(DURATION)) $(if $(SEED),--seed $(SEED))
 
@@ -95,10 +96,9 @@ unit: $(DEPS_STAMP) $(UNIT_BINS) ## build and run the CMocka unit tests
 	@set -e; for t in $(UNIT_BINS); do echo "== $$t"; $$t; done
 
 # Python tools read logs with the PyPI lcm wheel (wire-compatible with the C library).
-VENV := $(BUILD)/venv
 $(VENV)/.ok:
 	python3 -m venv $(VENV)
-	$(VENV)/bin/pip install -q --disable-pip-version-check lcm==1.5.3
+	$(VENV)/bin/pip install -q --disable-pip-version-check lcm==1.5.3 matplotlib
 	@touch $@
 
 SPYCHECK := $(BUILD)/java-tools/SpyCheck.class

@@ -161,6 +161,7 @@ def main():
     ap.add_argument("--seed", type=int, help="override the master seed")
     ap.add_argument("--runs-dir", default=os.path.join(ROOT, "runs"))
     ap.add_argument("--quiet", action="store_true", help="no live progress")
+    ap.add_argument("--no-plots", action="store_true", help="skip path.png and error.png")
     ap.add_argument("--lcm-url", help="LCM URL to run on (default: LCM_DEFAULT_URL, else LCM's "
                                       "default udpm://239.255.76.67:7667?ttl=0, which make spy watches)")
     ap.add_argument("--robots-per-process", type=int, default=0, metavar="N",
@@ -286,6 +287,13 @@ def main():
     else:
         print("run: no summary.json (the arena did not finish)", file=sys.stderr)
         code = code or 1
+    venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+    if not a.no_plots and os.path.exists(os.path.join(run_dir, "bus.lcmlog")):
+        if os.access(venv_py, os.X_OK):
+            subprocess.run([venv_py, os.path.join(ROOT, "tools", "plot_run.py"), run_dir],
+                           stdout=subprocess.DEVNULL)
+        else:
+            print("run: no plots (build/venv is missing: make build/venv/.ok)", file=sys.stderr)
     print("run folder: %s" % os.path.relpath(run_dir, os.getcwd()))
     sys.exit(code)
 

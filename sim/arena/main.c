@@ -32,6 +32,7 @@
 #include "ftb_sim_tick_t.h"
 #include "physics.h"
 #include "scenario.h"
+#include "sensors.h"
 
 #define MAX_PARTS (SCN_MAX_ROBOTS + 1)
 #define RETRANSMIT_S 0.2
@@ -60,6 +61,7 @@ static void on_signal(int sig) { (void)sig; interrupted = 1; }
 static struct {
     scenario_t scn;
     phys_world_t *world;
+    sens_t sens;               /* sensor readings and faults on top of the physics */
     lcm_t *lcm;
     int n_parts;
     part_t parts[MAX_PARTS];
@@ -143,14 +145,20 @@ static void publish_tick(int32_t tick, int64_t utime, int32_t period_us, uint64_
 {
     ftb_sim_robot_sensors_t sensors[SCN_MAX_ROBOTS];
     ftb_truth_pose_t truth[SCN_MAX_ROBOTS];
+    static float ranges[SCN_MAX_ROBOTS][SCN_MAX_RANGES];
     for (int i = 0; i < A.scn.n_robots; i++) {
         uint16_t l, r;
         phys_pose_t p;
-        phys_get_encoders(A.world, i, &l, &r);
+        const sens_robot_t *sr = &A.sens.robots[i];
+        sens_encoders(&A.sens, i, &l, &r);
+        if (hash)   /* a retransmission repeats the same readings */
+            sens_ranges(&A.sens, A.world, i, ranges[i]);
         phys_get_pose(A.world, i, &p);
         int16_t id = (int16_t)A.scn.robots[i].id;
         sensors[i] = (ftb_sim_robot_sensors_t){
-            .robot_id = id, .encoder = { .utime = utime, .left_ticks = l, .right_ticks = r } };
+            .robot_id = id, .encoder = { .utime = utime, .left_ticks = l, .right_ticks = r },
+            .rfid_tag_id = sr->tag_id, .rfid_read_utime = sr->tag_utime,
+            .n_ranges = (int16_t)A.scn.model.n_ranges, .range_mm = ranges[i] };
         truth[i] = (ftb_truth_pose_t){ id, p.x_mm, p.y_mm, p.theta_rad, p.v_mm_s, p.w_rad_s };
         if (hash) {
             double h[3] = { p.x_mm, p.y_mm, p.theta_rad };
@@ -220,6 +228,9 @@ static void write_summary(const char *path, const run_stats_t *st)
                 r->id, t.x_mm, t.y_mm, t.theta_rad * 180 / M_PI, cx, cy, cth * 180 / M_PI,
                 hypot(t.x_mm - cx, t.y_mm - cy),
                 fabs(scenario_wrap_rad(t.theta_rad - cth)) * 180 / M_PI);
+        const sens_robot_t *sr = &A.sens.robots[i];
+        fprintf(f, "\"rfid_reads\": %ld, \"rfid_misses\": %ld, \"rfid_false_reads\": %ld, ",
+                sr->reads, sr->misses, sr->false_reads);
         if (v->have)
             fprintf(f, "\"odom_error_mm\": %.2f, \"odom_error_deg\": %.3f, "
                        "\"tasks_done\": %d, \"tasks_total\": %d, \"rejected\": %d}",
@@ -265,6 +276,7 @@ int main(int argc, char **argv)
     cli_load_scenario(&cli, &A.scn, "arena");
     if (setup_world())
         return 2;
+    sens_init(&A.sens, &A.scn, A.world);
     for (int i = 0; i < A.scn.n_robots; i++) {
         part_t *p = &A.parts[A.n_parts++];
         snprintf(p->name, sizeof p->name, "R%02d", A.scn.robots[i].id);
@@ -341,6 +353,7 @@ int main(int argc, char **argv)
                 phys_set_duty(A.world, p->robot_index, p->duty_l / 1000.0, p->duty_r / 1000.0);
         }
         phys_advance(A.world, A.scn.tick_ms * 1e-3);
+        sens_after_physics(&A.sens, A.world, utime, period_us);
         double t2 = bus_wall_s();
         st.wait_s += t1 - t0;
         st.physics_s += t2 - t1;

@@ -484,6 +484,53 @@ void phys_get_encoders(const phys_world_t *w, int i, uint16_t *left, uint16_t *r
 /* Not in physics.h: solver knob for tools/bench_physics.c only (declare it
  * there). use_dworldstep = 1 selects the exact (Dantzig LCP) dWorldStep;
  * qs_iterations > 0 sets the QuickStep iteration count. */
+double phys_ray_mm(const phys_world_t *w, int i, double angle_rad, double max_mm)
+{
+    if (!w || i < 0 || i >= w->n || !(max_mm > 0)) return max_mm;
+    const robot_t *rb = &w->robots[i];
+    const dReal *p = dBodyGetPosition(rb->chassis);
+    const dReal *R = dBodyGetRotation(rb->chassis);
+    double th = atan2(R[4], R[0]) + angle_rad;
+    dGeomID ray = dCreateRay(0, max_mm * 1e-3);
+    dGeomRaySet(ray, p[0], p[1], p[2], cos(th), sin(th), 0);
+    double best = max_mm * 1e-3;
+    dContactGeom c;
+    for (int k = 0; k < w->nwalls; k++)
+        if (dCollide(ray, w->walls[k], 1, &c, sizeof c) > 0 && c.depth < best) best = c.depth;
+    for (int j = 0; j < w->n; j++) {
+        if (j == i) continue;
+        const robot_t *o = &w->robots[j];
+        dGeomID gs[3] = { o->g_chassis, o->g_bumper[0], o->g_bumper[1] };
+        for (int k = 0; k < 3; k++)
+            if (dCollide(ray, gs[k], 1, &c, sizeof c) > 0 && c.depth < best) best = c.depth;
+    }
+    dGeomDestroy(ray);
+    return best * 1e3;
+}
+
+void phys_displace(phys_world_t *w, int i, double dx_mm, double dy_mm, double dtheta_rad)
+{
+    if (!w || i < 0 || i >= w->n) return;
+    robot_t *rb = &w->robots[i];
+    dVector3 axle;
+    dBodyGetRelPointPos(rb->chassis, rb->axle_dx, 0, rb->axle_dz, axle);
+    const double c = cos(dtheta_rad), sn = sin(dtheta_rad);
+    dMatrix3 Rz;
+    dRFromAxisAndAngle(Rz, 0, 0, 1, dtheta_rad);
+    dBodyID bodies[3] = { rb->chassis, rb->wheel[0], rb->wheel[1] };
+    for (int k = 0; k < 3; k++) {
+        const dReal *pos = dBodyGetPosition(bodies[k]);
+        const dReal *v = dBodyGetLinearVel(bodies[k]);
+        double rx = pos[0] - axle[0], ry = pos[1] - axle[1];
+        dBodySetPosition(bodies[k], axle[0] + c * rx - sn * ry + dx_mm * 1e-3,
+                         axle[1] + sn * rx + c * ry + dy_mm * 1e-3, pos[2]);
+        dBodySetLinearVel(bodies[k], c * v[0] - sn * v[1], sn * v[0] + c * v[1], v[2]);
+        dMatrix3 R;
+        dMultiply0_333(R, Rz, dBodyGetRotation(bodies[k]));
+        dBodySetRotation(bodies[k], R);
+    }
+}
+
 void phys_tune(phys_world_t *w, int use_dworldstep, int qs_iterations);
 void phys_tune(phys_world_t *w, int use_dworldstep, int qs_iterations)
 {

@@ -65,4 +65,14 @@ void phys_get_pose(const phys_world_t *w, int i, phys_pose_t *out);
 /* Encoder counters, 16-bit, wrapping, + = forward wheel rotation. */
 void phys_get_encoders(const phys_world_t *w, int i, uint16_t *left, uint16_t *right);
 
+/* Distance [mm] from robot i's chassis centre, at chassis mid height, along
+ * the body-frame direction angle_rad (CCW from forward), to the first wall or
+ * other robot; max_mm if nothing is nearer (an IR / sonar ray). */
+double phys_ray_mm(const phys_world_t *w, int i, double angle_rad, double max_mm);
+
+/* Move robot i rigidly: rotate it by dtheta_rad about its axle centre, then
+ * shift it by (dx_mm, dy_mm) in the world frame (an external disturbance;
+ * encoders do not see it). */
+void phys_displace(phys_world_t *w, int i, double dx_mm, double dy_mm, double dtheta_rad);
+
 #endif

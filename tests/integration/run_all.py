@@ -7,6 +7,7 @@ Each check prints what it measured beside its limit. Exit 0 if all pass.
 """
 import glob
 import json
+import math
 import os
 import re
 import subprocess
@@ -30,7 +31,7 @@ def check(ok, what):
 
 def run(scenario, *args, env=None, timeout=600):
     """Run a scenario headless at max speed; return (rc, stdout, stderr, run_dir, summary)."""
-    p = subprocess.run(RUN + [scenario, "--speed", "max", "--quiet", "--private-bus", "--runs-dir", RUNS] + list(args),
+    p = subprocess.run(RUN + [scenario, "--speed", "max", "--quiet", "--no-plots", "--private-bus", "--runs-dir", RUNS] + list(args),
                        capture_output=True, text=True, timeout=timeout,
                        env=dict(os.environ, **(env or {})))
     m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
@@ -157,6 +158,73 @@ def test_process_layouts_agree():
           "same truth hash in both layouts: %s %s" % (hashes["0"], hashes["1"]))
 
 
+def read_log(run_dir):
+    """(truth {robot id: {utime: (x, y, th)}}, reads [(robot id, tag, read utime, tick utime)]) of a run."""
+    venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+    code = ("import sys, json; sys.path.insert(0, %r); import lcm; from ftb import sim_tick_t\n"
+            "tr = {}; reads = []\n"
+            "for ev in lcm.EventLog(sys.argv[1], 'r'):\n"
+            "    if ev.channel != 'SIM_TICK': continue\n"
+            "    m = sim_tick_t.decode(ev.data)\n"
+            "    for t in m.truth: tr.setdefault(t.robot_id, {})[m.utime] = (t.x_mm, t.y_mm, t.theta_rad)\n"
+            "    for r in m.robots:\n"
+            "        if r.rfid_tag_id: reads.append((r.robot_id, r.rfid_tag_id, r.rfid_read_utime, m.utime))\n"
+            "print(json.dumps({'truth': {k: sorted(v.items()) for k, v in tr.items()}, 'reads': reads}))\n"
+            % os.path.join(ROOT, "build", "lcmtypes", "python"))
+    p = subprocess.run([venv_py, "-c", code, os.path.join(run_dir, "bus.lcmlog")], capture_output=True,
+                       text=True, timeout=120)
+    if p.returncode:
+        raise RuntimeError(p.stderr)
+    got = json.loads(p.stdout)
+    truth = {int(k): {u: tuple(x) for u, x in v} for k, v in got["truth"].items()}
+    return truth, [tuple(r) for r in got["reads"]]
+
+
+def test_rfid_geometry():
+    """An RFID read fires where and when the reader enters the tag's radius."""
+    rc, out, err, run_dir, s = run(scn("rfid_line"))
+    check(rc == 0 and s is not None, "rfid_line run exits 0 (%d)" % rc)
+    if not s:
+        return
+    truth, reads = read_log(run_dir)
+    tags = {1: (800, 500), 2: (1100, 520)}
+    radius, offset = 30.0, 40.0
+    check(sorted(r[1] for r in reads) == [1, 2], "tags 1 and 2 read once each, tag 3 never: %s"
+          % [r[1] for r in reads])
+    tr = truth[1]
+    times = sorted(tr)
+    for rid, tag, read_us, tick_us in reads:
+        if tag not in tags:
+            continue
+        # truth is at tick starts: interpolate the reader point at the read time
+        t0 = max(u for u in times if u <= read_us)
+        t1 = min(u for u in times if u >= read_us)
+        f = 0 if t1 == t0 else (read_us - t0) / (t1 - t0)
+        x = tr[t0][0] + f * (tr[t1][0] - tr[t0][0]) + offset * math.cos(tr[t0][2])
+        y = tr[t0][1] + f * (tr[t1][1] - tr[t0][1]) + offset * math.sin(tr[t0][2])
+        d = math.hypot(x - tags[tag][0], y - tags[tag][1])
+        check(abs(d - radius) <= 0.5, "tag %d read at t=%.4f s with the reader %.2f mm from its centre "
+              "(radius %.0f +- 0.5)" % (tag, read_us * 1e-6, d, radius))
+        check(x < tags[tag][0], "tag %d read on entry, before the centre (reader x %.1f < %d)"
+              % (tag, x, tags[tag][0]))
+        check(t0 < read_us <= tick_us, "tag %d read reported in the tick after it happened" % tag)
+
+
+def test_noise_determinism():
+    """All noise on: the same seed gives the same trace, another seed another one."""
+    hashes = []
+    for args in ((), (), ("--seed", "12")):
+        rc, out, err, run_dir, s = run(scn("noisy"), *args)
+        hashes.append(s and s["truth_hash"])
+        if s and not args:
+            r = s["robots"]
+            check(sum(x["rfid_reads"] for x in r) > 0 and sum(x["rfid_misses"] for x in r) > 0,
+                  "reads and misses happen: %s" % [(x["rfid_reads"], x["rfid_misses"], x["rfid_false_reads"])
+                                                   for x in r])
+    check(hashes[0] is not None and hashes[0] == hashes[1], "same seed, same hash: %s %s" % tuple(hashes[:2]))
+    check(hashes[2] is not None and hashes[2] != hashes[0], "seed 12 gives another trace: %s" % hashes[2])
+
+
 def test_bad_scenarios():
     """Each malformed scenario: file:line: field: message, exit 2, no process started."""
     before = set(glob.glob(os.path.join(RUNS, "*")))
@@ -228,7 +296,8 @@ def test_garbage_messages():
         check(all(r["tasks_done"] == r["tasks_total"] for r in s["robots"]), "robots still finished their tasks")
 
 
-TESTS = [test_square, test_log_readable, test_spy_decodes, test_straight_and_turn, test_determinism, test_process_layouts_agree, test_bad_scenarios,
+TESTS = [test_square, test_log_readable, test_spy_decodes, test_straight_and_turn, test_determinism, test_process_layouts_agree, test_rfid_geometry,
+         test_noise_determinism, test_bad_scenarios,
          test_robot_dies, test_garbage_messages]
 
 

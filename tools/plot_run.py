@@ -1,0 +1,107 @@
+#!/usr/bin/env python3
+"""Plots of one run, written into its folder:
+
+    build/venv/bin/python tools/plot_run.py runs/<run>
+
+  path.png   true path (from SIM_TICK ground truth) and the firmware's own
+             estimate (from STATUS_Rnn) of every robot, with the RFID tags
+  error.png  each robot's position error |estimate - truth| over time, at
+             the times of its status reports; tag reads marked
+
+The estimate a robot reports at time t was computed from the sensors of
+the tick starting at t, whose SIM_TICK carries the truth at that same t, so
+the two are compared at exactly the same instant. Returns also the series
+(for tools that want numbers): see error_series().
+"""
+import math
+import os
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "build", "lcmtypes", "python"))
+
+import lcm  # noqa: E402
+from ftb import robot_status_t, sim_tick_t  # noqa: E402
+
+
+def read_run(log_path):
+    """truth[id] = {utime: (x, y, th)}, est[id] = [(utime, x, y, th)], reads[id] = [(utime, tag)]."""
+    truth, est, reads = {}, {}, {}
+    for ev in lcm.EventLog(log_path, "r"):
+        if ev.channel == "SIM_TICK":
+            m = sim_tick_t.decode(ev.data)
+            for t in m.truth:
+                truth.setdefault(t.robot_id, {})[m.utime] = (t.x_mm, t.y_mm, t.theta_rad)
+            for s in m.robots:
+                if s.rfid_tag_id:
+                    reads.setdefault(s.robot_id, []).append((s.rfid_read_utime, s.rfid_tag_id))
+        elif ev.channel.startswith("STATUS_R"):
+            m = robot_status_t.decode(ev.data)
+            est.setdefault(m.robot_id, []).append((m.utime, m.x_mm, m.y_mm, m.theta_rad))
+    return truth, est, reads
+
+
+def error_series(truth, est):
+    """{id: [(t_s, position error mm, heading error deg)]} at each status time."""
+    out = {}
+    for rid, rows in est.items():
+        tr = truth.get(rid, {})
+        series = []
+        for utime, x, y, th in rows:
+            if utime in tr:
+                tx, ty, tth = tr[utime]
+                dth = math.degrees(math.atan2(math.sin(th - tth), math.cos(th - tth)))
+                series.append((utime * 1e-6, math.hypot(x - tx, y - ty), dth))
+        out[rid] = series
+    return out
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit("usage: plot_run.py RUN_FOLDER")
+    run = sys.argv[1]
+    log = os.path.join(run, "bus.lcmlog")
+    try:
+        truth, est, reads = read_run(log)
+    except (IOError, OSError) as e:
+        sys.exit("plot_run: %s: %s" % (log, e))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 7))
+    for rid in sorted(truth):
+        tr = [truth[rid][u] for u in sorted(truth[rid])]
+        line, = ax.plot([p[0] for p in tr], [p[1] for p in tr], lw=1.5, label="R%02d true" % rid)
+        e = est.get(rid, [])
+        ax.plot([p[1] for p in e], [p[2] for p in e], "--", lw=1, color=line.get_color(),
+                label="R%02d estimate" % rid)
+        ax.plot(tr[0][0], tr[0][1], "o", color=line.get_color())
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [mm]")
+    ax.set_ylabel("y [mm]")
+    ax.set_title("%s: true path and odometric estimate" % os.path.basename(os.path.normpath(run)))
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "path.png"), dpi=110)
+
+    series = error_series(truth, est)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for rid in sorted(series):
+        s = series[rid]
+        line, = ax.plot([p[0] for p in s], [p[1] for p in s], lw=1, label="R%02d" % rid)
+        for utime, _ in reads.get(rid, []):
+            ax.axvline(utime * 1e-6, color=line.get_color(), alpha=0.15, lw=0.8)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("position error [mm]")
+    ax.set_title("odometric position error (faint lines: RFID reads)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(run, "error.png"), dpi=110)
+    print("plots: %s, %s" % (os.path.join(run, "path.png"), os.path.join(run, "error.png")))
+
+
+if __name__ == "__main__":
+    main()

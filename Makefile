@@ -59,6 +59,7 @@ HOST_LIBS := $(BUILD)/lib/libcommon.a $(BUILD)/lib/libsim.a $(BUILD)/lib/libcore
 
 -include mk/host.mk
 -include mk/avr.mk
+-include mk/camera.mk
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
@@ -73,16 +74,17 @@ help: ## list every target and variable
 	@echo "formation testbed: make TARGET [VARIABLE=value ...]"
 	@echo
 	@echo "targets:"
-	@grep -hE '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## (.*)/  \1\t\2/' | expand -t 16
+	@grep -hE '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## (.*)/\1\t\2/' | \
+	    awk -F'\t' '{ printf "  %-16s %s\n", $$1, $$2 }'
 	@echo
 	@echo "variables:"
-	@echo "  SCENARIO=$(SCENARIO)   scenario file for sim"
-	@echo "  SPEED=$(SPEED)         sim speed: max, or a factor of real time"
-	@echo "  DURATION=<s>           override the scenario's duration_s"
-	@echo "  SEED=<n>               override the scenario's master seed"
-	@echo "  LOG=<file>             log for replay (e.g. runs/<run>/bus.lcmlog)"
-	@echo "  TARGET=atmega16        firmware target: atmega16, atmega328p"
-	@echo "  BUILD=$(BUILD)         output folder"
+	@printf '  %-24s %s\n' "SCENARIO=$(SCENARIO)" "scenario file for sim" \
+	    "SPEED=$(SPEED)" "sim speed: max, or a factor of real time" \
+	    "DURATION=<s>" "override the scenario's duration_s" \
+	    "SEED=<n>" "override the scenario's master seed" \
+	    "LOG=<file>" "log for replay (runs/<run>/bus.lcmlog)" \
+	    "TARGET=atmega16" "firmware target: atmega16, atmega328p" \
+	    "BUILD=$(BUILD)" "output folder"
 
 deps: $(DEPS_STAMP) ## install missing Debian packages (apt-get; asks for sudo if needed)
 

@@ -9,6 +9,7 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "grid.h"
 #include "yamlcheck.h"
 
 static int load_model(yc_t *L, const yaml_node_t *root, scn_robot_model_t *m)
@@ -53,18 +54,45 @@ static int load_model(yc_t *L, const yaml_node_t *root, scn_robot_model_t *m)
     return 0;
 }
 
-static int load_task(yc_t *L, const yaml_node_t *t, const char *path, scn_task_t *out)
+/* One item of a task list into out[]: a primitive ({straight_mm: 1000},
+ * {rotate_deg: 90}, {stop_ms: 500}) is one task; {grid: "FFLFR"} is one grid
+ * task per letter. *n = tasks written (at most max). */
+static int load_task(yc_t *L, const yaml_node_t *t, const char *path, scn_task_t out[], int max, int *n)
 {
-    static const char *const keys[] = { "straight_mm", "rotate_deg", "stop_ms", "speed_mm_s", NULL };
+    static const char *const keys[] = { "straight_mm", "rotate_deg", "stop_ms", "grid", "speed_mm_s",
+                                        NULL };
     if (t->type != YAML_MAPPING_NODE)
         return yc_fail(L, t, path, "expected a mapping such as {straight_mm: 1000}, got %s", yc_node_kind(t));
     if (yc_check_keys(L, t, path, keys))
         return -1;
-    int kinds = !!yc_map_get(L, t, "straight_mm") + !!yc_map_get(L, t, "rotate_deg") + !!yc_map_get(L, t, "stop_ms");
+    int kinds = !!yc_map_get(L, t, "straight_mm") + !!yc_map_get(L, t, "rotate_deg") +
+                !!yc_map_get(L, t, "stop_ms") + !!yc_map_get(L, t, "grid");
     if (kinds != 1)
-        return yc_fail(L, t, path, "needs exactly one of straight_mm, rotate_deg, stop_ms (got %d)", kinds);
-    double v;
-    if (yc_map_get(L, t, "straight_mm")) {
+        return yc_fail(L, t, path, "needs exactly one of straight_mm, rotate_deg, stop_ms, grid (got %d)",
+                       kinds);
+    double v, speed;
+    if (yc_get_num(L, t, path, "speed_mm_s", 0, 0, 0, 1000, &speed))
+        return -1;
+    *n = 1;
+    if (max < 1)
+        return yc_fail(L, t, path, "more than %d tasks", SCN_MAX_TASKS);
+    out[0] = (scn_task_t){ .speed_mm_s = speed };
+    if (yc_map_get(L, t, "grid")) {
+        yaml_node_t *g;
+        char field[YC_PATH_LEN];
+        yc_join(field, path, "grid");
+        if (yc_get_node(L, t, path, "grid", 1, YAML_SCALAR_NODE, &g))
+            return -1;
+        const char *cmds = yc_scalar(g);
+        *n = (int)strlen(cmds);
+        if (*n == 0 || strspn(cmds, "FLRS") != strlen(cmds))
+            return yc_fail(L, g, field, "'%s' must be letters F (forward a cell), L, R (turn 90 deg) or S (stop)",
+                           cmds);
+        if (*n > max)
+            return yc_fail(L, g, field, "more than %d tasks", SCN_MAX_TASKS);
+        for (int i = 0; i < *n; i++)
+            out[i] = (scn_task_t){ SCN_TASK_GRID, cmds[i], speed };
+    } else if (yc_map_get(L, t, "straight_mm")) {
         out->kind = SCN_TASK_STRAIGHT;
         if (yc_get_num(L, t, path, "straight_mm", 1, 0, -100000, 100000, &v)) return -1;
         out->value = v;
@@ -77,7 +105,45 @@ static int load_task(yc_t *L, const yaml_node_t *t, const char *path, scn_task_t
         if (yc_get_int(L, t, path, "stop_ms", 1, 0, 0, 600000, &v)) return -1;
         out->value = v;
     }
-    return yc_get_num(L, t, path, "speed_mm_s", 0, 0, 0, 1000, &out->speed_mm_s);
+    return 0;
+}
+
+/* A robot with grid tasks must start on a cell centre facing a grid
+ * direction, and no F may leave the grid: walk the list now, so a bad
+ * command is caught when the scenario loads (the robot refuses one that
+ * arrives anyway). item_node[k] is the YAML item task k came from. */
+static int check_grid_tasks(yc_t *L, const scenario_t *s, const scn_robot_t *r, const char *path,
+                            const yaml_node_t *start, yaml_node_t *const item_node[], const int item_of[])
+{
+    grid_cfg_t g;
+    grid_pose_t pose;
+    float cx, cy;
+    if (!scenario_grid_cfg(s, &g))
+        return yc_fail(L, item_node[item_of[0]], path, "grid tasks need a grid section");
+    char sp[YC_PATH_LEN];
+    yc_join(sp, path, "start");
+    if (grid_pose_from_world(&g, (float)r->x_mm, (float)r->y_mm, (float)r->theta_rad, &pose) != 0)
+        return yc_fail(L, start, sp, "(%g, %g) mm is outside the grid", r->x_mm, r->y_mm);
+    grid_cell_centre(&g, pose.col, pose.row, &cx, &cy);
+    double herr = fabs(grid_heading_error_rad(pose.heading, (float)r->theta_rad)) * 180 / M_PI;
+    if (hypot(cx - r->x_mm, cy - r->y_mm) > 10 || herr > 5)
+        return yc_fail(L, start, sp, "a robot with grid tasks must start within 10 mm of a cell centre "
+                       "and 5 deg of a grid direction: nearest is cell (%d, %d) at (%.0f, %.0f) mm",
+                       pose.col, pose.row, cx, cy);
+    for (int k = 0; k < r->n_tasks; k++) {
+        if (r->tasks[k].kind != SCN_TASK_GRID)
+            return yc_fail(L, item_node[item_of[k]], path, "grid tasks cannot be mixed with other tasks");
+        grid_pose_t before = pose;
+        if (grid_apply(&g, &pose, (uint8_t)r->tasks[k].value) != 0) {
+            static const char heading[] = "NESW";
+            char ip[YC_PATH_LEN];
+            snprintf(ip, sizeof ip, "%s.tasks", path);
+            return yc_fail(L, item_node[item_of[k]], ip, "grid command %d (%c) at cell (%d, %d) facing %c "
+                           "leaves the %d x %d grid", k, (char)r->tasks[k].value, before.col, before.row,
+                           heading[before.heading & 3], g.cols, g.rows);
+        }
+    }
+    return 0;
 }
 
 static int load_robot(yc_t *L, const yaml_node_t *rn, const char *path, scenario_t *s, scn_robot_t *r)
@@ -125,20 +191,32 @@ static int load_robot(yc_t *L, const yaml_node_t *rn, const char *path, scenario
     if (!tasks)
         return 0;
     int n = (int)(tasks->data.sequence.items.top - tasks->data.sequence.items.start);
-    if (n * (int)rep > SCN_MAX_TASKS)
-        return yc_fail(L, tasks, tp, "%d tasks x %d repeats exceeds the limit of %d",
-                    n, (int)rep, SCN_MAX_TASKS);
+    if (n > SCN_MAX_TASKS)
+        return yc_fail(L, tasks, tp, "%d tasks exceed the limit of %d", n, SCN_MAX_TASKS);
+    static yaml_node_t *item_node[SCN_MAX_TASKS];   /* loader scratch: the item of each task */
+    static int item_of[SCN_MAX_TASKS];
+    int count = 0, grid = 0;
     for (int i = 0; i < n; i++) {
         char ip[YC_PATH_LEN];
+        int got = 0;
         snprintf(ip, sizeof ip, "%s[%d]", tp, i);
-        if (load_task(L, yaml_document_get_node(L->doc, tasks->data.sequence.items.start[i]),
-                      ip, &r->tasks[i]))
+        item_node[i] = yaml_document_get_node(L->doc, tasks->data.sequence.items.start[i]);
+        if (load_task(L, item_node[i], ip, &r->tasks[count], SCN_MAX_TASKS - count, &got))
             return -1;
+        for (int k = 0; k < got; k++)
+            item_of[count + k] = i;
+        grid |= r->tasks[count].kind == SCN_TASK_GRID;
+        count += got;
     }
-    for (int k = 1; k < (int)rep; k++)
-        memcpy(&r->tasks[k * n], &r->tasks[0], (size_t)n * sizeof r->tasks[0]);
-    r->n_tasks = n * (int)rep;
-    return 0;
+    if (count * (int)rep > SCN_MAX_TASKS)
+        return yc_fail(L, tasks, tp, "%d tasks x %d repeats exceeds the limit of %d",
+                    count, (int)rep, SCN_MAX_TASKS);
+    for (int k = 1; k < (int)rep; k++) {
+        memcpy(&r->tasks[k * count], &r->tasks[0], (size_t)count * sizeof r->tasks[0]);
+        memcpy(&item_of[k * count], &item_of[0], (size_t)count * sizeof item_of[0]);
+    }
+    r->n_tasks = count * (int)rep;
+    return grid ? check_grid_tasks(L, s, r, path, st, item_node, item_of) : 0;
 }
 
 static int load_root(yc_t *L, yaml_node_t *root, scenario_t *s)
@@ -251,9 +329,23 @@ double scenario_wrap_rad(double a)
     return a;
 }
 
-void scenario_commanded_end(const scn_robot_t *r, double *x_mm, double *y_mm, double *theta_rad)
+int scenario_grid_cfg(const scenario_t *s, grid_cfg_t *g)
+{
+    if (!s->grid.enabled)
+        return 0;
+    *g = (grid_cfg_t){ (uint8_t)s->grid.cols, (uint8_t)s->grid.rows, (uint16_t)lround(s->grid.cell_mm),
+                       (int32_t)lround(s->grid.origin_x_mm), (int32_t)lround(s->grid.origin_y_mm) };
+    return 1;
+}
+
+void scenario_commanded_end(const scenario_t *s, const scn_robot_t *r, double *x_mm, double *y_mm,
+                            double *theta_rad)
 {
     double x = r->x_mm, y = r->y_mm, th = r->theta_rad;
+    grid_cfg_t g;
+    grid_pose_t pose;
+    int grid = r->n_tasks > 0 && r->tasks[0].kind == SCN_TASK_GRID && scenario_grid_cfg(s, &g) &&
+               grid_pose_from_world(&g, (float)x, (float)y, (float)th, &pose) == 0;
     for (int i = 0; i < r->n_tasks; i++) {
         const scn_task_t *t = &r->tasks[i];
         if (t->kind == SCN_TASK_STRAIGHT) {
@@ -261,6 +353,13 @@ void scenario_commanded_end(const scn_robot_t *r, double *x_mm, double *y_mm, do
             y += t->value * sin(th);
         } else if (t->kind == SCN_TASK_ROTATE) {
             th = scenario_wrap_rad(th + t->value);
+        } else if (t->kind == SCN_TASK_GRID && grid) {
+            float cx, cy;
+            grid_apply(&g, &pose, (uint8_t)t->value);
+            grid_cell_centre(&g, pose.col, pose.row, &cx, &cy);
+            x = cx;
+            y = cy;
+            th = grid_heading_rad(pose.heading);
         }
     }
     *x_mm = x;

@@ -17,6 +17,8 @@
 
 #include <stdint.h>
 
+#include "grid.h"
+
 #include "scenario_camera.h"
 #include "scenario_sensors.h"
 
@@ -24,11 +26,12 @@
 #define SCN_MAX_TASKS  256   /* per robot, after expanding tasks_repeat */
 #define SCN_NAME_LEN   64
 
-typedef enum { SCN_TASK_STRAIGHT = 1, SCN_TASK_ROTATE = 2, SCN_TASK_STOP = 3 } scn_task_kind_t;
+/* The values of task_t.KIND_* (lcmtypes/task_t.lcm). */
+typedef enum { SCN_TASK_STRAIGHT = 1, SCN_TASK_ROTATE = 2, SCN_TASK_STOP = 3, SCN_TASK_GRID = 4 } scn_task_kind_t;
 
 typedef struct {
     scn_task_kind_t kind;
-    double value;          /* STRAIGHT [mm], ROTATE [rad] (+ = CCW), STOP [ms] */
+    double value;          /* STRAIGHT [mm], ROTATE [rad] (+ = CCW), STOP [ms], GRID 'F' 'L' 'R' 'S' */
     double speed_mm_s;     /* 0 = robot default */
 } scn_task_t;
 
@@ -76,8 +79,13 @@ int scenario_load(scenario_t *s, const char *path, char *err, int err_len);
 /* Index of robot id in s->robots, or -1. */
 int scenario_robot_index(const scenario_t *s, int id);
 
-/* The pose a robot should end at if it ran its task list exactly. */
-void scenario_commanded_end(const scn_robot_t *r, double *x_mm, double *y_mm, double *theta_rad);
+/* The pose a robot should end at if it ran its task list exactly (for grid
+ * tasks: the centre of the last cell, facing the last grid direction). */
+void scenario_commanded_end(const struct scenario *s, const scn_robot_t *r, double *x_mm, double *y_mm,
+                            double *theta_rad);
+
+/* The firmware's grid configuration of s's grid section; 0 if it has none. */
+int scenario_grid_cfg(const struct scenario *s, grid_cfg_t *g);
 
 double scenario_wrap_rad(double a);   /* into (-pi, pi] */
 

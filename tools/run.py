@@ -148,9 +148,10 @@ def print_summary(summary, out):
     for r in s["robots"]:
         odo = ("%8.1f %7.2f" % (r["odom_error_mm"], r["odom_error_deg"])
                if r["odom_error_mm"] is not None else "     n/a     n/a")
-        print("  R%02d   %3d/%-3d  %8.1f %7.2f           %s" % (
-            r["id"], r["tasks_done"], r["tasks_total"], r["end_error_mm"], r["end_error_deg"], odo),
-            file=out)
+        print("  R%02d   %3d/%-3d  %8.1f %7.2f           %s%s" % (
+            r["id"], r["tasks_done"], r["tasks_total"], r["end_error_mm"], r["end_error_deg"], odo,
+            "   (tasks unfinished: end error is to the end of the whole list)"
+            if r["tasks_done"] < r["tasks_total"] else ""), file=out)
 
 
 def main():
@@ -209,8 +210,9 @@ def main():
         # LCM 1.3.1's lcm-logger drops messages whenever its 30-message queue
         # fills; the preloaded shim lifts that limit (tools/logger_unbounded.c).
         logger_env = dict(env, LD_PRELOAD=LOGGER_SHIM)
+        logger_out = open(os.path.join(run_dir, "lcm-logger.txt"), "w")   # its chatter, off the terminal
         procs.start("lcm-logger", ["lcm-logger", "-q", "-f", "--lcm-url=" + url, log],
-                    cpus=LOGGER_CPUS, env=logger_env, stdout=subprocess.DEVNULL)
+                    cpus=LOGGER_CPUS, env=logger_env, stdout=logger_out, stderr=subprocess.STDOUT)
         t0 = time.monotonic()
         while not os.path.exists(log) and time.monotonic() - t0 < 5:
             time.sleep(0.02)

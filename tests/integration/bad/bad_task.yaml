@@ -1,4 +1,4 @@
-# expect: :9: robots[0].tasks[1]: needs exactly one of straight_mm, rotate_deg, stop_ms (got 2)
+# expect: :9: robots[0].tasks[1]: needs exactly one of straight_mm, rotate_deg, stop_ms, grid (got 2)
 name: bad
 seed: 1
 duration_s: 10

@@ -64,7 +64,7 @@ static struct {
 static const char *kind_name(int k)
 {
     return k == FTB_TASK_T_KIND_STRAIGHT ? "straight" : k == FTB_TASK_T_KIND_ROTATE ? "rotate"
-         : k == FTB_TASK_T_KIND_STOP ? "stop" : "idle";
+         : k == FTB_TASK_T_KIND_STOP ? "stop" : k == FTB_TASK_T_KIND_GRID ? "grid" : "idle";
 }
 
 static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
@@ -164,10 +164,15 @@ static void print_progress(int tty, double now_s, int final)
             continue;
         }
         const ftb_robot_status_t *s = &r->st;
+        char cell[24] = "";
+        grid_cfg_t g;
+        grid_pose_t gp;
+        if (scenario_grid_cfg(&C.scn, &g) && grid_pose_from_world(&g, s->x_mm, s->y_mm, s->theta_rad, &gp) == 0)
+            snprintf(cell, sizeof cell, "  cell (%d,%d) %c", gp.col, gp.row, "NESW"[gp.heading & 3]);
         printf("  R%02d  task %3d/%-3d %-8s  estimate x %7.1f y %7.1f mm  th %6.1f deg  "
-               "wheels %5.0f %5.0f mm/s%s%s\n",
+               "wheels %5.0f %5.0f mm/s%s%s%s\n",
                r->r->id, s->tasks_done, r->r->n_tasks, kind_name(s->active_kind), s->x_mm, s->y_mm,
-               s->theta_rad * 180.0 / M_PI, s->v_left_mm_s, s->v_right_mm_s,
+               s->theta_rad * 180.0 / M_PI, s->v_left_mm_s, s->v_right_mm_s, cell,
                robot_done(r) ? "  done" : "", tty ? "\033[K" : "");
     }
     drawn = 1;

@@ -20,11 +20,11 @@ AVR_MCU_atmega328p   := atmega328p
 AVR_FCPU_atmega328p  := 16000000UL
 AVR_FLASH_atmega328p := 32768
 AVR_RAM_atmega328p   := 2048
-# atmega16 budget checked by firmware-check [bytes]; over it is a warning,
-# or an error with AVR_BUDGET_STRICT=1 (the current image is over: see the report)
+# atmega16 budget checked by firmware-check [bytes]; over it is an error,
+# or only a warning with AVR_BUDGET_STRICT=0
 AVR_BUDGET_FLASH := 8192
 AVR_BUDGET_RAM   := 512
-AVR_BUDGET_STRICT ?= 0
+AVR_BUDGET_STRICT ?= 1
 
 AVR_CC      := avr-gcc
 AVR_OBJCOPY := avr-objcopy

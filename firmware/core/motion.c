@@ -13,6 +13,11 @@
 /* Limit of the heading the lateral correction may ask for [rad]. */
 #define MOTION_MAX_LATERAL_HEADING_RAD 0.1f
 
+/* noinline here and on the other small helpers of the core: -Os with LTO
+ * otherwise copies them into each caller, which costs flash on the AVR
+ * (each was measured; the AVR budget is in mk/avr.mk). One copy for the
+ * three callers here (~50 B); LTO also merges it with speedctl_clampf. */
+__attribute__((noinline))
 static float motion_clampf(float v, float lim)
 {
     if (v > lim)
@@ -22,28 +27,20 @@ static float motion_clampf(float v, float lim)
     return v;
 }
 
-/* motion_init's check of the cfg, which is 12 floats in a row (asserted
- * below): bit i set = field i may be 0, else it must be > 0. One loop
- * instead of 12 float compares in line (~300 B less on the AVR). */
-#define MOTION_CFG_N_FLOATS 12
-#define MOTION_CFG_ZERO_OK ((1u << 4) |   /* min_speed_mm_s */       \
-                            (1u << 6) |   /* kp_heading_mm_s_rad */  \
-                            (1u << 7) |   /* kp_lateral_rad_mm */    \
-                            (1u << 8))    /* max_steer_mm_s */
-typedef char motion_cfg_is_floats[sizeof(motion_cfg_t) ==
-                                  MOTION_CFG_N_FLOATS * sizeof(float) ? 1 : -1];
-
 int motion_init(motion_t *m, const motion_cfg_t *cfg)
 {
-    const float *f;
-    uint8_t i;
-
     if (!m || !cfg)
         return ERR_INVAL;
-    f = &cfg->cruise_mm_s;
-    for (i = 0; i < MOTION_CFG_N_FLOATS; i++)
-        if (!(f[i] > 0.0f) && !(f[i] == 0.0f && (MOTION_CFG_ZERO_OK & (1u << i))))
-            return ERR_INVAL;   /* also NaN */
+    /* "!(x > 0)" rather than "x <= 0" also refuses NaN. On the AVR the
+     * cfg is a constant that link-time optimisation sees, so these checks
+     * fold away there. */
+    if (!(cfg->cruise_mm_s > 0.0f) || !(cfg->rotate_mm_s > 0.0f) ||
+        !(cfg->max_speed_mm_s > 0.0f) || !(cfg->accel_mm_s2 > 0.0f) ||
+        !(cfg->min_speed_mm_s >= 0.0f) || !(cfg->kp_dist_1_s > 0.0f) ||
+        !(cfg->kp_heading_mm_s_rad >= 0.0f) || !(cfg->kp_lateral_rad_mm >= 0.0f) ||
+        !(cfg->max_steer_mm_s >= 0.0f) || !(cfg->tol_dist_mm > 0.0f) ||
+        !(cfg->tol_angle_rad > 0.0f) || !(cfg->settle_speed_mm_s > 0.0f))
+        return ERR_INVAL;
     memset(m, 0, sizeof *m);    /* all fields 0 (0.0f is all-zero bits) */
     m->cfg = cfg;
     m->kind = MOTION_IDLE;
@@ -112,8 +109,8 @@ float motion_progress_rad(const motion_t *m, const odom_t *o)
 }
 
 /* Profile speed magnitude [mm/s] for a remaining distance of magnitude
- * mag_mm (0 inside the tolerance tol_mm), advancing the ramp state. */
-static float motion_profile(motion_t *m, float mag_mm, float tol_mm, float dt_s)
+ * mag_mm (0 if in_tol: within the tolerance), advancing the ramp state. */
+static float motion_profile(motion_t *m, float mag_mm, int in_tol, float dt_s)
 {
     const motion_cfg_t *cfg = m->cfg;
     float v = m->speed_mm_s;
@@ -129,7 +126,7 @@ static float motion_profile(motion_t *m, float mag_mm, float tol_mm, float dt_s)
         v = v_p;
     if (v < cfg->min_speed_mm_s)
         v = cfg->min_speed_mm_s;
-    if (mag_mm <= tol_mm)
+    if (in_tol)
         v = 0.0f;
     m->v_prof_mm_s = v;
     return v;
@@ -146,8 +143,8 @@ int motion_step(motion_t *m, const odom_t *o, uint32_t now_ms,
 {
     const motion_cfg_t *cfg = m->cfg;
     uint32_t dt_ms = now_ms - m->last_ms;
-    float d_mm, a_rad, rem_mm, tol_mm, v, fwd_mm_s, turn_mm_s;
-    int done;
+    float d_mm, a_rad, rem_mm, tol_mm, mag_mm, v, fwd_mm_s, turn_mm_s;
+    int in_tol, done;
 
     *v_left_mm_s = 0.0f;
     *v_right_mm_s = 0.0f;
@@ -177,15 +174,16 @@ int motion_step(motion_t *m, const odom_t *o, uint32_t now_ms,
         tol_mm = 0.0f;
     }
 
+    mag_mm = fabsf(rem_mm);
+    in_tol = mag_mm <= tol_mm;
     done = motion_slow(cfg, o) &&
-           (m->kind == MOTION_STOP ? now_ms - m->start_ms >= m->hold_ms
-                                   : fabsf(rem_mm) <= tol_mm);
+           (m->kind == MOTION_STOP ? now_ms - m->start_ms >= m->hold_ms : in_tol);
     if (done || m->kind == MOTION_STOP) {
         m->done = (uint8_t)done;
         return done;
     }
 
-    v = motion_profile(m, fabsf(rem_mm), tol_mm, (float)dt_ms * 0.001f);
+    v = motion_profile(m, mag_mm, in_tol, (float)dt_ms * 0.001f);
     if (rem_mm < 0.0f)
         v = -v;
     if (m->kind == MOTION_STRAIGHT) {

@@ -5,6 +5,7 @@
 #include "err.h"
 
 #include <math.h>
+#include <string.h>
 
 #define ODOM_PI_F     3.14159265f
 #define ODOM_2PI_F    6.28318531f
@@ -45,6 +46,8 @@ static void odom_reset_window(odom_t *o, uint16_t left_ticks,
 int odom_init(odom_t *o, const odom_cfg_t *cfg, uint16_t left_ticks,
               uint16_t right_ticks, uint32_t now_ms)
 {
+    float mm_per_tick;
+
     if (!o || !cfg)
         return ERR_INVAL;
     if (!(cfg->wheel_radius_mm > 0.0f) || !(cfg->wheel_base_mm > 0.0f) ||
@@ -54,19 +57,18 @@ int odom_init(odom_t *o, const odom_cfg_t *cfg, uint16_t left_ticks,
         cfg->speed_window < 1 || cfg->speed_window > ODOM_SPEED_WINDOW_MAX)
         return ERR_INVAL;
 
+    /* pose, totals and speeds 0 (0.0f is all-zero bits): one loop instead
+     * of a store per byte */
+    memset(o, 0, sizeof *o);
     o->cfg = cfg;
-    o->mm_per_tick = ODOM_2PI_F * cfg->wheel_radius_mm / (float)cfg->ticks_per_rev;
-    o->rad_per_tick = o->mm_per_tick / cfg->wheel_base_mm;
-    o->x_mm = 0.0f;
-    o->y_mm = 0.0f;
-    o->theta_rad = 0.0f;
-    o->total_left_ticks = 0;
-    o->total_right_ticks = 0;
+    mm_per_tick = ODOM_2PI_F * cfg->wheel_radius_mm / (float)cfg->ticks_per_rev;
+    /* stored halved: axle travel is (dL + dR) / 2 ticks, so one multiply
+     * in odom_update() and odom_travel_mm() (~80 B less on the AVR) */
+    o->half_mm_per_tick = 0.5f * mm_per_tick;
+    o->rad_per_tick = mm_per_tick / cfg->wheel_base_mm;
     o->last_left_ticks = left_ticks;
     o->last_right_ticks = right_ticks;
     o->last_ms = now_ms;
-    o->v_left_mm_s = 0.0f;
-    o->v_right_mm_s = 0.0f;
     odom_reset_window(o, left_ticks, right_ticks, now_ms);
     return ERR_OK;
 }
@@ -105,7 +107,7 @@ void odom_update(odom_t *o, uint16_t left_ticks, uint16_t right_ticks,
      * of length ds * sin(h) / h, in the mean direction theta + h (the same
      * as R * (sin(th + dth) - sin(th)), ... with R = ds / dth, but one
      * sin/cos pair and no cancellation when dth is small). */
-    ds_mm = 0.5f * o->mm_per_tick * (float)((int32_t)dl_ticks + dr_ticks);
+    ds_mm = o->half_mm_per_tick * (float)((int32_t)dl_ticks + dr_ticks);
     half_dth_rad = 0.5f * o->rad_per_tick * (float)((int32_t)dr_ticks - dl_ticks);
     /* chord factor sin(h) / h by its Taylor series 1 - h^2/6 + h^4/120: no
      * division, no small-h special case; relative error < h^6 / 5040, i.e.
@@ -124,9 +126,11 @@ void odom_update(odom_t *o, uint16_t left_ticks, uint16_t right_ticks,
     if (win_dt_ms > 0) {
         /* mm_per_tick * 1000 / win_dt_ms [mm/s per tick], the division in
          * integers: Q16 reciprocal, exact when win_dt_ms divides 65536000
-         * (e.g. 10, 20, 40, 50 ms), else within 1.6e-5 relative */
-        float k_mm_s = o->mm_per_tick * (float)(ODOM_MS_Q16 / win_dt_ms) *
-                       (1.0f / 65536.0f);
+         * (e.g. 10, 20, 40, 50 ms), else within 1.6e-5 relative; as
+         * half_mm_per_tick * 2^-15 (the same bits: scaling by powers of 2
+         * is exact) */
+        float k_mm_s = o->half_mm_per_tick * (float)(ODOM_MS_Q16 / win_dt_ms) *
+                       (1.0f / 32768.0f);
         o->v_left_mm_s = (float)odom_delta(left_ticks, old->left_ticks, cfg->left_sign) * k_mm_s;
         o->v_right_mm_s = (float)odom_delta(right_ticks, old->right_ticks, cfg->right_sign) * k_mm_s;
     }
@@ -152,7 +156,7 @@ float odom_heading_acc_rad(const odom_t *o)
 float odom_travel_mm(const odom_t *o, int32_t from_left_ticks, int32_t from_right_ticks)
 {
     /* integer sum first: exact, and one int -> float conversion */
-    return 0.5f * o->mm_per_tick *
+    return o->half_mm_per_tick *
            (float)((o->total_left_ticks - from_left_ticks) +
                    (o->total_right_ticks - from_right_ticks));
 }

@@ -51,9 +51,10 @@ typedef struct {
 
 typedef struct {
     const odom_cfg_t *cfg;      /* not owned; must outlive the odom_t */
-    float mm_per_tick;          /* wheel travel per tick [mm/tick], from cfg */
+    float half_mm_per_tick;     /* axle centre travel per tick of the wheel tick sum
+                                   [mm/tick] = wheel travel per tick / 2, from cfg */
     float rad_per_tick;         /* heading change per tick of wheel difference
-                                   [rad/tick] = mm_per_tick / wheel_base_mm, from cfg */
+                                   [rad/tick] = wheel travel per tick / wheel_base_mm, from cfg */
     float x_mm;                 /* axle centre, world frame [mm] */
     float y_mm;                 /* [mm] */
     float theta_rad;            /* heading, CCW from +x [rad], (-pi, pi] */

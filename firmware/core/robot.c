@@ -4,6 +4,8 @@
 #include "robot.h"
 #include "err.h"
 
+#include <string.h>
+
 /* Limits of a sane task argument (ERR_RANGE beyond). */
 #define ROBOT_MAX_STRAIGHT_MM   100000L     /* 100 m */
 #define ROBOT_MAX_ROTATE_MRAD   62832L      /* 10 turns */
@@ -16,6 +18,9 @@ int robot_init(robot_t *r, const robot_cfg_t *cfg, float x_mm, float y_mm,
 {
     if (!r || !cfg)
         return ERR_INVAL;
+    /* queue empty, counters 0, idle (active_kind 0), last_error ERR_OK,
+     * last output 0; the parts' own inits below set the rest */
+    memset(r, 0, sizeof *r);
     r->cfg = cfg;
     if (odom_init(&r->odom, &cfg->odom, enc_left_ticks, enc_right_ticks, now_ms) != ERR_OK ||
         speedctl_init(&r->speed_left, &cfg->speed) != ERR_OK ||
@@ -23,18 +28,11 @@ int robot_init(robot_t *r, const robot_cfg_t *cfg, float x_mm, float y_mm,
         motion_init(&r->motion, &cfg->motion) != ERR_OK)
         return ERR_INVAL;
     odom_set_pose(&r->odom, x_mm, y_mm, theta_rad);
-    r->queue_head = 0;
-    r->queue_count = 0;
-    r->active_kind = 0;
-    r->next_task_seq = 0;
-    r->tasks_done = 0;
-    r->last_error = ERR_OK;
-    r->rejected = 0;
-    r->last_out.duty_left_permille = 0;
-    r->last_out.duty_right_permille = 0;
     return ERR_OK;
 }
 
+/* noinline: one copy for the four refusals (~20 B less on the AVR) */
+__attribute__((noinline))
 static int robot_refuse(robot_t *r, int err)
 {
     r->last_error = (int16_t)err;
@@ -84,17 +82,15 @@ static void robot_start_next(robot_t *r, uint32_t now_ms)
     r->queue_count--;
     speedctl_reset(&r->speed_left);
     speedctl_reset(&r->speed_right);
-    switch (t->kind) {
-    case ROBOT_TASK_STRAIGHT:
-        (void)motion_start_straight(&r->motion, &r->odom, (float)t->arg, speed_mm_s, now_ms);
-        break;
-    case ROBOT_TASK_ROTATE:
-        (void)motion_start_rotate(&r->motion, &r->odom, (float)t->arg * 0.001f,
-                                  speed_mm_s, now_ms);
-        break;
-    default:
+    if (t->kind == ROBOT_TASK_STOP) {
         (void)motion_start_stop(&r->motion, &r->odom, (uint32_t)t->arg, now_ms);
-        break;
+    } else {
+        /* one int -> float conversion for both kinds */
+        float arg = (float)t->arg;                  /* STRAIGHT [mm], ROTATE [mrad] */
+        if (t->kind == ROBOT_TASK_ROTATE)
+            (void)motion_start_rotate(&r->motion, &r->odom, arg * 0.001f, speed_mm_s, now_ms);
+        else
+            (void)motion_start_straight(&r->motion, &r->odom, arg, speed_mm_s, now_ms);
     }
     r->active_kind = t->kind;
 }

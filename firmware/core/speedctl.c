@@ -18,6 +18,9 @@ int speedctl_init(speedctl_t *c, const speedctl_cfg_t *cfg)
     return ERR_OK;
 }
 
+/* noinline: robot.c resets both controllers in two places (~50 B less on
+ * the AVR than a copy in each) */
+__attribute__((noinline))
 void speedctl_reset(speedctl_t *c)
 {
     c->integ_permille = 0.0f;
@@ -25,6 +28,8 @@ void speedctl_reset(speedctl_t *c)
     c->duty_permille = 0;
 }
 
+/* noinline: one copy for both clamps (~120 B less on the AVR) */
+__attribute__((noinline))
 static float speedctl_clampf(float v, float lim)
 {
     if (v > lim)
@@ -60,13 +65,16 @@ int16_t speedctl_step(speedctl_t *c, float setpoint_mm_s, float measured_mm_s,
     u_permille = base_permille + c->integ_permille + di_permille;
 
     /* conditional integration: take the increment unless it pushes an
-     * already saturated output further into saturation */
-    if (!((u_permille > max_permille && di_permille > 0.0f) ||
-          (u_permille < -max_permille && di_permille < 0.0f)))
+     * already saturated output further into saturation, i.e. a positive
+     * one only while u <= max, a negative one only while u >= -max (an
+     * increment of 0 changes nothing either way): one sign test and one
+     * limit test */
+    if (di_permille > 0.0f ? u_permille <= max_permille : u_permille >= -max_permille)
         c->integ_permille = speedctl_clampf(c->integ_permille + di_permille, max_permille);
     u_permille = speedctl_clampf(base_permille + c->integ_permille, max_permille);
-    /* round to nearest */
-    c->duty_permille = (int16_t)(u_permille >= 0.0f ? u_permille + 0.5f
-                                                    : u_permille - 0.5f);
+    /* round to nearest, halves up: u + 0.5 floored, the floor as a
+     * conversion (which truncates towards 0) of a value made positive by
+     * the offset 1000 >= duty_max; one conversion, no sign test */
+    c->duty_permille = (int16_t)((int16_t)(u_permille + 1000.5f) - 1000);
     return c->duty_permille;
 }

@@ -221,7 +221,7 @@ static void write_summary(const char *path, const run_stats_t *st)
         phys_pose_t t;
         double cx, cy, cth;
         phys_get_pose(A.world, i, &t);
-        scenario_commanded_end(r, &cx, &cy, &cth);
+        scenario_commanded_end(&A.scn, r, &cx, &cy, &cth);
         fprintf(f, "    {\"id\": %d, \"true_end\": [%.2f, %.2f, %.3f], "
                    "\"commanded_end\": [%.2f, %.2f, %.3f], "
                    "\"end_error_mm\": %.2f, \"end_error_deg\": %.3f, ",

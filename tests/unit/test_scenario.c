@@ -72,11 +72,11 @@ static void test_tasks_repeat_and_commanded_end(void **state)
     assert_true(r->tasks[6].value == 1000 && r->tasks[6].speed_mm_s == 80);
     assert_int_equal(r->tasks[7].kind, SCN_TASK_ROTATE);
     double x, y, th;
-    scenario_commanded_end(r, &x, &y, &th);
+    scenario_commanded_end(&scn, r, &x, &y, &th);
     assert_true(fabs(x - 300) < 1e-9 && fabs(y - 300) < 1e-9 && fabs(th) < 1e-12);
     /* WHEN only 3 sides (CCW) THEN it ends one metre above its start, heading 270 = -90 deg */
     scn.robots[0].n_tasks = 6;
-    scenario_commanded_end(r, &x, &y, &th);
+    scenario_commanded_end(&scn, r, &x, &y, &th);
     assert_true(fabs(x - 300) < 1e-9 && fabs(y - 1300) < 1e-9);
     assert_true(fabs(th + M_PI / 2) < 1e-12);
 }

@@ -2,6 +2,8 @@
 #include "avr_frame.h"
 #include "err.h"
 
+/* parser states in frame order: the summed bytes (channel, length,
+ * payload) are the states after ST_SYNC and before ST_C1 */
 enum { ST_SYNC = 0, ST_CH, ST_LEN, ST_PAYLOAD, ST_C1, ST_C2 };
 
 void avr_frame_parser_init(avr_frame_parser_t *p)
@@ -23,6 +25,11 @@ void avr_frame_sum(uint8_t *c1, uint8_t *c2, uint8_t b)
 
 int avr_frame_parse_byte(avr_frame_parser_t *p, uint8_t b)
 {
+    /* the checksum covers channel, length and payload: summed here once
+     * for those three states (a too-long length resets the frame, and the
+     * sync byte clears the sums, so summing it too is harmless) */
+    if (p->state != ST_SYNC && p->state < ST_C1)
+        avr_frame_sum(&p->c1, &p->c2, b);
     switch (p->state) {
     case ST_SYNC:
         if (b == AVR_FRAME_SYNC) {
@@ -33,7 +40,6 @@ int avr_frame_parse_byte(avr_frame_parser_t *p, uint8_t b)
         return 0;
     case ST_CH:
         p->ch = b;
-        avr_frame_sum(&p->c1, &p->c2, b);
         p->state = ST_LEN;
         return 0;
     case ST_LEN:
@@ -43,12 +49,10 @@ int avr_frame_parse_byte(avr_frame_parser_t *p, uint8_t b)
         }
         p->len = b;
         p->pos = 0;
-        avr_frame_sum(&p->c1, &p->c2, b);
         p->state = b ? ST_PAYLOAD : ST_C1;
         return 0;
     case ST_PAYLOAD:
         p->buf[p->pos++] = b;
-        avr_frame_sum(&p->c1, &p->c2, b);
         if (p->pos >= p->len)
             p->state = ST_C1;
         return 0;

@@ -1,7 +1,8 @@
 /* hal_avr: hal.h on ATmega16A (8 MHz) and ATmega328P (16 MHz) registers.
  *
  * Resources and pins (same port pins on both chips except PWM and LED):
- *   Timer0   CTC, 1 kHz interrupt: the ms clock; every AVR_TICK_MS a tick
+ *   Timer0   CTC, 1 kHz interrupt; every AVR_TICK_MS of them a tick (the
+ *            robot clock counts ticks: hal_time_ms() = AVR_TICK_MS * ticks)
  *   Timer1   fast PWM (mode 14, TOP = ICR1), 20 kHz, non-inverting:
  *            OC1A = left motor PWM (m16: PD5, m328p: PB1),
  *            OC1B = right motor PWM (m16: PD4, m328p: PB2);
@@ -74,9 +75,8 @@
 #define AVR_ENC_B_LEFT (1u << PD6)
 #define AVR_ENC_B_RIGHT (1u << PD7)
 
-static volatile uint32_t avr_ms;            /* ms since start [ms], Timer0 ISR */
 static volatile uint8_t avr_tick_pending;   /* ticks elapsed not yet taken */
-static volatile uint8_t avr_tick_div;       /* ms into the current tick */
+static uint8_t avr_tick_div;                /* ms into the current tick (Timer0 ISR only) */
 static volatile uint16_t avr_enc_left;      /* encoder counters [ticks], INT ISRs */
 static volatile uint16_t avr_enc_right;
 static volatile uint8_t avr_rx_buf[AVR_RX_RING];
@@ -84,13 +84,15 @@ static volatile uint8_t avr_rx_head, avr_rx_tail;  /* head: ISR writes; tail: re
 static volatile uint8_t avr_rx_overruns;    /* bytes lost to a full RX ring */
 static volatile uint8_t avr_tx_buf[AVR_TX_RING];
 static volatile uint8_t avr_tx_head, avr_tx_tail;  /* head: writer; tail: ISR reads */
-static uint32_t avr_tick_ms;                /* hal_time_ms(): clock at tick start [ms] */
+static uint32_t avr_tick_ms;                /* hal_time_ms(): clock at tick start [ms],
+                                               AVR_TICK_MS * ticks since start */
 static uint16_t avr_tick_overruns;          /* ticks the loop missed */
 static avr_frame_parser_t avr_parser;
 
+/* The ISR counts 8-bit only (no 32-bit ms counter to push, add and pop
+ * every ms): hal_wait_tick() keeps the clock, in whole ticks. */
 ISR(AVR_T0_VECT)
 {
-    avr_ms++;
     if (++avr_tick_div >= AVR_TICK_MS) {
         avr_tick_div = 0;
         if (avr_tick_pending < 255u)
@@ -194,12 +196,15 @@ int hal_wait_tick(void)
 {
     for (;;) {
         cli();
-        if (avr_tick_pending) {
-            if (avr_tick_pending > 1u)
-                avr_tick_overruns = (uint16_t)(avr_tick_overruns + avr_tick_pending - 1u);
+        uint8_t n = avr_tick_pending;
+        if (n) {
             avr_tick_pending = 0;
-            avr_tick_ms = avr_ms;
             sei();
+            if (n > 1u)
+                avr_tick_overruns = (uint16_t)(avr_tick_overruns + n - 1u);
+            /* the clock at the start of the latest tick (a late loop skips
+             * the missed ones) */
+            avr_tick_ms += (uint16_t)(n * AVR_TICK_MS);
             return 0;
         }
         /* sei; sleep: the instruction after sei runs before any interrupt,
@@ -231,6 +236,8 @@ void hal_encoders_read(uint16_t *left_ticks, uint16_t *right_ticks)
 #define AVR_OCR_PER_PERMILLE_Q16 \
     ((uint16_t)((((uint32_t)AVR_PWM_TOP + 1UL) * 65536UL + 999UL) / 1000UL))
 
+/* noinline: one copy for both motors (~20 B) */
+__attribute__((noinline))
 static uint16_t avr_duty_to_ocr(int16_t duty_permille)
 {
     uint16_t mag = (uint16_t)(duty_permille < 0 ? -duty_permille : duty_permille);

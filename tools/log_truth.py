@@ -36,7 +36,11 @@ def main():
         for ev in log:
             counts[ev.channel] += 1
             if ev.channel == "SIM_TICK":
-                m = sim_tick_t.decode(ev.data)
+                try:
+                    m = sim_tick_t.decode(ev.data)
+                except ValueError:   # another type on our channel: skip it
+                    counts["undecodable"] += 1
+                    continue
                 for r in m.truth:
                     last[str(r.robot_id)] = [r.x_mm, r.y_mm, math.degrees(r.theta_rad)]
     except (IOError, OSError) as e:   # truncated tail: keep what was read

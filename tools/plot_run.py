@@ -27,17 +27,23 @@ from ftb import robot_status_t, sim_tick_t  # noqa: E402
 def read_run(log_path):
     """truth[id] = {utime: (x, y, th)}, est[id] = [(utime, x, y, th)], reads[id] = [(utime, tag)]."""
     truth, est, reads = {}, {}, {}
+    bad = 0
     for ev in lcm.EventLog(log_path, "r"):
-        if ev.channel == "SIM_TICK":
-            m = sim_tick_t.decode(ev.data)
-            for t in m.truth:
-                truth.setdefault(t.robot_id, {})[m.utime] = (t.x_mm, t.y_mm, t.theta_rad)
-            for s in m.robots:
-                if s.rfid_tag_id:
-                    reads.setdefault(s.robot_id, []).append((s.rfid_read_utime, s.rfid_tag_id))
-        elif ev.channel.startswith("STATUS_R"):
-            m = robot_status_t.decode(ev.data)
-            est.setdefault(m.robot_id, []).append((m.utime, m.x_mm, m.y_mm, m.theta_rad))
+        try:
+            if ev.channel == "SIM_TICK":
+                m = sim_tick_t.decode(ev.data)
+                for t in m.truth:
+                    truth.setdefault(t.robot_id, {})[m.utime] = (t.x_mm, t.y_mm, t.theta_rad)
+                for s in m.robots:
+                    if s.rfid_tag_id:
+                        reads.setdefault(s.robot_id, []).append((s.rfid_read_utime, s.rfid_tag_id))
+            elif ev.channel.startswith("STATUS_R"):
+                m = robot_status_t.decode(ev.data)
+                est.setdefault(m.robot_id, []).append((m.utime, m.x_mm, m.y_mm, m.theta_rad))
+        except ValueError:   # a packet of another type on our channel: skip it, as the processes do
+            bad += 1
+    if bad:
+        print("plot_run: %s: skipped %d messages that did not decode" % (log_path, bad), file=sys.stderr)
     return truth, est, reads
 
 

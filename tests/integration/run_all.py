@@ -89,6 +89,15 @@ def test_log_readable():
     got = json.loads(p.stdout)
     s = test_square.summary
     check(got["SIM_TICK"] >= s["ticks"], "log has every SIM_TICK: %d >= %d ticks" % (got["SIM_TICK"], s["ticks"]))
+    # A log cut off mid-event (a killed run): read up to the last whole event.
+    cut = os.path.join(RUNS, "truncated.lcmlog")
+    with open(log, "rb") as f, open(cut, "wb") as g:
+        g.write(f.read()[: os.path.getsize(log) // 2 + 37])
+    p2 = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log_truth.py"), cut], capture_output=True,
+                        text=True, timeout=120)
+    part = json.loads(p2.stdout) if p2.returncode == 0 else {}
+    check(p2.returncode == 0 and 0 < part.get("SIM_TICK", 0) < got["SIM_TICK"],
+          "a truncated log reads up to its last whole event: %s of %d ticks" % (part.get("SIM_TICK"), got["SIM_TICK"]))
     for r in s["robots"]:
         last = got["last_truth"][str(r["id"])]
         d = ((last[0] - r["true_end"][0]) ** 2 + (last[1] - r["true_end"][1]) ** 2) ** 0.5
@@ -293,6 +302,8 @@ def test_garbage_messages():
         with open(os.path.join(m.group(1), "summary.json")) as f:
             s = json.load(f)
         check(s["bad_messages"] > 0, "arena counted %d bad messages" % s["bad_messages"])
+        check(os.path.exists(os.path.join(m.group(1), "path.png")) and "skipped" in err,
+              "plots made from a log with garbage in it, skipping what does not decode")
         check(all(r["tasks_done"] == r["tasks_total"] for r in s["robots"]), "robots still finished their tasks")
 
 

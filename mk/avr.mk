@@ -21,9 +21,14 @@ AVR_FCPU_atmega328p  := 16000000UL
 AVR_FLASH_atmega328p := 32768
 AVR_RAM_atmega328p   := 2048
 # atmega16 budget checked by firmware-check [bytes]; over it is an error,
-# or only a warning with AVR_BUDGET_STRICT=0
-AVR_BUDGET_FLASH := 8192
-AVR_BUDGET_RAM   := 512
+# or only a warning with AVR_BUDGET_STRICT=0. History: the foundation
+# (odometry, speed control, motion, task queue, radio) had 8192 / 512 and
+# used 8116 / 476; the tag map, A2 rectification, A6 trigger and paper 003's
+# grid (issue 3) took it to about 10.3 KB / 526 B. The budget keeps a quarter
+# of the chip's flash (16 KB) and ~380 B of its 1 KB RAM free for the stack
+# and what comes next.
+AVR_BUDGET_FLASH := 12288
+AVR_BUDGET_RAM   := 640
 AVR_BUDGET_STRICT ?= 1
 
 AVR_CC      := avr-gcc

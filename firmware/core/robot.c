@@ -25,9 +25,13 @@ int robot_init(robot_t *r, const robot_cfg_t *cfg, float x_mm, float y_mm,
     if (odom_init(&r->odom, &cfg->odom, enc_left_ticks, enc_right_ticks, now_ms) != ERR_OK ||
         speedctl_init(&r->speed_left, &cfg->speed) != ERR_OK ||
         speedctl_init(&r->speed_right, &cfg->speed) != ERR_OK ||
-        motion_init(&r->motion, &cfg->motion) != ERR_OK)
+        motion_init(&r->motion, &cfg->motion) != ERR_OK ||
+        trigger_init(&r->trigger, &cfg->trigger) != ERR_OK)
         return ERR_INVAL;
     odom_set_pose(&r->odom, x_mm, y_mm, theta_rad);
+    r->has_grid = cfg->grid.cols > 0 &&
+                  grid_pose_from_world(&cfg->grid, x_mm, y_mm, theta_rad, &r->grid_plan) == ERR_OK;
+    r->grid_pose = r->grid_plan;
     return ERR_OK;
 }
 
@@ -56,7 +60,17 @@ int robot_offer_task(robot_t *r, const robot_task_t *t)
         max_arg = ROBOT_MAX_ROTATE_MRAD;
     else if (t->kind == ROBOT_TASK_STOP)
         max_arg = ROBOT_MAX_STOP_MS;
-    else
+    else if (t->kind == ROBOT_TASK_GRID) {
+        /* refused if there is no grid, the letter is unknown, or an F would
+         * leave the grid from where the queued grid tasks end */
+        grid_pose_t next = r->grid_plan;
+        if (!r->has_grid || grid_apply(&r->cfg->grid, &next, (uint8_t)t->arg) != ERR_OK)
+            return robot_refuse(r, ERR_RANGE);
+        if (r->queue_count >= ROBOT_TASK_QUEUE_LEN)
+            return robot_refuse(r, ERR_FULL);
+        r->grid_plan = next;
+        max_arg = 127;                         /* the letter, checked by grid_apply() */
+    } else
         return robot_refuse(r, ERR_KIND);
     min_arg = t->kind == ROBOT_TASK_STOP ? 0 : -max_arg;
     if (t->arg < min_arg || t->arg > max_arg ||
@@ -82,7 +96,19 @@ static void robot_start_next(robot_t *r, uint32_t now_ms)
     r->queue_count--;
     speedctl_reset(&r->speed_left);
     speedctl_reset(&r->speed_right);
-    if (t->kind == ROBOT_TASK_STOP) {
+    if (t->kind == ROBOT_TASK_GRID) {
+        /* re-centred on the grid from the estimate as it is now (grid_step);
+         * cannot fail: robot_offer_task() checked the command */
+        grid_prim_t prim;
+        (void)grid_step(&r->cfg->grid, &r->grid_pose, (uint8_t)t->arg, r->odom.x_mm, r->odom.y_mm,
+                        r->odom.theta_rad, &prim);
+        if (prim.kind == GRID_PRIM_STRAIGHT)
+            (void)motion_start_straight(&r->motion, &r->odom, prim.arg, speed_mm_s, now_ms);
+        else if (prim.kind == GRID_PRIM_ROTATE)
+            (void)motion_start_rotate(&r->motion, &r->odom, prim.arg, speed_mm_s, now_ms);
+        else
+            (void)motion_start_stop(&r->motion, &r->odom, 0, now_ms);
+    } else if (t->kind == ROBOT_TASK_STOP) {
         (void)motion_start_stop(&r->motion, &r->odom, (uint32_t)t->arg, now_ms);
     } else {
         /* one int -> float conversion for both kinds */
@@ -102,6 +128,20 @@ void robot_step(robot_t *r, const robot_input_t *in, robot_output_t *out)
     float vl_mm_s = 0.0f, vr_mm_s = 0.0f;
 
     odom_update(&r->odom, in->enc_left_ticks, in->enc_right_ticks, in->now_ms);
+    /* A2: a known tag resets the position estimate to it, heading kept */
+    float x_mm, y_mm;
+    uint8_t tag_fix = in->rfid_tag_id != TAGMAP_NO_TAG && r->cfg->tags &&
+                      tagmap_rectify(r->cfg->tags, in->rfid_tag_id, r->cfg->reader_offset_mm,
+                                     r->odom.theta_rad, &x_mm, &y_mm);
+    if (tag_fix) {
+        odom_set_pose(&r->odom, x_mm, y_mm, r->odom.theta_rad);
+        r->tags_read++;
+    }
+    /* A6: coordinate every 10 cm travelled and on every tag read */
+    out->coord_events = trigger_update(&r->trigger, odom_travel_mm(&r->odom, r->trig_left_ticks,
+                                                                     r->trig_right_ticks), tag_fix);
+    r->trig_left_ticks = r->odom.total_left_ticks;
+    r->trig_right_ticks = r->odom.total_right_ticks;
     if (in->has_task)
         (void)robot_offer_task(r, &in->task);
 
@@ -118,7 +158,7 @@ void robot_step(robot_t *r, const robot_input_t *in, robot_output_t *out)
         }
     }
 
-    if (r->active_kind == ROBOT_TASK_STRAIGHT || r->active_kind == ROBOT_TASK_ROTATE) {
+    if (r->active_kind != 0 && r->motion.kind != MOTION_STOP) {
         out->duty_left_permille = speedctl_step(&r->speed_left, vl_mm_s,
                                                 r->odom.v_left_mm_s, dt_ms);
         out->duty_right_permille = speedctl_step(&r->speed_right, vr_mm_s,
@@ -148,4 +188,9 @@ void robot_get_status(const robot_t *r, robot_status_t *s)
     s->queued = (int8_t)r->queue_count;
     s->last_error = r->last_error;
     s->rejected = r->rejected;
+    s->grid_col = r->has_grid ? (int8_t)r->grid_pose.col : -1;
+    s->grid_row = r->has_grid ? (int8_t)r->grid_pose.row : -1;
+    s->grid_heading = r->has_grid ? (int8_t)r->grid_pose.heading : -1;
+    s->tags_read = r->tags_read;
+    s->coord_events = (uint16_t)(r->trigger.travel_events + r->trigger.tag_events);
 }

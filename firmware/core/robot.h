@@ -6,18 +6,27 @@
  * All state lives in the caller-allocated robot_t; the configuration
  * (robot_cfg_t) is constant and may live in flash.
  *
- * Tasks (straight / rotate / stop) arrive numbered 0,1,2,...; the robot
- * accepts only task seq == next_task_seq (so lost or repeated radio messages
- * are harmless), queues up to ROBOT_TASK_QUEUE_LEN of them, and runs them in
- * order with the motion primitives of motion.h.
+ * Tasks (straight / rotate / stop / grid command) arrive numbered 0,1,2,...;
+ * the robot accepts only task seq == next_task_seq (so lost or repeated
+ * radio messages are harmless), queues up to ROBOT_TASK_QUEUE_LEN of them,
+ * and runs them in order with the motion primitives of motion.h. A grid
+ * command (paper 003) that would leave the grid is refused with ERR_RANGE.
+ *
+ * Each step (algorithms.md A10, step 3): odometry; if the RFID reader read a
+ * known tag, the position estimate is reset to it (A2: heading kept); the
+ * coordination trigger (A6) reports "10 cm travelled" and "tag read" events
+ * in robot_output_t.coord_events for the coordination layer above.
  */
 #ifndef ROBOT_H
 #define ROBOT_H
 
 #include <stdint.h>
+#include "grid.h"
+#include "motion.h"
 #include "odom.h"
 #include "speedctl.h"
-#include "motion.h"
+#include "tagmap.h"
+#include "trigger.h"
 
 /* Queue of tasks not yet started. RAM cost: 8 bytes per entry. */
 #define ROBOT_TASK_QUEUE_LEN 8
@@ -26,11 +35,12 @@
 #define ROBOT_TASK_STRAIGHT 1
 #define ROBOT_TASK_ROTATE   2
 #define ROBOT_TASK_STOP     3
+#define ROBOT_TASK_GRID     4   /* arg: 'F', 'L', 'R' or 'S' (grid.h) */
 
 typedef struct {
     int16_t seq;          /* task number, from 0 */
     int8_t  kind;         /* ROBOT_TASK_* */
-    int32_t arg;          /* STRAIGHT [mm], ROTATE [mrad] (+ = CCW), STOP [ms] */
+    int32_t arg;          /* STRAIGHT [mm], ROTATE [mrad] (+ = CCW), STOP [ms], GRID letter */
     int16_t speed_mm_s;   /* cruise wheel speed [mm/s], 0 = cfg default */
 } robot_task_t;
 
@@ -38,12 +48,17 @@ typedef struct {
     odom_cfg_t odom;
     speedctl_cfg_t speed;    /* same gains for both wheels */
     motion_cfg_t motion;
+    trigger_cfg_t trigger;   /* A6 coordination events */
+    grid_cfg_t grid;         /* cols == 0: no grid (grid tasks refused) */
+    const tagmap_t *tags;    /* RFID tag map; NULL: no reader. Not owned, must outlive */
+    float reader_offset_mm;  /* RFID reader ahead of the axle centre [mm] */
 } robot_cfg_t;
 
 typedef struct {
     uint32_t now_ms;             /* robot clock [ms]; wraps after 49 days */
     uint16_t enc_left_ticks;     /* free-running counter [ticks], wraps */
     uint16_t enc_right_ticks;
+    uint16_t rfid_tag_id;        /* tag the reader read since the last step, 0 = none */
     uint8_t  has_task;           /* 1 if a task message arrived since the last step */
     robot_task_t task;           /* valid when has_task */
 } robot_input_t;
@@ -51,6 +66,7 @@ typedef struct {
 typedef struct {
     int16_t duty_left_permille;  /* -1000..1000 */
     int16_t duty_right_permille;
+    uint8_t coord_events;        /* TRIGGER_TRAVEL | TRIGGER_TAG of this step (A6) */
 } robot_output_t;
 
 typedef struct {
@@ -63,7 +79,11 @@ typedef struct {
     int8_t  queued;
     int16_t last_error;                  /* ERR_*, 0 = none */
     int16_t rejected;                    /* task messages refused so far */
-} robot_status_t;
+    uint16_t tags_read;                  /* known tags read (each rectified the estimate) */
+    uint16_t coord_events;               /* A6 events so far (travel + tag) */
+    int8_t  grid_col, grid_row;          /* cell of the last grid command started, -1 = no grid */
+    int8_t  grid_heading;                /* GRID_N/E/S/W, -1 = no grid */
+} robot_status_t;   /* field order = lcmtypes/robot_status_t.lcm (robot_loop.c packs it) */
 
 /* The small fields first: on the AVR a field within 63 bytes of the
  * struct's start is one 2-byte instruction away from the pointer. */
@@ -72,7 +92,13 @@ typedef struct {
     uint8_t queue_head, queue_count;
     int8_t active_kind;
     int16_t next_task_seq, tasks_done, last_error, rejected;
+    uint8_t has_grid;                    /* cfg has a grid and the start is on it */
+    grid_pose_t grid_plan;               /* pose after every grid task taken so far */
+    grid_pose_t grid_pose;               /* target of the grid task started last */
+    uint16_t tags_read;
     robot_output_t last_out;
+    int32_t trig_left_ticks, trig_right_ticks;   /* wheel totals at the last trigger update */
+    trigger_t trigger;
     speedctl_t speed_left, speed_right;
     motion_t motion;
     odom_t odom;

@@ -23,6 +23,7 @@ int      hal_wait_tick(void);            /* 0 = tick started; <0 = stop the loop
 uint32_t hal_time_ms(void);              /* robot clock at the start of this tick [ms] */
 void     hal_encoders_read(uint16_t *left_ticks, uint16_t *right_ticks);
 void     hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille);
+uint16_t hal_rfid_read(void);            /* tag id read since the last tick, 0 = none */
 /* Copy one received radio message for ch into buf (LCM-encoded bytes);
  * returns its length, 0 if none is waiting, <0 if it did not fit. */
 int      hal_radio_recv(hal_channel_t ch, uint8_t *buf, uint16_t max_len);

@@ -36,8 +36,8 @@
 /* Encoded ftb_task_t [bytes]: hash 8, utime 8, seq 2, kind 1, arg 4, speed 2. */
 #define TASK_MSG_LEN 25
 /* Encoded ftb_robot_status_t [bytes]: hash 8, utime 8, robot_id 2, 5 floats
- * 20, 4 int16 8, 2 int8 2, 2 int16 4. */
-#define STATUS_MSG_LEN 52
+ * 20, 4 int16 8, 2 int8 2, 4 int16 8, 3 int8 3. */
+#define STATUS_MSG_LEN 59
 /* Largest radio message we take [bytes] (longer ones count as decode errors). */
 #define RADIO_BUF_LEN 48
 
@@ -102,22 +102,24 @@ static void receive_tasks(robot_loop_t *lp)
     }
 }
 
-/* robot_status_t, x_mm to rejected, has the same fields in the same order
- * as lcmtypes/robot_status_t.lcm after robot_id: 5 float, 4 int16, 2 int8,
- * 2 int16. send_status() writes each one byte-reversed from memory:
+/* robot_status_t, x_mm to grid_heading, has the same fields in the same
+ * order as lcmtypes/robot_status_t.lcm after robot_id: 5 float, 4 int16,
+ * 2 int8, 4 int16, 3 int8. send_status() writes each one byte-reversed from memory:
  * big-endian on the wire from a little-endian CPU, floats as their IEEE
  * 754 bits. One loop instead of a call per field. The checks below hold
  * the struct to that layout. */
-#define STATUS_N_FIELDS 13
+#define STATUS_N_FIELDS 18
 /* size of field i [bytes] */
-#define STATUS_FIELD_LEN(i) ((i) < 5 ? 4u : ((i) == 9 || (i) == 10) ? 1u : 2u)
+#define STATUS_FIELD_LEN(i) ((i) < 5 ? 4u : ((i) == 9 || (i) == 10 || (i) >= 15) ? 1u : 2u)
 #if !defined(__BYTE_ORDER__) || __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
 #error "send_status() packs robot_status_t from little-endian memory"
 #endif
 typedef char status_is_packed[offsetof(robot_status_t, duty_left_permille) == 20 &&
                               offsetof(robot_status_t, active_kind) == 28 &&
                               offsetof(robot_status_t, last_error) == 30 &&
-                              offsetof(robot_status_t, rejected) == 32 ? 1 : -1];
+                              offsetof(robot_status_t, rejected) == 32 &&
+                              offsetof(robot_status_t, coord_events) == 36 &&
+                              offsetof(robot_status_t, grid_heading) == 40 ? 1 : -1];
 
 static void send_status(robot_loop_t *lp, uint32_t now_ms)
 {
@@ -138,7 +140,7 @@ static void send_status(robot_loop_t *lp, uint32_t now_ms)
     p = put_be(p, HASH_LO(FTB_ROBOT_STATUS_T_HASH), 4);
     p = put_utime_us(p, now_ms);                               /* utime [us] */
     p = put_be(p, hal_robot_id(), 2);                          /* robot_id */
-    for (i = 0; i < STATUS_N_FIELDS; i++) {                    /* x_mm .. rejected */
+    for (i = 0; i < STATUS_N_FIELDS; i++) {                    /* x_mm .. grid_heading */
         const uint8_t *end = f + STATUS_FIELD_LEN(i);
         const uint8_t *next = end;
         while (end != f)
@@ -160,6 +162,7 @@ int robot_loop_step(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_c
     robot_output_t out;
     in.now_ms = hal_time_ms();
     hal_encoders_read(&in.enc_left_ticks, &in.enc_right_ticks);
+    in.rfid_tag_id = hal_rfid_read();
     if (!lp->started) {
         int rc = robot_init(&lp->robot, cfg, lcfg->start_x_mm, lcfg->start_y_mm,
                             lcfg->start_theta_rad, in.enc_left_ticks, in.enc_right_ticks,

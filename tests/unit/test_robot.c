@@ -12,16 +12,23 @@
 #include <math.h>
 #include <cmocka.h>
 
+#include <string.h>
+
 #include "robot.h"
 #include "err.h"
 
 #define PI_F 3.14159265f
 #define DEG_F (PI_F / 180.0f)
 
+/* a 7 x 7 grid of 170 mm cells from (0, 0); no tag map (tests add one) */
 static const robot_cfg_t cfg = {
     {30.0f, 120.0f, 1440, 1, 1, 4},
     {2.0f, 50.0f, 1.0f, 160.0f, 1000, 30},
-    {120.0f, 80.0f, 140.0f, 400.0f, 10.0f, 6.0f, 600.0f, 0.01f, 30.0f, 0.5f, 0.0015f, 5.0f}
+    {120.0f, 80.0f, 140.0f, 400.0f, 10.0f, 6.0f, 600.0f, 0.01f, 30.0f, 0.5f, 0.0015f, 5.0f},
+    {100.0f},
+    {7, 7, 170, 0, 0},
+    NULL,
+    0.0f
 };
 
 static robot_task_t task(int16_t seq, int8_t kind, int32_t arg, int16_t speed_mm_s)
@@ -190,9 +197,12 @@ static void plant_run_10ms(plant_t *p, const robot_output_t *out)
     p->now_ms += 10;
 }
 
-static void robot_tick(robot_t *r, plant_t *p, const robot_task_t *t, robot_output_t *out)
+static void robot_tick_tag(robot_t *r, plant_t *p, const robot_task_t *t, uint16_t tag,
+                           robot_output_t *out)
 {
     robot_input_t in;
+    memset(&in, 0, sizeof in);
+    in.rfid_tag_id = tag;
     in.now_ms = p->now_ms;
     in.enc_left_ticks = plant_ticks(p->pos_left_mm);
     in.enc_right_ticks = plant_ticks(p->pos_right_mm);
@@ -203,6 +213,11 @@ static void robot_tick(robot_t *r, plant_t *p, const robot_task_t *t, robot_outp
         in.task = task(0, 0, 0, 0);
     robot_step(r, &in, out);
     plant_run_10ms(p, out);
+}
+
+static void robot_tick(robot_t *r, plant_t *p, const robot_task_t *t, robot_output_t *out)
+{
+    robot_tick_tag(r, p, t, TAGMAP_NO_TAG, out);
 }
 
 static void test_idle_holds_duty_zero(void **state)
@@ -267,6 +282,127 @@ static void test_tasks_end_to_end(void **state)
     assert_true(fabsf(s.v_left_mm_s) <= 5.0f);
 }
 
+static void test_tag_read_rectifies_and_triggers(void **state)
+{
+    robot_t r;
+    plant_t p = {0};
+    robot_output_t out;
+    robot_status_t s;
+    robot_cfg_t c = cfg;
+    tagmap_t map;
+    tagmap_entry_t storage[4];
+    (void)state;
+    assert_int_equal(tagmap_init(&map, storage, 4), ERR_OK);
+    assert_int_equal(tagmap_add(&map, 5, 300, 40), ERR_OK);
+    c.tags = &map;
+    c.reader_offset_mm = 50.0f;
+    /* GIVEN a robot whose estimate is (250, 10) mm facing 90 deg */
+    assert_int_equal(robot_init(&r, &c, 250.0f, 10.0f, 90.0f * DEG_F, 0, 0, 0), ERR_OK);
+    /* WHEN its reader (50 mm ahead) reads tag 5 at (300, 40)
+     * THEN the axle estimate is the tag minus the offset: (300, -10), heading
+     *      kept at 90 deg, one tag counted, and a TAG coordination event */
+    robot_tick_tag(&r, &p, NULL, 5, &out);
+    robot_get_status(&r, &s);
+    assert_near(s.x_mm, 300.0f, 0.01f);
+    assert_near(s.y_mm, -10.0f, 0.01f);
+    assert_near(s.theta_rad, 90.0f * DEG_F, 1e-5f);
+    assert_int_equal(s.tags_read, 1);
+    assert_true(out.coord_events & TRIGGER_TAG);
+    /* WHEN an unknown tag 9 is read THEN nothing changes and no event */
+    robot_tick_tag(&r, &p, NULL, 9, &out);
+    robot_get_status(&r, &s);
+    assert_near(s.x_mm, 300.0f, 0.01f);
+    assert_int_equal(s.tags_read, 1);
+    assert_int_equal(out.coord_events, 0);
+}
+
+static void test_travel_trigger_every_100mm(void **state)
+{
+    robot_t r;
+    plant_t p = {0};
+    robot_output_t out;
+    robot_task_t t0 = task(0, ROBOT_TASK_STRAIGHT, 450, 0);
+    int k, travel = 0;
+    float at_mm[8];
+    (void)state;
+    assert_int_equal(robot_init(&r, &cfg, 0, 0, 0, 0, 0, 0), ERR_OK);
+    /* GIVEN a 450 mm straight WHEN it runs THEN a TRAVEL event fires each
+     *       time 100 mm more have been travelled: 4 events, near 100, 200,
+     *       300, 400 mm. Each event drops its overshoot (at most one step,
+     *       1.2 mm at 120 mm/s), as A6's reset says, so event k comes up to
+     *       k steps late. */
+    robot_tick(&r, &p, &t0, &out);
+    for (k = 0; k < 1000 && !(r.tasks_done == 1 && r.active_kind == 0); k++) {
+        robot_tick(&r, &p, NULL, &out);
+        if (out.coord_events & TRIGGER_TRAVEL) {
+            assert_true(travel < 8);
+            at_mm[travel++] = r.odom.x_mm;
+        }
+    }
+    assert_int_equal(travel, 4);
+    for (k = 0; k < 4; k++)
+        assert_true(at_mm[k] >= 100.0f * (float)(k + 1) - 0.01f &&
+                    at_mm[k] <= 100.0f * (float)(k + 1) + 1.3f * (float)(k + 1));
+}
+
+static void test_grid_commands(void **state)
+{
+    robot_t r;
+    plant_t p = {0};
+    robot_output_t out;
+    robot_status_t s;
+    const char *cmds = "FFRF";
+    int k;
+    (void)state;
+    /* GIVEN a robot on the centre of cell (0, 0) facing N */
+    p.x_mm = 85.0f;
+    p.y_mm = 85.0f;
+    p.theta_rad = 90.0f * DEG_F;
+    assert_int_equal(robot_init(&r, &cfg, 85.0f, 85.0f, 90.0f * DEG_F, 0, 0, 0), ERR_OK);
+    /* WHEN it gets F F R F THEN it ends on the centre of cell (1, 2) facing E
+     *      within 2 mm and 0.5 deg (odometry and truth), status (1, 2, E) */
+    for (k = 0; k < 4; k++) {
+        robot_task_t t = task((int16_t)k, ROBOT_TASK_GRID, cmds[k], 0);
+        robot_tick(&r, &p, &t, &out);
+    }
+    for (k = 0; k < 2000 && !(r.tasks_done == 4 && r.active_kind == 0); k++)
+        robot_tick(&r, &p, NULL, &out);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.tasks_done, 4);
+    assert_int_equal(s.grid_col, 1);
+    assert_int_equal(s.grid_row, 2);
+    assert_int_equal(s.grid_heading, GRID_E);
+    assert_near(s.x_mm, 255.0f, 2.0f);
+    assert_near(s.y_mm, 425.0f, 2.0f);
+    assert_near(s.theta_rad, 0.0f, 0.5f * DEG_F);
+    assert_near(p.x_mm, 255.0f, 2.0f);
+    assert_near(p.y_mm, 425.0f, 2.0f);
+    assert_near(p.theta_rad, 0.0f, 0.5f * DEG_F);
+}
+
+static void test_grid_command_off_grid_refused(void **state)
+{
+    robot_t r;
+    robot_status_t s;
+    (void)state;
+    /* GIVEN a robot in cell (0, 0) facing N */
+    assert_int_equal(robot_init(&r, &cfg, 85.0f, 85.0f, 90.0f * DEG_F, 0, 0, 0), ERR_OK);
+    /* WHEN it is sent L then F (west, off the grid)
+     * THEN L is taken, F refused with ERR_RANGE, seq stays at 1 */
+    assert_int_equal(offer(&r, 0, ROBOT_TASK_GRID, 'L', 0), ERR_OK);
+    assert_int_equal(offer(&r, 1, ROBOT_TASK_GRID, 'F', 0), ERR_RANGE);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.next_task_seq, 1);
+    assert_int_equal(s.rejected, 1);
+    assert_int_equal(s.last_error, ERR_RANGE);
+    /* AND a bad letter is refused too, and a good command is still taken */
+    assert_int_equal(offer(&r, 1, ROBOT_TASK_GRID, 'X', 0), ERR_RANGE);
+    assert_int_equal(offer(&r, 1, ROBOT_TASK_GRID, 'R', 0), ERR_OK);
+    robot_get_status(&r, &s);
+    assert_int_equal(s.next_task_seq, 2);
+    assert_int_equal(s.rejected, 2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -277,6 +413,10 @@ int main(void)
         cmocka_unit_test(test_bad_kind_and_range_refused),
         cmocka_unit_test(test_idle_holds_duty_zero),
         cmocka_unit_test(test_tasks_end_to_end),
+        cmocka_unit_test(test_tag_read_rectifies_and_triggers),
+        cmocka_unit_test(test_travel_trigger_every_100mm),
+        cmocka_unit_test(test_grid_commands),
+        cmocka_unit_test(test_grid_command_off_grid_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -247,6 +247,11 @@ static uint16_t avr_duty_to_ocr(int16_t duty_permille)
     return (uint16_t)(((uint32_t)mag * AVR_OCR_PER_PERMILLE_Q16) >> 16);
 }
 
+/* No RFID reader driver yet: a UART or SPI reader (e.g. an RDM6300 or an
+ * MFRC522) would report its tag id here. Until then the robot never reads
+ * a tag, and the tag map stays unused. */
+uint16_t hal_rfid_read(void) { return 0; }
+
 void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
 {
     uint8_t dir = PORTC & (uint8_t)~(AVR_DIR_LEFT | AVR_DIR_RIGHT);

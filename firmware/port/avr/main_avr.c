@@ -22,7 +22,14 @@ static const robot_cfg_t avr_robot_cfg = {
     /* motion: cruise, rotate, max [mm/s], accel [mm/s^2], min speed [mm/s],
      * kp_dist [1/s], kp_heading [(mm/s)/rad], kp_lateral [rad/mm], max steer [mm/s],
      * tol [mm], tol [rad], settle [mm/s] */
-    { 120.0f, 80.0f, 140.0f, 400.0f, 10.0f, 6.0f, 600.0f, 0.01f, 30.0f, 0.5f, 0.0015f, 5.0f }
+    { 120.0f, 80.0f, 140.0f, 400.0f, 10.0f, 6.0f, 600.0f, 0.01f, 30.0f, 0.5f, 0.0015f, 5.0f },
+    /* trigger: coordination every 100 mm travelled (A6) */
+    { 100.0f },
+    /* grid: paper 003's 7 x 7 cells of 170 mm, cell (0, 0) from (0, 0) */
+    { 7, 7, 170, 0, 0 },
+    /* tags: none until hal_rfid_read() has a reader behind it */
+    0,
+    0.0f
 };
 
 static const robot_loop_cfg_t avr_loop_cfg = {

@@ -27,6 +27,7 @@ typedef struct {               /* one hosted robot */
     char name[8];              /* "R03" */
     char ch_status[16];
     int32_t enc_left, enc_right;
+    uint16_t rfid_tag_id;      /* read during the last tick, 0 = none */
     double fault_exit_s;       /* < 0: none */
     rx_queue_t rx_task;
 } hosted_t;
@@ -68,6 +69,7 @@ static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
                 if (t.robots[i].robot_id == H.r[k].id) {
                     H.r[k].enc_left = t.robots[i].encoder.left_ticks;
                     H.r[k].enc_right = t.robots[i].encoder.right_ticks;
+                    H.r[k].rfid_tag_id = (uint16_t)t.robots[i].rfid_tag_id;
                     found++;
                     break;
                 }
@@ -209,6 +211,8 @@ void hal_encoders_read(uint16_t *left_ticks, uint16_t *right_ticks)
     *left_ticks = (uint16_t)H.r[H.cur].enc_left;
     *right_ticks = (uint16_t)H.r[H.cur].enc_right;
 }
+
+uint16_t hal_rfid_read(void) { return H.r[H.cur].rfid_tag_id; }
 
 void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
 {

@@ -19,6 +19,8 @@
 
 typedef struct {
     robot_cfg_t cfg;
+    tagmap_t tags;                               /* the scenario's tags, if any */
+    tagmap_entry_t tag_storage[TAGMAP_CAPACITY];
     robot_loop_cfg_t lcfg;
     robot_loop_t loop;
 } hosted_robot_t;
@@ -47,7 +49,8 @@ int main(int argc, char **argv)
         }
         const scn_robot_t *me = &scn.robots[idx];
         hosted_robot_t *h = &robots[k];
-        robot_cfg_from_model(&h->cfg, &scn.model, scn.tick_ms);
+        if (robot_cfg_from_scenario(&h->cfg, &h->tags, h->tag_storage, &scn))
+            return 2;
         h->lcfg = (robot_loop_cfg_t){ (float)me->x_mm, (float)me->y_mm, (float)me->theta_rad,
                                       (uint16_t)scn.status_period_ms };
         robot_loop_reset(&h->loop);

@@ -3,9 +3,13 @@
  * encoder resolution from the scenario's robot_model. */
 #include "robot_cfg_host.h"
 
-void robot_cfg_from_model(robot_cfg_t *cfg, const scn_robot_model_t *m, int tick_ms)
+#include <math.h>
+#include <stdio.h>
+
+int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *storage,
+                            const scenario_t *s)
 {
-    (void)tick_ms;
+    const scn_robot_model_t *m = &s->model;
     *cfg = (robot_cfg_t){
         .odom = { .wheel_radius_mm = (float)m->wheel_radius_mm,
                   .wheel_base_mm = (float)m->wheel_base_mm,
@@ -20,5 +24,22 @@ void robot_cfg_from_model(robot_cfg_t *cfg, const scn_robot_model_t *m, int tick
                     .kp_heading_mm_s_rad = 600.0f, .kp_lateral_rad_mm = 0.01f,
                     .max_steer_mm_s = 30.0f, .tol_dist_mm = 0.5f, .tol_angle_rad = 0.0015f,
                     .settle_speed_mm_s = 5.0f },
+        .trigger = { .period_mm = TRIGGER_DEFAULT_PERIOD_MM },
+        .reader_offset_mm = (float)s->rfid.reader_offset_mm,
     };
+    if (!scenario_grid_cfg(s, &cfg->grid))
+        cfg->grid.cols = 0;   /* no grid: grid tasks are refused */
+    if (!s->rfid.enabled)
+        return 0;
+    tagmap_init(tags, storage, TAGMAP_CAPACITY);
+    for (int i = 0; i < s->rfid.n_tags; i++) {
+        const scn_tag_t *t = &s->rfid.tags[i];
+        if (tagmap_add(tags, (uint16_t)t->id, (int32_t)lround(t->x_mm), (int32_t)lround(t->y_mm)) != 0) {
+            fprintf(stderr, "robot: %s: tag %d at (%g, %g) does not fit the firmware's tag map\n",
+                    s->file, t->id, t->x_mm, t->y_mm);
+            return -1;
+        }
+    }
+    cfg->tags = tags;
+    return 0;
 }

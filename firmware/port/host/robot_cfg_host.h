@@ -1,11 +1,16 @@
 /* robot_cfg_host: build the firmware configuration of a simulated robot
- * from the scenario's robot_model (a real robot has it as a const in flash). */
+ * from the scenario: robot_model, grid, RFID tags and reader (a real robot
+ * has it as a const in flash). */
 #ifndef ROBOT_CFG_HOST_H
 #define ROBOT_CFG_HOST_H
 
 #include "robot.h"
 #include "scenario.h"
 
-void robot_cfg_from_model(robot_cfg_t *cfg, const scn_robot_model_t *m, int tick_ms);
+/* Fill cfg; the tag map (if the scenario has tags) is built in *tags over
+ * storage (TAGMAP_CAPACITY entries), both owned by the caller and used by
+ * cfg for as long as it lives. 0, or -1 with a message on stderr. */
+int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *storage,
+                            const scenario_t *s);
 
 #endif

@@ -74,7 +74,7 @@ static int load_rfid(yc_t *L, const yaml_node_t *root, scenario_t *s)
 {
     static const char *const keys[] = { "radius_mm", "reader_offset_mm", "miss_probability",
                                         "false_read_probability", "pattern", "cell_centres",
-                                        "tags", NULL };
+                                        "tags", "heading_fix", "fix_at_entry", NULL };
     static const char *const pattern_keys[] = { "spacing_mm", "offset_mm", NULL };
     static const char *const tag_keys[] = { "id", "x_mm", "y_mm", NULL };
     scn_rfid_t *r = &s->rfid;
@@ -92,6 +92,8 @@ static int load_rfid(yc_t *L, const yaml_node_t *root, scenario_t *s)
         yc_get_num(L, n, "rfid", "miss_probability", 0, 0, 0, 1, &r->miss_probability) ||
         yc_get_num(L, n, "rfid", "false_read_probability", 0, 0, 0, 1, &r->false_read_probability) ||
         yc_get_bool(L, n, "rfid", "cell_centres", 0, &cells) ||
+        yc_get_bool(L, n, "rfid", "heading_fix", 0, &r->heading_fix) ||
+        yc_get_bool(L, n, "rfid", "fix_at_entry", 0, &r->fix_at_entry) ||
         yc_get_node(L, n, "rfid", "pattern", 0, YAML_MAPPING_NODE, &pattern) ||
         yc_get_node(L, n, "rfid", "tags", 0, YAML_SEQUENCE_NODE, &tags))
         return -1;

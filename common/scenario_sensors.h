@@ -25,6 +25,8 @@ typedef struct {
     double reader_offset_mm;       /* reader ahead of the axle centre, body x */
     double miss_probability;       /* a read that should fire does not */
     double false_read_probability; /* per robot and tick: a read of a random tag fires */
+    int heading_fix;               /* firmware also corrects its heading from fixes (headfix.h) */
+    int fix_at_entry;              /* a read puts the reader r before the tag centre, not on it */
     int n_tags;
     scn_tag_t tags[SCN_MAX_TAGS];
 } scn_rfid_t;

@@ -225,6 +225,8 @@ def main():
             procs.start(name, [os.path.join(BIN, "robot"), "--id", ",".join(map(str, group))]
                         + common, cpus=SIM_CPUS, env=env)
         procs.start("cc", [os.path.join(BIN, "cc")] + common + quiet, cpus=SIM_CPUS, env=env)
+        if info.get("camera") == "1":   # overhead camera emulator + tracker (sim/camera)
+            procs.start("camera", [os.path.join(BIN, "camera")] + common + quiet, cpus=SIM_CPUS, env=env)
         arena = procs.start("arena", [os.path.join(BIN, "arena"), "--speed", a.speed,
                                       "--summary", os.path.join(run_dir, "summary.json")]
                             + common + quiet, cpus=SIM_CPUS, env=env)

@@ -26,7 +26,8 @@ int robot_init(robot_t *r, const robot_cfg_t *cfg, float x_mm, float y_mm,
         speedctl_init(&r->speed_left, &cfg->speed) != ERR_OK ||
         speedctl_init(&r->speed_right, &cfg->speed) != ERR_OK ||
         motion_init(&r->motion, &cfg->motion) != ERR_OK ||
-        trigger_init(&r->trigger, &cfg->trigger) != ERR_OK)
+        trigger_init(&r->trigger, &cfg->trigger) != ERR_OK ||
+        headfix_init(&r->headfix, &cfg->headfix) != ERR_OK)
         return ERR_INVAL;
     odom_set_pose(&r->odom, x_mm, y_mm, theta_rad);
     r->has_grid = cfg->grid.cols > 0 &&
@@ -127,14 +128,17 @@ void robot_step(robot_t *r, const robot_input_t *in, robot_output_t *out)
     uint16_t dt_ms = (uint16_t)(dt32_ms > 1000u ? 1000u : dt32_ms);
     float vl_mm_s = 0.0f, vr_mm_s = 0.0f;
 
+    float x_mm = r->odom.x_mm, y_mm = r->odom.y_mm;
     odom_update(&r->odom, in->enc_left_ticks, in->enc_right_ticks, in->now_ms);
-    /* A2: a known tag resets the position estimate to it, heading kept */
-    float x_mm, y_mm;
+    headfix_travel(&r->headfix, r->odom.x_mm - x_mm, r->odom.y_mm - y_mm);
+    /* A2: a known tag resets the position estimate to it, heading kept
+     * (unless the headfix extension is on: see headfix.h) */
     uint8_t tag_fix = in->rfid_tag_id != TAGMAP_NO_TAG && r->cfg->tags &&
-                      tagmap_rectify(r->cfg->tags, in->rfid_tag_id, r->cfg->reader_offset_mm,
+                      tagmap_rectify(r->cfg->tags, in->rfid_tag_id,
+                                     r->cfg->reader_offset_mm + r->cfg->tag_entry_mm,
                                      r->odom.theta_rad, &x_mm, &y_mm);
     if (tag_fix) {
-        odom_set_pose(&r->odom, x_mm, y_mm, r->odom.theta_rad);
+        odom_set_pose(&r->odom, x_mm, y_mm, r->odom.theta_rad + headfix_at_fix(&r->headfix, x_mm, y_mm));
         r->tags_read++;
     }
     /* A6: coordinate every 10 cm travelled and on every tag read */

@@ -22,6 +22,7 @@
 
 #include <stdint.h>
 #include "grid.h"
+#include "headfix.h"
 #include "motion.h"
 #include "odom.h"
 #include "speedctl.h"
@@ -51,7 +52,13 @@ typedef struct {
     trigger_cfg_t trigger;   /* A6 coordination events */
     grid_cfg_t grid;         /* cols == 0: no grid (grid tasks refused) */
     const tagmap_t *tags;    /* RFID tag map; NULL: no reader. Not owned, must outlive */
+    headfix_cfg_t headfix;   /* heading from the way between fixes (our extension); gain 0 = off */
     float reader_offset_mm;  /* RFID reader ahead of the axle centre [mm] */
+    float tag_entry_mm;      /* where a read puts the reader: this far before the tag centre
+                                along the heading [mm]. 0 = on the centre (A2); the read
+                                radius r = a crossing through the centre (our extension:
+                                a read fires on entering the radius, so the reader is then
+                                r from the centre, mostly behind it) */
 } robot_cfg_t;
 
 typedef struct {
@@ -99,6 +106,7 @@ typedef struct {
     robot_output_t last_out;
     int32_t trig_left_ticks, trig_right_ticks;   /* wheel totals at the last trigger update */
     trigger_t trigger;
+    headfix_t headfix;
     speedctl_t speed_left, speed_right;
     motion_t motion;
     odom_t odom;

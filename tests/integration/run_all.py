@@ -307,9 +307,119 @@ def test_garbage_messages():
         check(all(r["tasks_done"] == r["tasks_total"] for r in s["robots"]), "robots still finished their tasks")
 
 
+# Reads a camera run's log (PyPI lcm + the generated types) and prints JSON:
+# per CAMERA_POSES message its frame time, publish time, frame_seq and the
+# error of each robot marker against SIM_TICK.truth[] at the frame's utime.
+CAMERA_LOG_READER = r"""
+import json, math, sys
+sys.path.insert(0, sys.argv[2])
+import lcm
+from ftb import sim_tick_t, camera_poses_t
+truth, frames, bad = {}, [], 0
+for ev in lcm.EventLog(sys.argv[1], "r"):
+    if ev.channel == "SIM_TICK":
+        m = sim_tick_t.decode(ev.data)
+        if m.tick >= 0:
+            truth[m.utime] = {t.robot_id: (t.x_mm, t.y_mm, t.theta_rad) for t in m.truth}
+    elif ev.channel == "CAMERA_POSES":
+        m = camera_poses_t.decode(ev.data)
+        errs = {}
+        for p in m.poses:
+            if p.robot_id and m.utime in truth and p.robot_id in truth[m.utime]:
+                x, y, th = truth[m.utime][p.robot_id]
+                dth = (p.theta_rad - th + math.pi) % (2 * math.pi) - math.pi
+                errs[p.robot_id] = [math.hypot(p.x_mm - x, p.y_mm - y), abs(math.degrees(dth)), p.has_heading]
+            bad += p.utime != m.utime
+        frames.append({"utime": m.utime, "pub": m.publish_utime, "seq": m.frame_seq,
+                       "known": m.utime in truth, "errs": errs})
+print(json.dumps({"frames": frames, "pose_utime_mismatch": bad}))
+"""
+
+
+def camera_frames(run_dir):
+    venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+    p = subprocess.run([venv_py, "-c", CAMERA_LOG_READER, os.path.join(run_dir, "bus.lcmlog"),
+                        os.path.join(ROOT, "build", "lcmtypes", "python")],
+                       capture_output=True, text=True, timeout=300)
+    check(p.returncode == 0, "camera log readable (exit %d) %s" % (p.returncode, p.stderr.strip()[-300:]))
+    return json.loads(p.stdout) if p.returncode == 0 else None
+
+
+def camera_frame_times(sim_s, tick_ms=10, fps=30.0):
+    """The utimes [us] of the ticks the camera works on (lockstep_takes_part, tick >= 1)."""
+    period_ms, out = 1000.0 / fps, []
+    for k in range(1, int(round(sim_s * 1000 / tick_ms))):
+        if math.floor(k * tick_ms / period_ms + 1e-9) != math.floor((k - 1) * tick_ms / period_ms + 1e-9):
+            out.append(k * tick_ms * 1000)
+    return out
+
+
+def test_camera():
+    """Camera at SPEED=max: 30 fps of poses within 5 mm of truth; with drops and latency, only frames seen, own time."""
+    limit_mm, limit_deg = 5.0, 2.0
+    rc, out, err, run_dir, s = run(scn("camera"))
+    check(rc == 0 and s is not None and s["result"] == "ok",
+          "camera run exits 0 (%d) %s" % (rc, err.strip()[-300:]))
+    if not s:
+        return
+    print("    realtime factor with the camera %.0fx, %.1f us per tick" % (s["realtime_factor"], s["time_per_tick_us"]["total"]))
+    got = camera_frames(run_dir)
+    if not got:
+        return
+    frames = got["frames"]
+    expect = camera_frame_times(s["sim_time_s"])
+    times = [f["utime"] for f in frames]
+    check(times == expect[:len(times)] and len(expect) - len(times) <= 1,
+          "a frame on every camera tick: %d frames, %d camera ticks" % (len(times), len(expect)))
+    fps = (len(times) - 1) / ((times[-1] - times[0]) * 1e-6) if len(times) > 1 else 0
+    check(abs(fps - 30) < 0.5, "CAMERA_POSES at 30 fps of simulated time: %.2f fps" % fps)
+    gaps = sorted(set(b - a for a, b in zip(times, times[1:])))
+    check(set(gaps) <= {30000, 40000}, "frame intervals are 30 or 40 ms (10 ms ticks): %s us" % gaps)
+    check(all(f["pub"] == f["utime"] for f in frames), "without latency each frame is published at its own time")
+    errs = [e for f in frames for e in f["errs"].values()]
+    complete = sum(len(f["errs"]) == 3 for f in frames)
+    check(complete == len(frames), "all 3 robots in every frame: %d of %d frames" % (complete, len(frames)))
+    worst_mm = max(e[0] for e in errs) if errs else 1e9
+    worst_deg = max(e[1] for e in errs if e[2]) if errs else 1e9
+    rms_mm = math.sqrt(sum(e[0] ** 2 for e in errs) / max(1, len(errs)))
+    check(worst_mm <= limit_mm, "tracked positions within %.0f mm of the truth at the frame's utime: "
+          "worst %.2f mm, rms %.2f mm over %d" % (limit_mm, worst_mm, rms_mm, len(errs)))
+    check(worst_deg <= limit_deg, "tracked headings within %.0f deg: worst %.2f deg" % (limit_deg, worst_deg))
+    check(got["pose_utime_mismatch"] == 0, "every pose carries its frame's utime")
+
+    # Faults: 20 % of the frames dropped, 100 ms latency.
+    with open(scn("camera")) as f:
+        text = f.read()
+    fault = os.path.join(RUNS, "camera_faults.yaml")
+    with open(fault, "w") as f:
+        f.write(text.replace("name: camera", "name: camera_faults")
+                + "  drop_probability: 0.2\n  latency_ms: 100\n")
+    rc, out, err, run_dir, s = run(fault)
+    check(rc == 0 and s is not None and s["result"] == "ok",
+          "camera fault run exits 0 (%d) %s" % (rc, err.strip()[-300:]))
+    got = s and camera_frames(run_dir)
+    if not got:
+        return
+    frames = got["frames"]
+    camera_ticks = camera_frame_times(s["sim_time_s"])
+    seqs = [f["seq"] for f in frames]
+    dropped = len(camera_ticks) - len(frames)
+    check(seqs == sorted(set(seqs)) and 0.1 < dropped / len(camera_ticks) < 0.35,
+          "frames published once each, in order, some dropped: %d of %d frames missing"
+          % (dropped, len(camera_ticks)))
+    check(all(f["utime"] == camera_ticks[f["seq"]] for f in frames if f["seq"] < len(camera_ticks)),
+          "each frame stamped with its own frame time (frame_seq -> camera tick)")
+    lat = [f["pub"] - f["utime"] for f in frames]
+    check(lat and min(lat) >= 100000 and max(lat) < 140000,
+          "published 100 ms after the frame, at the next camera tick: %d..%d us" % (min(lat), max(lat)))
+    errs = [e for f in frames for e in f["errs"].values()]
+    worst_mm = max(e[0] for e in errs) if errs else 1e9
+    check(worst_mm <= limit_mm, "delayed poses match the truth at the frame's own utime: worst %.2f mm" % worst_mm)
+
+
 TESTS = [test_square, test_log_readable, test_spy_decodes, test_straight_and_turn, test_determinism, test_process_layouts_agree, test_rfid_geometry,
          test_noise_determinism, test_bad_scenarios,
-         test_robot_dies, test_garbage_messages]
+         test_robot_dies, test_garbage_messages, test_camera]
 
 
 def main():

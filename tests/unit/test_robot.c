@@ -28,6 +28,8 @@ static const robot_cfg_t cfg = {
     {100.0f},
     {7, 7, 170, 0, 0},
     NULL,
+    {0.0f, 250.0f, 0.26f},
+    0.0f,
     0.0f
 };
 

@@ -29,6 +29,10 @@ static const robot_cfg_t avr_robot_cfg = {
     { 7, 7, 170, 0, 0 },
     /* tags: none until hal_rfid_read() has a reader behind it */
     0,
+    /* headfix: off (gain 0); chord >= 250 mm, <= 15 deg a fix */
+    { 0.0f, 250.0f, 0.26f },
+    /* reader offset ahead of the axle [mm]; tag entry correction [mm] (0: A2) */
+    0.0f,
     0.0f
 };
 

@@ -25,7 +25,11 @@ int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *st
                     .max_steer_mm_s = 30.0f, .tol_dist_mm = 0.5f, .tol_angle_rad = 0.0015f,
                     .settle_speed_mm_s = 5.0f },
         .trigger = { .period_mm = TRIGGER_DEFAULT_PERIOD_MM },
+        /* our heading-from-fixes extension (headfix.h), if the scenario asks */
+        .headfix = { .gain = s->rfid.heading_fix ? 0.5f : 0.0f, .min_chord_mm = 250.0f,
+                     .max_rad = 0.26f },
         .reader_offset_mm = (float)s->rfid.reader_offset_mm,
+        .tag_entry_mm = s->rfid.fix_at_entry ? (float)s->rfid.radius_mm : 0.0f,
     };
     if (!scenario_grid_cfg(s, &cfg->grid))
         cfg->grid.cols = 0;   /* no grid: grid tasks are refused */

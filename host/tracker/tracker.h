@@ -1,0 +1,116 @@
+/* tracker: overhead-camera marker tracker (paper 003's "visual GPS"), a C
+ * interface over OpenCV (C++ inside, see tracker.cpp).
+ *
+ * It finds the flat white shape markers in a frame (triangle = robot 1,
+ * pentagon = robot 2, hexagon = robot 3, rectangle = object, square =
+ * reference), names each by the vertex count of its outline, and gives its
+ * world position, heading (from the dark dot off-centre toward the front,
+ * see sim/camera/README.md), grid cell and a quality figure.
+ *
+ * Two methods, chosen in tracker_cfg_t.method:
+ *   TRK_METHOD_CALIBRATED (default): the outline's pixels are undistorted
+ *     with the camera intrinsics, cast as rays and cut with the marker's own
+ *     plane (its height above the floor, so parallax is removed); centre =
+ *     area centroid of that world outline, heading = the outline's n-fold
+ *     symmetry angle, made unique by the dot. Needs intrinsics and a pose:
+ *     tracker_set_pose() or tracker_calibrate_points().
+ *   TRK_METHOD_PAPER: paper 003 as written: centre = bounding-box centre in
+ *     pixels, cell and position from p_cell (pixels per cell) and the
+ *     reference square's centre (tracker_calibrate_reference()); heading =
+ *     direction from that centre to the dot in the image. For comparison.
+ *
+ * Frames: 8-bit gray (channels 1) or BGR (channels 3), any stride. A frame
+ * whose size is not cfg width x height is refused with an error, as is a
+ * NULL pointer or a stride too small. Thread-compatible: one tracker per
+ * thread. No global state.
+ */
+#ifndef TRACKER_H
+#define TRACKER_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Shapes: the values of camera_pose_t.SHAPE_* */
+enum { TRK_NONE = 0, TRK_TRIANGLE = 1, TRK_SQUARE = 2, TRK_RECTANGLE = 3, TRK_PENTAGON = 4,
+       TRK_HEXAGON = 5, TRK_N_SHAPES = 6 };
+enum { TRK_METHOD_CALIBRATED = 0, TRK_METHOD_PAPER = 1 };
+/* Errors (negative returns) */
+enum { TRK_OK = 0, TRK_ERR_ARG = -1, TRK_ERR_SIZE = -2, TRK_ERR_CALIB = -3 };
+
+typedef struct {
+    int width_px, height_px;   /* expected frame size; 0 = accept any */
+    int channels;              /* 1 gray, 3 BGR */
+    int method;                /* TRK_METHOD_* */
+    /* camera intrinsics (from cv::calibrateCamera, or the emulator's model) */
+    double fx_px, fy_px, cx_px, cy_px;
+    double k1, k2, p1, p2, k3; /* OpenCV distortion coefficients */
+    /* markers */
+    double marker_height_mm[TRK_N_SHAPES];   /* plane of each shape above the floor [mm] */
+    double marker_area_mm2[TRK_N_SHAPES];    /* expected area, for quality (0 = unknown) */
+    double threshold;          /* gray level between floor and marker (128) */
+    double min_area_px;        /* smaller outlines are ignored (paper: 100 px^2) */
+    double eps_frac;           /* approxPolyDP tolerance, fraction of the perimeter (0.04) */
+    /* grid for the cell numbers */
+    double cell_mm, grid_x0_mm, grid_y0_mm;
+    int grid_cols, grid_rows;
+    /* reference square (paper method) */
+    double ref_side_mm;        /* its side [mm] */
+    int ref_col, ref_row;      /* its cell */
+} tracker_cfg_t;
+
+typedef struct {
+    int shape;                 /* TRK_* */
+    int robot_id;              /* by shape: 1, 2, 3; 0 otherwise */
+    double u_px, v_px;         /* image position of the centre (distorted image) */
+    double x_mm, y_mm;         /* world position of the marker centre */
+    int has_heading;
+    double theta_rad;          /* (-pi, pi], CCW from +x */
+    int col, row;              /* grid cell; -1 outside */
+    double quality;            /* 0..1 */
+    double area_px;            /* outline area in the image [px^2] */
+} tracker_marker_t;
+
+typedef struct tracker tracker_t;
+
+/* Defaults for the fields a caller rarely sets (threshold, eps, areas...). */
+void tracker_cfg_defaults(tracker_cfg_t *cfg);
+
+/* NULL on a bad configuration, with the reason in err. */
+tracker_t *tracker_create(const tracker_cfg_t *cfg, char *err, int err_len);
+void tracker_destroy(tracker_t *t);
+
+/* The camera pose: world point X maps to camera coordinates R X + t
+ * (R row-major; camera x right, y down, z along the optical axis). */
+int tracker_set_pose(tracker_t *t, const double R[9], const double t_mm[3]);
+
+/* The camera pose from n >= 4 floor points (world x, y at z = 0) and their
+ * pixel positions in the (distorted) image: cv::solvePnP. *rms_px, if not
+ * NULL, gets the reprojection error. */
+int tracker_calibrate_points(tracker_t *t, const double *world_xy_mm, const double *image_uv_px,
+                             int n, double *rms_px);
+
+/* Paper method: find the reference square in a frame (it must be the only
+ * square) and take p_cell = its bounding-box width * cell_mm / ref_side_mm
+ * and its bounding-box centre. world_x/y_mm: the square's centre. */
+int tracker_calibrate_reference(tracker_t *t, const uint8_t *img, int width, int height, int stride,
+                                double ref_x_mm, double ref_y_mm);
+
+/* Detect markers; writes at most max of them to out and their number to *n
+ * (all found, even beyond max, are counted in *n only up to max). */
+int tracker_detect(tracker_t *t, const uint8_t *img, int width, int height, int stride,
+                   tracker_marker_t *out, int max, int *n);
+
+/* The last error's text ("frame is 320x240, expected 640x480"). */
+const char *tracker_error(const tracker_t *t);
+
+/* Shape name ("triangle") for messages. */
+const char *tracker_shape_name(int shape);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,320 @@
+/* camera: the overhead camera of paper 003, emulated, with its tracker, as
+ * one lockstep participant named CAMERA (architecture.md sections 3-4).
+ *
+ *   camera --scenario FILE [--lcm URL] [--quiet] [--save-frames DIR]
+ *
+ * On each SIM_TICK in which a new frame period (1000/fps ms) begins
+ * (lockstep_takes_part(), the rule the arena applies too) it renders a frame
+ * from the tick's ground truth (truth[] = the poses at the tick's utime,
+ * sim/camera/render.cpp), runs the tracker library on it in this same
+ * process (host/tracker: one process keeps the bus quiet, every process on
+ * the udpm group wakes for every message), publishes CAMERA_POSES (and
+ * CAMERA_IMAGE, a JPEG under 60 KB, if the scenario asks), then acks on
+ * SIM_ACK_CAMERA. Tick 0, the start barrier, is only acked; a repeated tick
+ * gets the stored ack again; tick -1 ends the process.
+ *
+ * Faults (scenario camera section): a dropped frame (drop_probability, from
+ * the camera's own seeded generator) publishes nothing; with latency_ms the
+ * poses of frame k are published at the first camera tick at or after
+ * utime_k + latency, still stamped with utime_k. The tracker is calibrated
+ * at start as a real set-up would be: intrinsics from the camera model (what
+ * cv::calibrateCamera gives), the pose by solvePnP on the grid's corner
+ * points as seen in the image (surveyed points, 0.2 px measuring noise).
+ *
+ * --save-frames DIR writes every rendered frame as DIR/frame_NNNNNN.png
+ * with the detections drawn (outline centre, heading, shape and cell).
+ * Exit status: 0 end of run, 1 tracker failure, 2 bad arguments or
+ * scenario, 3 LCM error.
+ */
+#include <lcm/lcm.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <deque>
+#include <string>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+extern "C" {   /* C headers without their own guards */
+#include "bus.h"
+#include "cli.h"
+#include "lockstep.h"
+#include "scenario.h"
+}
+#include "ftb_camera_image_t.h"
+#include "ftb_camera_poses_t.h"
+#include "ftb_sim_ack_t.h"
+#include "ftb_sim_tick_t.h"
+#include "render.h"
+#include "tracker.h"
+
+#define MAX_MARKERS 64
+#define IMAGE_MAX_BYTES 60000
+#define SURVEY_NOISE_PX 0.2
+
+namespace {
+
+struct Frame {                  /* poses waiting for their publish time */
+    int64_t utime, due_utime;
+    int32_t seq;
+    float detect_ms;
+    std::vector<ftb_camera_pose_t> poses;
+};
+
+struct Camera {
+    scenario_t scn;
+    lcm_t *lcm = nullptr;
+    cam_render_t *render = nullptr;
+    tracker_t *tracker = nullptr;
+    cam_rng_t faults;           /* drops and survey noise: the camera's own stream */
+    const char *save_dir = nullptr;
+    int quiet = 0, ended = 0, have_tick = 0, failed = 0;
+    int32_t tick = -1, acked_tick = -1, seq = 0;
+    int64_t utime = 0;
+    std::vector<cam_body_t> truth;
+    ftb_sim_ack_t ack;
+    std::deque<Frame> pending;
+    long rendered = 0, dropped = 0, published = 0, markers = 0;
+    double detect_ms_sum = 0;
+};
+
+Camera *g;   /* for the LCM callback only */
+
+void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *)
+{
+    ftb_sim_tick_t t;
+    if (ftb_sim_tick_t_decode(rb->data, 0, (int)rb->data_size, &t) < 0) {
+        bus_bad_message("camera", channel, (int)rb->data_size);
+        return;
+    }
+    Camera *c = g;
+    double period_ms = 1000.0 / c->scn.camera.fps;
+    if (t.tick < 0) {
+        c->ended = 1;
+    } else if (t.tick == c->acked_tick) {
+        ftb_sim_ack_t_publish(c->lcm, "SIM_ACK_CAMERA", &c->ack);   /* our ack went missing */
+    } else if (t.tick > c->tick && lockstep_takes_part(t.tick, c->scn.tick_ms, period_ms)) {
+        c->tick = t.tick;
+        c->utime = t.utime;
+        c->have_tick = 1;
+        c->truth.clear();
+        for (int i = 0; i < t.n_robots; i++)
+            c->truth.push_back(cam_body_t{ t.truth[i].robot_id, t.truth[i].x_mm, t.truth[i].y_mm,
+                                           t.truth[i].theta_rad });
+    }
+    ftb_sim_tick_t_decode_cleanup(&t);
+}
+
+void save_frame(Camera *c, const uint8_t *px, int stride, const tracker_marker_t *m, int n)
+{
+    const scn_camera_t *k = &c->scn.camera;
+    cv::Mat gray(k->height_px, k->width_px, CV_8UC1, (void *)px, (size_t)stride), bgr;
+    cv::cvtColor(gray, bgr, cv::COLOR_GRAY2BGR);
+    for (int i = 0; i < n; i++) {
+        cv::Point2d p(m[i].u_px, m[i].v_px);
+        cv::Scalar col = m[i].robot_id ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 160, 255);
+        cv::circle(bgr, p, 3, col, 1, cv::LINE_AA);
+        if (m[i].has_heading)   /* image rows run along world -y */
+            cv::line(bgr, p, p + 25.0 * cv::Point2d(cos(m[i].theta_rad), -sin(m[i].theta_rad)),
+                     cv::Scalar(0, 0, 255), 1, cv::LINE_AA);
+        char label[64];
+        snprintf(label, sizeof label, "%s (%d,%d)", tracker_shape_name(m[i].shape), m[i].col, m[i].row);
+        cv::putText(bgr, label, p + cv::Point2d(8, -8), cv::FONT_HERSHEY_SIMPLEX, 0.35, col, 1,
+                    cv::LINE_AA);
+    }
+    char path[512];
+    snprintf(path, sizeof path, "%s/frame_%06d.png", c->save_dir, (int)c->seq);
+    bool ok = false;
+    try {
+        ok = cv::imwrite(path, bgr);
+    } catch (const cv::Exception &) {
+        ok = false;
+    }
+    if (!ok) {
+        fprintf(stderr, "camera: cannot write %s: frames are no longer saved\n", path);
+        c->save_dir = nullptr;
+    }
+}
+
+void publish_image(Camera *c, const uint8_t *px, int stride)
+{
+    const scn_camera_t *k = &c->scn.camera;
+    cv::Mat gray(k->height_px, k->width_px, CV_8UC1, (void *)px, (size_t)stride);
+    std::vector<uint8_t> buf;
+    for (int q = k->jpeg_quality; q >= 5; q -= 10) {   /* the bus carries < 64 KB a message */
+        cv::imencode(".jpg", gray, buf, { cv::IMWRITE_JPEG_QUALITY, q });
+        if (buf.size() <= IMAGE_MAX_BYTES)
+            break;
+    }
+    if (buf.size() > IMAGE_MAX_BYTES)
+        return;
+    ftb_camera_image_t m = { c->utime, c->seq, (int16_t)k->width_px, (int16_t)k->height_px,
+                             FTB_CAMERA_IMAGE_T_FORMAT_JPEG, (int32_t)buf.size(), buf.data() };
+    ftb_camera_image_t_publish(c->lcm, "CAMERA_IMAGE", &m);
+}
+
+/* Render, track and queue the frame of the current tick. 0, or -1 on a
+ * tracker failure (named on stderr). */
+int take_frame(Camera *c)
+{
+    const scn_camera_t *k = &c->scn.camera;
+    int32_t seq = c->seq;
+    if (k->drop_probability > 0 && cam_rng_uniform(&c->faults) < k->drop_probability) {
+        c->dropped++;
+        c->seq++;
+        return 0;
+    }
+    int stride, n = 0;
+    const uint8_t *px = cam_render_frame(c->render, c->truth.data(), (int)c->truth.size(), &stride);
+    tracker_marker_t m[MAX_MARKERS];
+    double t0 = bus_wall_s();
+    if (tracker_detect(c->tracker, px, k->width_px, k->height_px, stride, m, MAX_MARKERS, &n)) {
+        fprintf(stderr, "camera: frame %d: %s\n", (int)seq, tracker_error(c->tracker));
+        return -1;
+    }
+    Frame f{ c->utime, c->utime + (int64_t)llround(k->latency_ms * 1000.0), seq,
+             (float)((bus_wall_s() - t0) * 1e3), {} };
+    for (int i = 0; i < n; i++)
+        f.poses.push_back(ftb_camera_pose_t{
+            c->utime, (int8_t)m[i].shape, (int16_t)m[i].robot_id, (float)m[i].x_mm,
+            (float)m[i].y_mm, (int8_t)m[i].has_heading, (float)m[i].theta_rad, (int16_t)m[i].col,
+            (int16_t)m[i].row, (float)m[i].u_px, (float)m[i].v_px, (float)m[i].quality });
+    c->rendered++;
+    c->markers += n;
+    c->detect_ms_sum += f.detect_ms;
+    if (c->save_dir)
+        save_frame(c, px, stride, m, n);
+    if (k->publish_image)
+        publish_image(c, px, stride);
+    c->pending.push_back(f);
+    c->seq++;
+    return 0;
+}
+
+/* Publish, oldest first, every queued frame whose time has come. */
+void publish_due(Camera *c)
+{
+    const scn_camera_t *k = &c->scn.camera;
+    while (!c->pending.empty() && c->pending.front().due_utime <= c->utime) {
+        Frame &f = c->pending.front();
+        ftb_camera_poses_t m = { f.utime, c->utime, f.seq, (int16_t)k->width_px,
+                                 (int16_t)k->height_px, f.detect_ms, (int16_t)f.poses.size(),
+                                 f.poses.data() };
+        ftb_camera_poses_t_publish(c->lcm, "CAMERA_POSES", &m);
+        c->published++;
+        c->pending.pop_front();
+    }
+}
+
+/* Intrinsics from the model; pose by solvePnP on the surveyed grid corners. */
+int calibrate(Camera *c)
+{
+    tracker_cfg_t cfg;
+    char err[256];
+    cam_tracker_cfg(&c->scn, TRK_METHOD_CALIBRATED, &cfg);
+    c->tracker = tracker_create(&cfg, err, sizeof err);
+    if (!c->tracker) {
+        fprintf(stderr, "camera: %s: %s\n", c->scn.file, err);
+        return -1;
+    }
+    std::vector<double> world(2 * 4096), image(2 * 4096);
+    int n = cam_render_survey_points(c->render, world.data(), image.data(), 4096);
+    for (int i = 0; i < 2 * n; i++) {   /* measuring the points in the image: 0.2 px (1 sigma) */
+        double u1 = 1.0 - cam_rng_uniform(&c->faults), u2 = cam_rng_uniform(&c->faults);
+        image[i] += SURVEY_NOISE_PX * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2);
+    }
+    double rms;
+    if (tracker_calibrate_points(c->tracker, world.data(), image.data(), n, &rms)) {
+        fprintf(stderr, "camera: %s: calibration from %d grid corners in view: %s\n",
+                c->scn.file, n, tracker_error(c->tracker));
+        return -1;
+    }
+    if (!c->quiet)
+        fprintf(stderr, "camera: calibrated on %d grid corners, reprojection %.2f px rms\n", n, rms);
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    static Camera cam;
+    Camera *c = g = &cam;
+    std::vector<char *> args;   /* --save-frames is ours; the rest is cli.h's */
+    for (int i = 0; i < argc; i++) {
+        if (!strcmp(argv[i], "--save-frames")) {
+            if (i + 1 >= argc) {
+                fprintf(stderr, "camera: --save-frames needs a directory\n");
+                return 2;
+            }
+            c->save_dir = argv[++i];
+        } else {
+            args.push_back(argv[i]);
+        }
+    }
+    cli_t cli;
+    cli_parse(&cli, (int)args.size(), args.data(), "camera");
+    cli_load_scenario(&cli, &c->scn, "camera");
+    c->quiet = cli.quiet;
+    if (!c->scn.camera.enabled) {
+        fprintf(stderr, "camera: %s: the scenario has no camera section\n", c->scn.file);
+        return 2;
+    }
+    char err[512];
+    c->render = cam_render_create(&c->scn, c->scn.seed, err, sizeof err);
+    if (!c->render) {
+        fprintf(stderr, "camera: %s\n", err);
+        return 2;
+    }
+    c->faults.s = c->scn.seed * 0x2545F4914F6CDD1DULL + 0x64726f70ULL;   /* "drop" */
+    if (calibrate(c))
+        return 2;
+    c->lcm = lcm_create(cli.lcm_url);
+    if (!c->lcm) {
+        fprintf(stderr, "camera: cannot open LCM at %s\n", cli.lcm_url);
+        return 3;
+    }
+    lcm_subscribe(c->lcm, "SIM_TICK", on_tick, nullptr);
+    double last_rx = bus_wall_s();
+    while (!c->ended && !c->failed) {
+        int rc = lcm_handle_timeout(c->lcm, 100);
+        if (rc < 0) {
+            fprintf(stderr, "camera: LCM receive failed\n");
+            return 3;
+        }
+        if (rc > 0)
+            last_rx = bus_wall_s();
+        else if (bus_wall_s() - last_rx > 10.0 + c->scn.ack_timeout_s) {
+            fprintf(stderr, "camera: no SIM_TICK for %.0f s: is the arena running?\n",
+                    bus_wall_s() - last_rx);
+            return 3;
+        }
+        if (!c->have_tick)
+            continue;
+        c->have_tick = 0;
+        if (c->tick > 0) {   /* tick 0 is the start barrier: ack only */
+            if (take_frame(c)) {
+                c->failed = 1;
+                break;
+            }
+            publish_due(c);
+        }
+        c->ack = ftb_sim_ack_t{ c->utime, c->tick, 0, 0, nullptr, nullptr };
+        ftb_sim_ack_t_publish(c->lcm, "SIM_ACK_CAMERA", &c->ack);
+        c->acked_tick = c->tick;
+    }
+    if (!c->quiet)
+        fprintf(stderr, "camera: %ld frames rendered, %ld dropped, %ld published (%ld still "
+                        "delayed at the end), %.1f markers a frame, detection %.3f ms mean\n",
+                c->rendered, c->dropped, c->published, (long)c->pending.size(),
+                c->rendered ? (double)c->markers / c->rendered : 0.0,
+                c->rendered ? c->detect_ms_sum / c->rendered : 0.0);
+    cam_render_destroy(c->render);
+    tracker_destroy(c->tracker);
+    lcm_destroy(c->lcm);
+    return c->failed ? 1 : 0;
+}

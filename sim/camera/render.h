@@ -1,0 +1,76 @@
+/* render: the overhead camera emulator's image synthesis (C interface over
+ * OpenCV, see render.cpp), and the tracker configuration that matches it.
+ *
+ * A frame is rendered from the ground-truth poses with the scenario's camera
+ * model (scenario_camera.h): a pinhole at height_mm over the arena with
+ * optional tilt, OpenCV radial distortion k1/k2, Gaussian optical blur,
+ * exposure gain and Gaussian pixel noise. Everything is drawn in 3-D: the
+ * floor with its grid lines, the walls, the reference square (flat on the
+ * floor), the object, each robot's body (a box) and its marker on top at
+ * marker_height_mm, so parallax is real. Markers: the robot with id 1 wears
+ * a triangle, 2 a pentagon, 3 a hexagon (a vertex pointing forward), the
+ * object a rectangle (long side along its axis); each has a dark dot of
+ * dot_radius_mm, dot_offset_mm ahead of its centre; robots with other ids
+ * wear none.
+ *
+ * All randomness (the noise) comes from the renderer's own generator seeded
+ * at creation: the same seed and poses give the same frames, bit for bit.
+ */
+#ifndef RENDER_H
+#define RENDER_H
+
+#include <stdint.h>
+
+#include "tracker.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#include "scenario.h"
+
+/* splitmix64: small deterministic generator, one per user (no global state) */
+typedef struct {
+    uint64_t s;
+} cam_rng_t;
+uint64_t cam_rng_next(cam_rng_t *r);
+double cam_rng_uniform(cam_rng_t *r);   /* [0, 1) */
+
+typedef struct {
+    int id;                      /* robot id (decides the marker); 0 = no marker */
+    double x_mm, y_mm;           /* axle centre, world frame */
+    double theta_rad;            /* heading */
+} cam_body_t;
+
+typedef struct cam_render cam_render_t;
+
+/* NULL with err on a camera that cannot be built (no camera section...). */
+cam_render_t *cam_render_create(const scenario_t *s, uint64_t seed, char *err, int err_len);
+void cam_render_destroy(cam_render_t *r);
+
+/* Render the frame for these robot poses; returns the gray pixels (valid
+ * until the next call), *stride bytes per row. */
+const uint8_t *cam_render_frame(cam_render_t *r, const cam_body_t *robots, int n, int *stride);
+
+/* World point -> pixel (distorted image); 0, or -1 if behind the camera. */
+int cam_render_project(const cam_render_t *r, double x_mm, double y_mm, double z_mm,
+                       double *u_px, double *v_px);
+
+/* The grid's corner points on the floor that the camera sees and their
+ * pixels: the surveyed points a calibration would use. Returns the count. */
+int cam_render_survey_points(const cam_render_t *r, double *world_xy_mm, double *image_uv_px,
+                             int max);
+
+/* Centre of the reference square on the floor [mm]. */
+void cam_render_reference(const cam_render_t *r, double *x_mm, double *y_mm);
+
+/* The tracker configuration that goes with the scenario's camera: frame
+ * size, the intrinsics a calibration would give (the emulator's own), the
+ * marker planes and areas, the grid and the reference square. */
+void cam_tracker_cfg(const scenario_t *s, int method, tracker_cfg_t *cfg);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

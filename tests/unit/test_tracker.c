@@ -1,0 +1,393 @@
+/* test_tracker: the marker tracker (host/tracker) on synthetic images.
+ *
+ * The images are drawn here, independently of the emulator: a pinhole
+ * camera 1600 mm over (600, 600) looking straight down (f = 500 px, no
+ * distortion, so polygons stay polygons), each marker a white polygon at
+ * its height with a dark dot toward its front, 4 x 4 supersampled on a
+ * dark floor. Checked with numbers: each shape named, square vs rectangle,
+ * centre within 1 mm and heading within 1 degree, parallax removed for a
+ * raised marker, a marker half out of frame not reported, two touching
+ * markers never reported as one wrong marker, nothing found on an empty,
+ * an all-black and an all-white frame, BGR input, the paper's method, and
+ * clear errors for a frame of the wrong size or no frame at all.
+ */
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "tracker.h"
+
+#define W 640
+#define H 480
+#define F_PX 500.0
+#define CAM_X 600.0
+#define CAM_Y 600.0
+#define CAM_Z 1600.0
+#define ROBOT_Z 42.0
+#define R_MM 40.0
+#define FLOOR 60
+#define WHITE 230
+#define DARK 40
+
+static uint8_t img[H][W];
+
+static void project(double x, double y, double z, double *u, double *v)
+{
+    *u = (W - 1) / 2.0 + F_PX * (x - CAM_X) / (CAM_Z - z);
+    *v = (H - 1) / 2.0 - F_PX * (y - CAM_Y) / (CAM_Z - z);
+}
+
+static int inside(const double *pu, const double *pv, int n, double u, double v)
+{
+    int in = 0;
+    for (int i = 0, j = n - 1; i < n; j = i++)
+        if ((pv[i] > v) != (pv[j] > v) &&
+            u < (pu[j] - pu[i]) * (v - pv[i]) / (pv[j] - pv[i]) + pu[i])
+            in = !in;
+    return in;
+}
+
+/* Fill a world polygon at height z with level, 4 x 4 supersampled. */
+static void fill(const double *x, const double *y, int n, double z, int level)
+{
+    double pu[64], pv[64], u0 = 1e9, u1 = -1e9, v0 = 1e9, v1 = -1e9;
+    for (int i = 0; i < n; i++) {
+        project(x[i], y[i], z, &pu[i], &pv[i]);
+        u0 = fmin(u0, pu[i]), u1 = fmax(u1, pu[i]), v0 = fmin(v0, pv[i]), v1 = fmax(v1, pv[i]);
+    }
+    for (int r = (int)fmax(0, floor(v0) - 1); r <= (int)fmin(H - 1, ceil(v1) + 1); r++)
+        for (int c = (int)fmax(0, floor(u0) - 1); c <= (int)fmin(W - 1, ceil(u1) + 1); c++) {
+            int hits = 0;
+            for (int s = 0; s < 16; s++)
+                hits += inside(pu, pv, n, c - 0.375 + 0.25 * (s % 4), r - 0.375 + 0.25 * (s / 4));
+            img[r][c] = (uint8_t)((img[r][c] * (16 - hits) + level * hits) / 16);
+        }
+}
+
+static void regular(double cx, double cy, double th, double radius, int n, double z, int level)
+{
+    double x[64], y[64];
+    for (int k = 0; k < n; k++) {
+        x[k] = cx + radius * cos(th + 2 * M_PI * k / n);
+        y[k] = cy + radius * sin(th + 2 * M_PI * k / n);
+    }
+    fill(x, y, n, z, level);
+}
+
+static void rectangle(double cx, double cy, double th, double l, double w, double z, int level)
+{
+    double x[4], y[4], c = cos(th), s = sin(th);
+    static const double a[4] = { 1, -1, -1, 1 }, b[4] = { 1, 1, -1, -1 };
+    for (int k = 0; k < 4; k++) {
+        x[k] = cx + a[k] * l / 2 * c - b[k] * w / 2 * s;
+        y[k] = cy + a[k] * l / 2 * s + b[k] * w / 2 * c;
+    }
+    fill(x, y, 4, z, level);
+}
+
+/* A robot marker with n sides (a vertex forward) and its dot. */
+static void marker(int n, double x, double y, double th)
+{
+    regular(x, y, th, R_MM, n, ROBOT_Z, WHITE);
+    regular(x + 13 * cos(th), y + 13 * sin(th), 0, 5.5, 24, ROBOT_Z, DARK);
+}
+
+static void clear(int level) { memset(img, level, sizeof img); }
+
+static tracker_cfg_t config(int method)
+{
+    tracker_cfg_t c;
+    tracker_cfg_defaults(&c);
+    c.width_px = W, c.height_px = H, c.method = method;
+    c.fx_px = c.fy_px = F_PX;
+    c.cx_px = (W - 1) / 2.0, c.cy_px = (H - 1) / 2.0;
+    for (int s = TRK_TRIANGLE; s < TRK_N_SHAPES; s++)
+        c.marker_height_mm[s] = ROBOT_Z;
+    c.marker_height_mm[TRK_SQUARE] = 0;
+    c.marker_area_mm2[TRK_TRIANGLE] = 1.5 * R_MM * R_MM * sin(2 * M_PI / 3);
+    c.marker_area_mm2[TRK_PENTAGON] = 2.5 * R_MM * R_MM * sin(2 * M_PI / 5);
+    c.marker_area_mm2[TRK_HEXAGON] = 3.0 * R_MM * R_MM * sin(2 * M_PI / 6);
+    c.marker_area_mm2[TRK_SQUARE] = 100 * 100;
+    c.marker_area_mm2[TRK_RECTANGLE] = 120 * 70;
+    c.marker_height_mm[TRK_RECTANGLE] = 60;
+    c.cell_mm = 170, c.grid_cols = c.grid_rows = 7;
+    c.ref_side_mm = 100;
+    return c;
+}
+
+static tracker_t *make(int method)
+{
+    tracker_cfg_t c = config(method);
+    char err[200];
+    tracker_t *t = tracker_create(&c, err, sizeof err);
+    assert_non_null(t);
+    if (method == TRK_METHOD_CALIBRATED) {   /* world -> camera of the camera above */
+        const double R[9] = { 1, 0, 0, 0, -1, 0, 0, 0, -1 };
+        const double tv[3] = { -CAM_X, CAM_Y, CAM_Z };
+        assert_int_equal(tracker_set_pose(t, R, tv), 0);
+    }
+    return t;
+}
+
+static int detect(tracker_t *t, tracker_marker_t *m, int max)
+{
+    int n = -1;
+    assert_int_equal(tracker_detect(t, &img[0][0], W, H, W, m, max, &n), TRK_OK);
+    return n;
+}
+
+static double angle_err_deg(double a, double b)
+{
+    double d = fmod(a - b + 3 * M_PI, 2 * M_PI) - M_PI;
+    return fabs(d) * 180 / M_PI;
+}
+
+static void expect_one(tracker_t *t, int shape, double x, double y, double th, int heading)
+{
+    tracker_marker_t m[8];
+    int n = detect(t, m, 8);
+    assert_int_equal(n, 1);
+    assert_int_equal(m[0].shape, shape);
+    double e = hypot(m[0].x_mm - x, m[0].y_mm - y);
+    if (e > 1.0)
+        fail_msg("%s at (%.1f, %.1f): found at (%.2f, %.2f), %.2f mm off", tracker_shape_name(shape),
+                 x, y, m[0].x_mm, m[0].y_mm, e);
+    assert_int_equal(m[0].has_heading, heading);
+    if (heading && angle_err_deg(m[0].theta_rad, th) > 1.0)
+        fail_msg("%s heading %.2f deg, true %.2f deg", tracker_shape_name(shape),
+                 m[0].theta_rad * 180 / M_PI, th * 180 / M_PI);
+    assert_true(m[0].quality > 0.5);
+}
+
+static void test_each_shape(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    static const struct { int sides, shape; } robots[] = {
+        { 3, TRK_TRIANGLE }, { 5, TRK_PENTAGON }, { 6, TRK_HEXAGON } };
+    for (int i = 0; i < 3; i++) {
+        clear(FLOOR);
+        marker(robots[i].sides, 430 + 40 * i, 720 - 30 * i, 0.4 + i);
+        expect_one(t, robots[i].shape, 430 + 40 * i, 720 - 30 * i, 0.4 + i, 1);
+        assert_int_equal(0, 0);
+    }
+    clear(FLOOR);   /* the object: rectangle with its dot, on a 60 mm box */
+    rectangle(700, 500, 0.3, 120, 70, 60, WHITE);
+    regular(700 + 30 * cos(0.3), 500 + 30 * sin(0.3), 0, 5.5, 24, 60, DARK);
+    expect_one(t, TRK_RECTANGLE, 700, 500, 0.3, 1);
+    clear(FLOOR);   /* the reference: a plain square on the floor, no heading */
+    rectangle(85, 85 + 300, 0.0, 100, 100, 0, WHITE);
+    expect_one(t, TRK_SQUARE, 85, 385, 0, 0);
+    tracker_destroy(t);
+}
+
+static void test_square_vs_rectangle(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    tracker_marker_t m[8];
+    for (double th = 0; th < M_PI; th += M_PI / 7) {   /* any rotation, 45 degrees too */
+        clear(FLOOR);
+        rectangle(500, 650, th, 100, 100, 0, WHITE);
+        rectangle(800, 450, th, 120, 70, 60, WHITE);
+        assert_int_equal(detect(t, m, 8), 2);
+        int sq = m[0].shape == TRK_SQUARE ? 0 : 1;
+        assert_int_equal(m[sq].shape, TRK_SQUARE);
+        assert_int_equal(m[1 - sq].shape, TRK_RECTANGLE);
+        assert_true(hypot(m[sq].x_mm - 500, m[sq].y_mm - 650) < 1.0);
+        assert_true(hypot(m[1 - sq].x_mm - 800, m[1 - sq].y_mm - 450) < 1.0);
+    }
+    tracker_destroy(t);
+}
+
+static void test_heading_all_round(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    for (int sides = 3; sides <= 6; sides += sides == 3 ? 2 : 1)
+        for (int k = 0; k < 12; k++) {
+            double th = -M_PI + (k + 0.37) * 2 * M_PI / 12;
+            clear(FLOOR);
+            marker(sides, 650, 560, th);
+            expect_one(t, sides == 3 ? TRK_TRIANGLE : sides == 5 ? TRK_PENTAGON : TRK_HEXAGON,
+                       650, 560, th, 1);
+        }
+    tracker_destroy(t);
+}
+
+/* A marker near the image corner, 42 mm up: its image is 2.7 % further out
+ * than its floor point; the tracker cuts the ray with the marker's plane. */
+static void test_parallax_removed(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    clear(FLOOR);
+    marker(6, 100, 1000, 2.0);
+    expect_one(t, TRK_HEXAGON, 100, 1000, 2.0, 1);
+    tracker_destroy(t);
+}
+
+static void test_half_out_of_frame(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    tracker_marker_t m[8];
+    double x_edge = CAM_X - ((W - 1) / 2.0) * (CAM_Z - ROBOT_Z) / F_PX;   /* image column 0 */
+    clear(FLOOR);
+    marker(5, x_edge, 600, 0.5);   /* centre on the left edge: half of it out */
+    assert_int_equal(detect(t, m, 8), 0);
+    marker(3, 700, 600, 1.0);      /* a whole one beside it is still found */
+    assert_int_equal(detect(t, m, 8), 1);
+    assert_int_equal(m[0].shape, TRK_TRIANGLE);
+    tracker_destroy(t);
+}
+
+static void test_two_touching(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    tracker_marker_t m[8];
+    clear(FLOOR);
+    marker(6, 560, 600, 0);
+    marker(6, 560 + 2 * R_MM * cos(M_PI / 6) - 1, 600, 0);   /* flat sides overlapping by 1 mm */
+    int n = detect(t, m, 8);
+    for (int i = 0; i < n; i++) {   /* never one wrong marker in between */
+        double e = fmin(hypot(m[i].x_mm - 560, m[i].y_mm - 600),
+                        hypot(m[i].x_mm - 560 - 2 * R_MM * cos(M_PI / 6) + 1, m[i].y_mm - 600));
+        if (e > 1.0)
+            fail_msg("touching hexagons reported as a %s at (%.1f, %.1f)",
+                     tracker_shape_name(m[i].shape), m[i].x_mm, m[i].y_mm);
+    }
+    assert_int_equal(n, 0);   /* the merged outline is refused (area twice a marker's) */
+    clear(FLOOR);
+    marker(3, 500, 600, 0);
+    marker(5, 500 + 2 * R_MM + 3, 600, 0);   /* 3 mm apart (1 px): both found */
+    assert_int_equal(detect(t, m, 8), 2);
+    tracker_destroy(t);
+}
+
+static void test_nothing_to_find(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    tracker_marker_t m[8];
+    clear(FLOOR);
+    assert_int_equal(detect(t, m, 8), 0);
+    clear(0);
+    assert_int_equal(detect(t, m, 8), 0);
+    clear(255);
+    assert_int_equal(detect(t, m, 8), 0);
+    clear(FLOOR);   /* a disc is no marker */
+    regular(600, 600, 0, 40, 48, ROBOT_Z, WHITE);
+    assert_int_equal(detect(t, m, 8), 0);
+    tracker_destroy(t);
+}
+
+static void test_bgr_frame(void **state)
+{
+    (void)state;
+    tracker_cfg_t c = config(TRK_METHOD_CALIBRATED);
+    c.channels = 3;
+    tracker_t *t = tracker_create(&c, NULL, 0);
+    const double R[9] = { 1, 0, 0, 0, -1, 0, 0, 0, -1 }, tv[3] = { -CAM_X, CAM_Y, CAM_Z };
+    tracker_set_pose(t, R, tv);
+    clear(FLOOR);
+    marker(5, 520, 640, -2.0);
+    static uint8_t bgr[H][W * 3];
+    for (int r = 0; r < H; r++)
+        for (int k = 0; k < W * 3; k++)
+            bgr[r][k] = img[r][k / 3];
+    tracker_marker_t m[4];
+    int n;
+    assert_int_equal(tracker_detect(t, &bgr[0][0], W, H, W * 3, m, 4, &n), TRK_OK);
+    assert_int_equal(n, 1);
+    assert_true(hypot(m[0].x_mm - 520, m[0].y_mm - 640) < 1.0);
+    assert_true(angle_err_deg(m[0].theta_rad, -2.0) < 1.0);
+    tracker_destroy(t);
+}
+
+/* Paper 003: bounding-box centre, p_cell from the reference square. */
+static void test_paper_method(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_PAPER);
+    tracker_marker_t m[8];
+    clear(FLOOR);
+    rectangle(85, 85, 0, 100, 100, 0, WHITE);   /* reference in cell (0, 0) */
+    assert_int_equal(tracker_calibrate_reference(t, &img[0][0], W, H, W, 85, 85), TRK_OK);
+    marker(5, 85 + 3 * 170, 85 + 4 * 170, 0.3);    /* cell (3, 4) centre */
+    int n = detect(t, m, 8), found = 0;
+    for (int i = 0; i < n; i++)
+        if (m[i].shape == TRK_PENTAGON) {
+            found = 1;
+            assert_int_equal(m[i].col, 3);
+            assert_int_equal(m[i].row, 4);
+            assert_true(hypot(m[i].x_mm - 595, m[i].y_mm - 765) < 40);   /* coarse, but near */
+        }
+    assert_true(found);
+    clear(FLOOR);   /* no reference in view: a clear error */
+    assert_int_equal(tracker_calibrate_reference(t, &img[0][0], W, H, W, 85, 85), TRK_ERR_CALIB);
+    assert_non_null(strstr(tracker_error(t), "found 0"));
+    tracker_destroy(t);
+}
+
+static void test_bad_frames(void **state)
+{
+    (void)state;
+    tracker_t *t = make(TRK_METHOD_CALIBRATED);
+    tracker_marker_t m[4];
+    int n = 7;
+    assert_int_equal(tracker_detect(t, &img[0][0], 320, 240, 320, m, 4, &n), TRK_ERR_SIZE);
+    assert_string_equal(tracker_error(t), "frame is 320x240, expected 640x480");
+    assert_int_equal(n, 0);
+    assert_int_equal(tracker_detect(t, NULL, W, H, W, m, 4, &n), TRK_ERR_ARG);
+    assert_int_equal(tracker_detect(t, &img[0][0], W, H, W - 1, m, 4, &n), TRK_ERR_ARG);
+    assert_non_null(strstr(tracker_error(t), "stride"));
+    tracker_destroy(t);
+    tracker_t *u = tracker_create(&(tracker_cfg_t){ 0 }, NULL, 0);   /* no intrinsics */
+    assert_null(u);
+    tracker_cfg_t c = config(TRK_METHOD_CALIBRATED);
+    u = tracker_create(&c, NULL, 0);
+    assert_int_equal(tracker_detect(u, &img[0][0], W, H, W, m, 4, &n), TRK_ERR_CALIB);
+    assert_non_null(strstr(tracker_error(u), "no camera pose"));
+    tracker_destroy(u);
+}
+
+/* The pose from floor points (solvePnP) equals the true one. */
+static void test_calibrate_points(void **state)
+{
+    (void)state;
+    tracker_cfg_t c = config(TRK_METHOD_CALIBRATED);
+    tracker_t *t = tracker_create(&c, NULL, 0);
+    double w[2 * 16], im[2 * 16], rms;
+    for (int i = 0; i < 16; i++) {
+        w[2 * i] = 200 + 250 * (i % 4), w[2 * i + 1] = 250 + 230 * (i / 4);
+        project(w[2 * i], w[2 * i + 1], 0, &im[2 * i], &im[2 * i + 1]);
+    }
+    assert_int_equal(tracker_calibrate_points(t, w, im, 3, &rms), TRK_ERR_CALIB);
+    assert_int_equal(tracker_calibrate_points(t, w, im, 16, &rms), TRK_OK);
+    assert_true(rms < 0.01);
+    clear(FLOOR);
+    marker(3, 333, 777, -0.7);
+    expect_one(t, TRK_TRIANGLE, 333, 777, -0.7, 1);
+    tracker_destroy(t);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_each_shape),        cmocka_unit_test(test_square_vs_rectangle),
+        cmocka_unit_test(test_heading_all_round), cmocka_unit_test(test_parallax_removed),
+        cmocka_unit_test(test_half_out_of_frame), cmocka_unit_test(test_two_touching),
+        cmocka_unit_test(test_nothing_to_find),   cmocka_unit_test(test_bgr_frame),
+        cmocka_unit_test(test_paper_method),      cmocka_unit_test(test_bad_frames),
+        cmocka_unit_test(test_calibrate_points),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

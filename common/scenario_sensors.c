@@ -153,7 +153,8 @@ static int load_rfid(yc_t *L, const yaml_node_t *root, scenario_t *s)
 
 static int load_faults(yc_t *L, const yaml_node_t *root, scenario_t *s)
 {
-    static const char *const keys[] = { "encoder_scale", "slip_std", "disturbance", NULL };
+    static const char *const keys[] = { "encoder_scale", "slip_std", "turns_calibrated", "disturbance",
+                                        NULL };
     static const char *const dist_keys[] = { "period_s", "max_mm", "max_deg", NULL };
     scn_faults_t *f = &s->faults;
     yaml_node_t *n, *d;
@@ -164,6 +165,7 @@ static int load_faults(yc_t *L, const yaml_node_t *root, scenario_t *s)
         return 0;
     if (yc_check_keys(L, n, "faults", keys) ||
         yc_get_num(L, n, "faults", "slip_std", 0, 0, 0, 0.5, &f->slip_std) ||
+        yc_get_bool(L, n, "faults", "turns_calibrated", 0, &f->turns_calibrated) ||
         yc_get_node(L, n, "faults", "disturbance", 0, YAML_MAPPING_NODE, &d))
         return -1;
     yaml_node_t *sc = yc_map_get(L, n, "encoder_scale");

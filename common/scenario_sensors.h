@@ -34,6 +34,9 @@ typedef struct {
 typedef struct {
     double scale_left, scale_right;   /* encoder counts per true rotation, 1 = exact */
     double slip_std;                  /* per tick, relative counting error of each wheel (std) */
+    int turns_calibrated;             /* the firmware's wheel base was fitted to its turns
+                                         (UMBmark style), so a common encoder scale error
+                                         skews distances but not turns */
     int disturbance;                  /* paper 000's model: 1 = on */
     double disturbance_period_s;      /* one displacement per period (paper: the cycle T) */
     double disturbance_max_mm;        /* displacement magnitude U[0, max] in a random direction */

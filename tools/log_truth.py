@@ -11,6 +11,7 @@ file exits 2 with a message naming it.
 import collections
 import json
 import math
+import struct
 import os
 import sys
 
@@ -38,7 +39,7 @@ def main():
             if ev.channel == "SIM_TICK":
                 try:
                     m = sim_tick_t.decode(ev.data)
-                except ValueError:   # another type on our channel: skip it
+                except (ValueError, struct.error):   # another type on our channel: skip it
                     counts["undecodable"] += 1
                     continue
                 for r in m.truth:

@@ -14,6 +14,7 @@ the two are compared at exactly the same instant. Returns also the series
 (for tools that want numbers): see error_series().
 """
 import math
+import struct
 import os
 import sys
 
@@ -40,7 +41,7 @@ def read_run(log_path):
             elif ev.channel.startswith("STATUS_R"):
                 m = robot_status_t.decode(ev.data)
                 est.setdefault(m.robot_id, []).append((m.utime, m.x_mm, m.y_mm, m.theta_rad))
-        except ValueError:   # a packet of another type on our channel: skip it, as the processes do
+        except (ValueError, struct.error):   # another type on our channel: skip it, as the processes do
             bad += 1
     if bad:
         print("plot_run: %s: skipped %d messages that did not decode" % (log_path, bad), file=sys.stderr)

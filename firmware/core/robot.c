@@ -133,9 +133,12 @@ void robot_step(robot_t *r, const robot_input_t *in, robot_output_t *out)
     headfix_travel(&r->headfix, r->odom.x_mm - x_mm, r->odom.y_mm - y_mm);
     /* A2: a known tag resets the position estimate to it, heading kept
      * (unless the headfix extension is on: see headfix.h) */
+    /* the entry correction assumes the reader came straight at the tag; a
+     * read while turning in place is taken at the tag centre (A2) */
+    float entry_mm = r->motion.kind == MOTION_STRAIGHT ? r->cfg->tag_entry_mm : 0.0f;
     uint8_t tag_fix = in->rfid_tag_id != TAGMAP_NO_TAG && r->cfg->tags &&
                       tagmap_rectify(r->cfg->tags, in->rfid_tag_id,
-                                     r->cfg->reader_offset_mm + r->cfg->tag_entry_mm,
+                                     r->cfg->reader_offset_mm + entry_mm,
                                      r->odom.theta_rad, &x_mm, &y_mm);
     if (tag_fix) {
         odom_set_pose(&r->odom, x_mm, y_mm, r->odom.theta_rad + headfix_at_fix(&r->headfix, x_mm, y_mm));

@@ -31,6 +31,8 @@ int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *st
         .reader_offset_mm = (float)s->rfid.reader_offset_mm,
         .tag_entry_mm = s->rfid.fix_at_entry ? (float)s->rfid.radius_mm : 0.0f,
     };
+    if (s->faults.turns_calibrated)   /* the wheel base a turn calibration would find */
+        cfg->odom.wheel_base_mm *= (float)(0.5 * (s->faults.scale_left + s->faults.scale_right));
     if (!scenario_grid_cfg(s, &cfg->grid))
         cfg->grid.cols = 0;   /* no grid: grid tasks are refused */
     if (!s->rfid.enabled)

@@ -103,7 +103,7 @@ int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s)
         "roll_deg", "focal_px", "k1", "k2", "noise_sigma", "blur_sigma_px", "exposure_gain",
         "latency_ms", "drop_probability", "publish_image", "jpeg_quality", "marker_radius_mm",
         "marker_height_mm", "dot_radius_mm", "dot_offset_mm", "cell_mm", "grid_x0_mm",
-        "grid_y0_mm", "ref_col", "ref_row", "ref_side_mm", "object", NULL };
+        "grid_y0_mm", "ref_col", "ref_row", "ref_side_mm", "object", "master", NULL };
     scn_camera_t *c = &s->camera;
     yaml_node_t *n;
     double w, h, yaw, pitch, roll, q;
@@ -133,6 +133,7 @@ int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s)
         yc_get_num(L, n, p, "latency_ms", 0, 0, 0, 10000, &c->latency_ms) ||
         yc_get_num(L, n, p, "drop_probability", 0, 0, 0, 1, &c->drop_probability) ||
         yc_get_bool(L, n, p, "publish_image", 0, &c->publish_image) ||
+        yc_get_bool(L, n, p, "master", 0, &c->master) ||
         yc_get_int(L, n, p, "jpeg_quality", 0, 70, 1, 100, &q) ||
         yc_get_num(L, n, p, "marker_radius_mm", 0, 40, 10, 1000, &c->marker_radius_mm) ||
         yc_get_num(L, n, p, "marker_height_mm", 0, chassis + 2, 0, 5000, &c->marker_height_mm) ||

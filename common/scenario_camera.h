@@ -32,6 +32,9 @@ typedef struct {
     double latency_ms;        /* poses published this long after the frame (0) */
     double drop_probability;  /* a frame is lost (0) */
     int publish_image;        /* publish CAMERA_IMAGE as JPEG (false) */
+    int master;               /* the command center takes the robots' positions from
+                                 CAMERA_POSES and sends them fixes (paper 003's PC as
+                                 master) (false: it ignores CAMERA_POSES) */
     int jpeg_quality;         /* 1..100 (70) */
     double marker_radius_mm;  /* robot markers: circumradius of the shape (40) */
     double marker_height_mm;  /* robot markers above the floor (chassis height + 2) */

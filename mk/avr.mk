@@ -24,11 +24,12 @@ AVR_RAM_atmega328p   := 2048
 # or only a warning with AVR_BUDGET_STRICT=0. History: the foundation
 # (odometry, speed control, motion, task queue, radio) had 8192 / 512 and
 # used 8116 / 476; the tag map, A2 rectification, A6 trigger and paper 003's
-# grid (issue 3) took it to about 10.3 KB / 526 B. The budget keeps a quarter
-# of the chip's flash (16 KB) and ~380 B of its 1 KB RAM free for the stack
-# and what comes next.
-AVR_BUDGET_FLASH := 12288
-AVR_BUDGET_RAM   := 640
+# grid (issue 3) took it to about 10.3 KB / 526 B; the headfix extension and
+# camera position fixes (issue 4, with a held frame per radio channel) to
+# about 12.4 KB / 626 B. The budget keeps 3 KB of the chip's 16 KB flash and
+# ~340 B of its 1 KB RAM free for the stack (the loop uses ~160 B of it).
+AVR_BUDGET_FLASH := 13312
+AVR_BUDGET_RAM   := 680
 AVR_BUDGET_STRICT ?= 1
 
 AVR_CC      := avr-gcc
@@ -97,7 +98,7 @@ AVR_HASHES_H := $(AVR_INC)/ftb_hashes.h
 $(AVR_HASHES_H): firmware/port/avr/hashgen_host.c $(LCM_STAMP)
 	@mkdir -p $(dir $@) $(BUILD)/avr/hashgen
 	$(CC) -std=c99 -O1 -w -I$(AVR_LCMC) $< $(AVR_LCMC)/ftb_task_t.c \
-	    $(AVR_LCMC)/ftb_robot_status_t.c -o $(BUILD)/avr/hashgen/hashgen
+	    $(AVR_LCMC)/ftb_robot_status_t.c $(AVR_LCMC)/ftb_pose_fix_t.c -o $(BUILD)/avr/hashgen/hashgen
 	$(BUILD)/avr/hashgen/hashgen > $@.tmp && mv $@.tmp $@
 
 $(AVR_DIR)/obj/%.o: %.c | $(AVR_HASHES_H)

@@ -1,17 +1,20 @@
-# Drift experiment without tags: the run of scenarios/drift_tags.yaml (three
-# laps of a 6 x 6 grid of 300 mm cells, 1.2 % wheel-size error, 1 % slip)
-# with no RFID tags, so nothing corrects the odometry.
+# Drift experiment without tags: the run of scenarios/drift_tags.yaml (four
+# laps of a 6 x 6 grid of 300 mm cells, 1.2 % wheel-size error with
+# calibrated turns, 1 % slip, paper 000's 5 mm disturbance) with no RFID
+# tags, so nothing corrects the odometry.
 name: drift_no_tags
 seed: 3
-duration_s: 300
+duration_s: 400
 arena: {x_mm: [0, 2100], y_mm: [0, 2100], walls: true}
 grid: {cols: 6, rows: 6, cell_mm: 300, origin_mm: [150, 150]}
 faults:
   encoder_scale: [1.012, 1.012]
   slip_std: 0.01
+  turns_calibrated: true       # wheel base fitted to the turns (UMBmark style)
+  disturbance: {period_s: 1.0, max_mm: 5, max_deg: 0}   # paper 000: <= 0.5 cm a cycle
 robots:
   - id: 1
     start: {x_mm: 300, y_mm: 300, theta_deg: 90}
-    tasks_repeat: 3
+    tasks_repeat: 4
     tasks:
       - grid: "FFFFFRFFFFFRFFFFFRFFFFFR"

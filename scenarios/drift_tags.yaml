@@ -1,29 +1,32 @@
-# Drift experiment (issue 3, after paper 000 A2). One robot drives three laps
-# of a 6 x 6 grid of 300 mm cells (about 3.5 minutes) with a 1.2 % wheel-size
-# error on both encoders and 1 % random slip. RFID tags lie on every cell
-# centre, i.e. every 30 cm along its way (r = 30 mm): the firmware resets its
-# position estimate at each read (A2) and, with heading_fix, corrects its
-# heading from the way between fixes (our extension, firmware/core/headfix.h).
-# Grid moves are aimed from the estimate (re-centred at every cell), so a good
-# estimate also keeps the robot on its tags. scenarios/drift_no_tags.yaml is
-# the same run without tags; tools/exp_drift.py runs both and plots them.
+# Drift experiment (issue 3, after paper 000 A2). One robot drives four laps
+# of a 6 x 6 grid of 300 mm cells (about 4.7 minutes) with a 1.2 % wheel-size
+# error on both encoders (its turns calibrated, so the error skews distances),
+# 1 % random wheel slip, and paper 000's disturbance: every second an unseen
+# push of up to 5 mm in a random direction. RFID tags lie on every cell
+# centre, every 30 cm along its way (r = 30 mm); at each read the firmware
+# resets its position estimate (A2, heading kept), placing the reader r
+# before the tag along its way (fix_at_entry: a read fires on entering the
+# radius). Grid moves are aimed from the estimate, so a good estimate also
+# keeps the robot on its tags. scenarios/drift_no_tags.yaml is the same run
+# without tags; tools/exp_drift.py runs both and plots their errors.
 name: drift_tags
 seed: 3
-duration_s: 300
+duration_s: 400
 arena: {x_mm: [0, 2100], y_mm: [0, 2100], walls: true}
 grid: {cols: 6, rows: 6, cell_mm: 300, origin_mm: [150, 150]}
 rfid:
   radius_mm: 30
   reader_offset_mm: 50          # reader 50 mm ahead of the axle
-  heading_fix: true            # our extensions (see the comment above)
   fix_at_entry: true
   cell_centres: true
 faults:
   encoder_scale: [1.012, 1.012]
   slip_std: 0.01
+  turns_calibrated: true       # wheel base fitted to the turns (UMBmark style)
+  disturbance: {period_s: 1.0, max_mm: 5, max_deg: 0}   # paper 000: <= 0.5 cm a cycle
 robots:
   - id: 1
     start: {x_mm: 300, y_mm: 300, theta_deg: 90}   # cell (0, 0), facing N
-    tasks_repeat: 3
+    tasks_repeat: 4
     tasks:
       - grid: "FFFFFRFFFFFRFFFFFRFFFFFR"

@@ -41,6 +41,13 @@ LOGGER_SHIM = os.path.join(ROOT, "build", "lib", "liblogger_unbounded.so")
 # share all CPUs but the last, and the logger gets the last. FTB_PIN=none
 # turns this off. (Measured on this machine: 3 robots at SPEED=max, 34x
 # spread over both cores, 75-95x split.)
+# The camera (sim/camera) is the exception: it acks its tick at once and
+# renders and tracks the frame afterwards, while the lockstep goes on, so
+# it runs on the logger's CPU, where that work overlaps the lockstep's
+# instead of adding to it. lcm-logger still takes every message: its queue
+# limit is lifted (tools/logger_unbounded.c) and the kernel buffers what
+# arrives while the camera has the CPU (summary.json log_ticks_recorded
+# shows it: ticks + 3).
 _cpus = sorted(os.sched_getaffinity(0))
 if os.environ.get("FTB_PIN", "split") == "split" and len(_cpus) >= 2:
     SIM_CPUS, LOGGER_CPUS = set(_cpus[:-1]), {_cpus[-1]}
@@ -192,6 +199,12 @@ def main():
 
     url = a.lcm_url or (private_lcm_url() if a.private_bus else
                         os.environ.get("LCM_DEFAULT_URL", "udpm://239.255.76.67:7667?ttl=0"))
+    if "recv_buf_size" not in url:
+        # A bigger kernel receive buffer (capped by net.core.rmem_max) lets a
+        # process that is not scheduled for a while lose no packets: a lost
+        # task or status is repaired by the protocol, but later, which would
+        # change the run. It is a local option: spy and logplayer still meet us.
+        url += ("&" if "?" in url else "?") + "recv_buf_size=4194304"
     env = dict(os.environ, LCM_DEFAULT_URL=url)
     common = ["--scenario", scn, "--lcm", url]
     quiet = ["--quiet"] if a.quiet else []
@@ -226,7 +239,7 @@ def main():
                         + common, cpus=SIM_CPUS, env=env)
         procs.start("cc", [os.path.join(BIN, "cc")] + common + quiet, cpus=SIM_CPUS, env=env)
         if info.get("camera") == "1":   # overhead camera emulator + tracker (sim/camera)
-            procs.start("camera", [os.path.join(BIN, "camera")] + common + quiet, cpus=SIM_CPUS, env=env)
+            procs.start("camera", [os.path.join(BIN, "camera")] + common + quiet, cpus=LOGGER_CPUS, env=env)
         arena = procs.start("arena", [os.path.join(BIN, "arena"), "--speed", a.speed,
                                       "--summary", os.path.join(run_dir, "summary.json")]
                             + common + quiet, cpus=SIM_CPUS, env=env)

@@ -200,4 +200,21 @@ void robot_get_status(const robot_t *r, robot_status_t *s)
     s->grid_heading = r->has_grid ? (int8_t)r->grid_pose.heading : -1;
     s->tags_read = r->tags_read;
     s->coord_events = (uint16_t)(r->trigger.travel_events + r->trigger.tag_events);
+    s->pose_fixes = r->pose_fixes;
+}
+
+void robot_pose_fix(robot_t *r, float dx_mm, float dy_mm, float dtheta_rad, uint8_t has_heading)
+{
+    /* x_mm, y_mm, theta_rad follow each other in odom_t: one loop, one
+     * float call (AVR flash) */
+    float p[3], d[3];
+    uint8_t i;
+    d[0] = dx_mm;
+    d[1] = dy_mm;
+    d[2] = dtheta_rad;
+    memcpy(p, &r->odom.x_mm, sizeof p);
+    for (i = 0; i < (has_heading ? 3u : 2u); i++)
+        p[i] += d[i];
+    odom_set_pose(&r->odom, p[0], p[1], p[2]);
+    r->pose_fixes++;
 }

@@ -90,6 +90,7 @@ typedef struct {
     uint16_t coord_events;               /* A6 events so far (travel + tag) */
     int8_t  grid_col, grid_row;          /* cell of the last grid command started, -1 = no grid */
     int8_t  grid_heading;                /* GRID_N/E/S/W, -1 = no grid */
+    uint16_t pose_fixes;                 /* position fixes applied (robot_pose_fix()) */
 } robot_status_t;   /* field order = lcmtypes/robot_status_t.lcm (robot_loop.c packs it) */
 
 /* The small fields first: on the AVR a field within 63 bytes of the
@@ -111,6 +112,7 @@ typedef struct {
     motion_t motion;
     odom_t odom;
     robot_task_t queue[ROBOT_TASK_QUEUE_LEN];
+    uint16_t pose_fixes;                 /* robot_pose_fix() calls so far */
 } robot_t;
 
 /* Initialise at pose (x_mm, y_mm, theta_rad) with encoder counters as read
@@ -128,5 +130,12 @@ void robot_step(robot_t *r, const robot_input_t *in, robot_output_t *out);
 int robot_offer_task(robot_t *r, const robot_task_t *t);
 
 void robot_get_status(const robot_t *r, robot_status_t *s);
+
+/* A position fix from outside (the overhead camera via the command center,
+ * paper 003): add the correction (dx_mm, dy_mm) [mm] and, if has_heading,
+ * dtheta_rad [rad] to the current estimate, and count it. The caller works
+ * the correction out as (fixed pose - estimate) at one past time; adding it
+ * now keeps the odometry travelled since. */
+void robot_pose_fix(robot_t *r, float dx_mm, float dy_mm, float dtheta_rad, uint8_t has_heading);
 
 #endif

@@ -14,8 +14,8 @@
 #include <stdint.h>
 
 /* Radio channels a robot uses; the port maps them to LCM channel names
- * (TASK_Rnn, STATUS_Rnn) or to frame ids on a serial radio. */
-typedef enum { HAL_CH_TASK = 0, HAL_CH_STATUS = 1 } hal_channel_t;
+ * (TASK_Rnn, STATUS_Rnn, POSE_FIX_Rnn) or to frame ids on a serial radio. */
+typedef enum { HAL_CH_TASK = 0, HAL_CH_STATUS = 1, HAL_CH_POSE_FIX = 2 } hal_channel_t;
 
 int      hal_init(void);                 /* 0 or negative ERR_* */
 uint8_t  hal_robot_id(void);             /* robot number nn */

@@ -1,6 +1,6 @@
 /* robot_loop: see robot_loop.h.
  *
- * The two radio messages are packed and unpacked here field by field, in
+ * The three radio messages are packed and unpacked here field by field, in
  * LCM's wire format: the 8-byte type hash, then each field of the .lcm in
  * order, big-endian, floats as their IEEE 754 bits. That is byte for byte
  * what lcm-gen's ftb_robot_status_t_encode() / ftb_task_t_decode() do, but
@@ -11,23 +11,26 @@
  * ftb_hashes.h, which the build prints from those same functions (mk/avr.mk),
  * so the image needs no 64-bit arithmetic and no generated code. The hash
  * is compared and written as two 32-bit halves. The field lists below must
- * follow lcmtypes/robot_status_t.lcm and
- * lcmtypes/task_t.lcm. The host robot runs this same code against the
+ * follow lcmtypes/robot_status_t.lcm, lcmtypes/task_t.lcm and
+ * lcmtypes/pose_fix_t.lcm. The host robot runs this same code against the
  * command center's generated decoder/encoder, so every sim run checks it.
  */
 #include "robot_loop.h"
 
 #include <stddef.h>
+#include <string.h>
 
 #include "err.h"
 #include "hal.h"
 #ifdef __AVR__
 #include "ftb_hashes.h"         /* generated: FTB_*_HASH constants */
 #else
+#include "ftb_pose_fix_t.h"
 #include "ftb_robot_status_t.h"
 #include "ftb_task_t.h"
 #define FTB_TASK_T_HASH ((uint64_t)__ftb_task_t_get_hash())
 #define FTB_ROBOT_STATUS_T_HASH ((uint64_t)__ftb_robot_status_t_get_hash())
+#define FTB_POSE_FIX_T_HASH ((uint64_t)__ftb_pose_fix_t_get_hash())
 #endif
 /* high and low 32 bits of a hash (constants on the AVR) */
 #define HASH_HI(h) ((uint32_t)((h) >> 32))
@@ -36,8 +39,11 @@
 /* Encoded ftb_task_t [bytes]: hash 8, utime 8, seq 2, kind 1, arg 4, speed 2. */
 #define TASK_MSG_LEN 25
 /* Encoded ftb_robot_status_t [bytes]: hash 8, utime 8, robot_id 2, 5 floats
- * 20, 4 int16 8, 2 int8 2, 4 int16 8, 3 int8 3. */
-#define STATUS_MSG_LEN 59
+ * 20, 4 int16 8, 2 int8 2, 4 int16 8, 3 int8 3, 1 int16 2. */
+#define STATUS_MSG_LEN 61
+/* Encoded ftb_pose_fix_t [bytes]: hash 8, utime 8, ref_utime 8, 3 floats 12,
+ * has_heading 1. */
+#define FIX_MSG_LEN 37
 /* Largest radio message we take [bytes] (longer ones count as decode errors). */
 #define RADIO_BUF_LEN 48
 
@@ -88,6 +94,39 @@ static int task_unpack(const uint8_t *buf, int len, robot_task_t *t)
     return ERR_OK;
 }
 
+/* A big-endian IEEE 754 float at p. */
+static float get_float(const uint8_t *p)
+{
+    union { uint32_t u; float f; } v;
+    v.u = get_be(p, 4);
+    return v.f;
+}
+
+/* Position fixes: one that refers to the last status sent (ref_utime ==
+ * its utime) corrects the estimate
+ * by (fix - what that status reported); an older one is stale: ignored. */
+static void receive_fixes(robot_loop_t *lp)
+{
+    uint8_t buf[RADIO_BUF_LEN], i;
+    float d[3];
+    int len;
+    while ((len = hal_radio_recv(HAL_CH_POSE_FIX, buf, sizeof buf)) != 0) {
+        if (len < FIX_MSG_LEN || get_be(buf, 4) != HASH_HI(FTB_POSE_FIX_T_HASH) ||
+            get_be(buf + 4, 4) != HASH_LO(FTB_POSE_FIX_T_HASH)) {
+            lp->decode_errors++;
+            continue;
+        }
+        /* buf + 8: utime, not used by the robot. ref_utime: its low 32 bits
+         * are enough to tell the last status from an earlier one (they
+         * repeat every 71 minutes; a fix is one status period old) */
+        if (get_be(buf + 20, 4) != lp->last_status_ms * 1000UL)
+            continue;
+        for (i = 0; i < 3; i++)   /* x_mm, y_mm, theta_rad: one loop, one float call */
+            d[i] = get_float(buf + 24 + 4 * i) - lp->reported[i];
+        robot_pose_fix(&lp->robot, d[0], d[1], d[2], buf[36]);
+    }
+}
+
 static void receive_tasks(robot_loop_t *lp)
 {
     uint8_t buf[RADIO_BUF_LEN];
@@ -102,15 +141,24 @@ static void receive_tasks(robot_loop_t *lp)
     }
 }
 
-/* robot_status_t, x_mm to grid_heading, has the same fields in the same
+/* robot_status_t, x_mm to pose_fixes, has the same fields in the same
  * order as lcmtypes/robot_status_t.lcm after robot_id: 5 float, 4 int16,
- * 2 int8, 4 int16, 3 int8. send_status() writes each one byte-reversed from memory:
+ * 2 int8, 4 int16, 3 int8, 1 int16. send_status() writes each one byte-reversed from memory:
  * big-endian on the wire from a little-endian CPU, floats as their IEEE
  * 754 bits. One loop instead of a call per field. The checks below hold
- * the struct to that layout. */
-#define STATUS_N_FIELDS 18
+ * the struct to that layout: no padding before any field but the last,
+ * pose_fixes, which the host ABIs align to 2 bytes (offset 42; one byte of
+ * padding after grid_heading) and the AVR's does not (offset 41);
+ * STATUS_PAD skips that byte. */
+#define STATUS_N_FIELDS 19
 /* size of field i [bytes] */
-#define STATUS_FIELD_LEN(i) ((i) < 5 ? 4u : ((i) == 9 || (i) == 10 || (i) >= 15) ? 1u : 2u)
+#define STATUS_FIELD_LEN(i) ((i) < 5 ? 4u : ((i) == 9 || (i) == 10 || ((i) >= 15 && (i) <= 17)) ? 1u : 2u)
+#define STATUS_POSE_FIXES_OFFSET (offsetof(robot_status_t, grid_heading) + 1u + STATUS_PAD)
+#ifdef __AVR__
+#define STATUS_PAD 0u
+#else
+#define STATUS_PAD 1u
+#endif
 #if !defined(__BYTE_ORDER__) || __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
 #error "send_status() packs robot_status_t from little-endian memory"
 #endif
@@ -119,7 +167,9 @@ typedef char status_is_packed[offsetof(robot_status_t, duty_left_permille) == 20
                               offsetof(robot_status_t, last_error) == 30 &&
                               offsetof(robot_status_t, rejected) == 32 &&
                               offsetof(robot_status_t, coord_events) == 36 &&
-                              offsetof(robot_status_t, grid_heading) == 40 ? 1 : -1];
+                              offsetof(robot_status_t, grid_heading) == 40 &&
+                              offsetof(robot_status_t, pose_fixes) == STATUS_POSE_FIXES_OFFSET
+                              ? 1 : -1];
 
 static void send_status(robot_loop_t *lp, uint32_t now_ms)
 {
@@ -140,14 +190,18 @@ static void send_status(robot_loop_t *lp, uint32_t now_ms)
     p = put_be(p, HASH_LO(FTB_ROBOT_STATUS_T_HASH), 4);
     p = put_utime_us(p, now_ms);                               /* utime [us] */
     p = put_be(p, hal_robot_id(), 2);                          /* robot_id */
-    for (i = 0; i < STATUS_N_FIELDS; i++) {                    /* x_mm .. grid_heading */
-        const uint8_t *end = f + STATUS_FIELD_LEN(i);
-        const uint8_t *next = end;
+    for (i = 0; i < STATUS_N_FIELDS; i++) {                    /* x_mm .. pose_fixes */
+        const uint8_t *end, *next;
+        if (STATUS_PAD && i == STATUS_N_FIELDS - 1)
+            f += STATUS_PAD;                                   /* padding before pose_fixes */
+        end = f + STATUS_FIELD_LEN(i);
+        next = end;
         while (end != f)
             *p++ = *--end;
         f = next;
     }
     hal_radio_send(HAL_CH_STATUS, buf, (uint16_t)(p - buf));
+    memcpy(lp->reported, &s.x_mm, sizeof lp->reported);       /* what a fix will refer to */
 }
 
 void robot_loop_reset(robot_loop_t *lp)
@@ -175,6 +229,7 @@ int robot_loop_step(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_c
         lp->last_status_ms = in.now_ms - lcfg->status_period_ms;   /* report at once */
     }
     receive_tasks(lp);
+    receive_fixes(lp);
     robot_step(&lp->robot, &in, &out);
     hal_motors_set(out.duty_left_permille, out.duty_right_permille);
     if ((uint32_t)(in.now_ms - lp->last_status_ms) >= lcfg->status_period_ms) {

@@ -4,7 +4,10 @@
  * it reads the HAL into a robot_input_t, decodes radio task messages
  * (LCM-encoded ftb_task_t, the same bytes on a real radio as on the bus),
  * calls robot_step(), writes the motor duties, and every status period
- * sends an LCM-encoded ftb_robot_status_t. No heap; the robot state lives
+ * sends an LCM-encoded ftb_robot_status_t. A position fix (ftb_pose_fix_t)
+ * that refers to the last status sent corrects the estimate by (fix -
+ * estimate reported in that status): robot_pose_fix(); others are stale
+ * and ignored. No heap; the robot state lives
  * in the caller's robot_loop_t.
  */
 #ifndef ROBOT_LOOP_H
@@ -23,6 +26,8 @@ typedef struct {
     uint32_t last_status_ms;
     int16_t decode_errors;      /* radio messages that did not decode */
     uint8_t started;
+    float reported[3];          /* x_mm, y_mm, theta_rad of the last status sent (at
+                                   last_status_ms): what a pose fix refers to */
 } robot_loop_t;
 
 /* Run until hal_wait_tick() says stop. Returns 0, or a negative ERR_*. */

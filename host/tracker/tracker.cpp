@@ -103,8 +103,16 @@ struct tracker {
     std::vector<std::vector<cv::Point>> contours;
     std::vector<cv::Vec4i> hierarchy;
     std::vector<Vec2> world, hole;
+    /* undistort() of each whole pixel, filled in as pixels are first asked
+     * for (NaN = not yet): outline pixels are whole pixels and markers stay
+     * near where they were, so most lookups hit. Same values, bit for bit,
+     * as computing them: only faster. Empty for frames of more than
+     * kUndistortLutMaxPx pixels. */
+    std::vector<Vec2> undist_lut;
+    int lut_w = 0, lut_h = 0;
     char err[200];
 };
+const long kUndistortLutMaxPx = 1280L * 1024L;   /* 16 bytes each: 21 MB at most */
 
 static int fail(tracker_t *t, int code, const char *fmt, ...)
 {
@@ -132,10 +140,36 @@ static Vec2 undistort(const tracker_cfg_t *c, double u, double v)
     return Vec2{ x, y };
 }
 
-/* Pixel -> world point on the plane z = h_mm. */
-static Vec2 pixel_to_plane(const tracker_t *t, double u, double v, double h_mm)
+/* undistort() of the whole pixel (u, v), from the table when it can. */
+static Vec2 undistort_px(tracker_t *t, int u, int v)
 {
-    Vec2 n = undistort(&t->cfg, u, v);
+    if (u < 0 || v < 0 || u >= t->lut_w || v >= t->lut_h)
+        return undistort(&t->cfg, u, v);
+    Vec2 &e = t->undist_lut[(size_t)v * t->lut_w + u];
+    if (e.x != e.x)   /* NaN: first use */
+        e = undistort(&t->cfg, u, v);
+    return e;
+}
+
+/* Make the undistortion table fit frames of width x height. */
+static void size_undistort_lut(tracker_t *t, int width, int height)
+{
+    if (width == t->lut_w && height == t->lut_h)
+        return;
+    long n = (long)width * height;
+    t->lut_w = t->lut_h = 0;
+    t->undist_lut.clear();
+    if (n > kUndistortLutMaxPx)
+        return;
+    t->undist_lut.assign((size_t)n, Vec2{ NAN, NAN });
+    t->lut_w = width;
+    t->lut_h = height;
+}
+
+/* Whole pixel -> world point on the plane z = h_mm. */
+static Vec2 pixel_to_plane(tracker_t *t, int u, int v, double h_mm)
+{
+    Vec2 n = undistort_px(t, u, v);
     const double *R = t->R;
     double dx = R[0] * n.x + R[3] * n.y + R[6];   /* R^T (x, y, 1) */
     double dy = R[1] * n.x + R[4] * n.y + R[7];
@@ -543,6 +577,8 @@ int tracker_detect(tracker_t *t, const uint8_t *img, int width, int height, int 
     int rc = take_frame(t, img, width, height, stride);
     if (rc)
         return rc;
+    if (t->cfg.method == TRK_METHOD_CALIBRATED)
+        size_undistort_lut(t, width, height);
     for (int i = 0, count = find_outlines(t); i < count && *n < max; i++) {
         if (!candidate(t, i))
             continue;

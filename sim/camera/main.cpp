@@ -3,20 +3,31 @@
  *
  *   camera --scenario FILE [--lcm URL] [--quiet] [--save-frames DIR]
  *
- * On each SIM_TICK in which a new frame period (1000/fps ms) begins
- * (lockstep_takes_part(), the rule the arena applies too) it renders a frame
- * from the tick's ground truth (truth[] = the poses at the tick's utime,
- * sim/camera/render.cpp), runs the tracker library on it in this same
- * process (host/tracker: one process keeps the bus quiet, every process on
- * the udpm group wakes for every message), publishes CAMERA_POSES (and
- * CAMERA_IMAGE, a JPEG under 60 KB, if the scenario asks), then acks on
- * SIM_ACK_CAMERA. Tick 0, the start barrier, is only acked; a repeated tick
- * gets the stored ack again; tick -1 ends the process.
+ * It works on each SIM_TICK in which a new frame period (1000/fps ms) begins
+ * (lockstep_takes_part(), the rule the arena applies too), pipelined so that
+ * it is off the lockstep's critical path: on camera tick k it publishes the
+ * poses that are due (see below), copies the tick's ground truth (truth[] =
+ * the poses at the tick's utime), acks on SIM_ACK_CAMERA at once, and only
+ * then renders frame k from that truth (sim/camera/render.cpp) and runs the
+ * tracker library on it in this same process (host/tracker: one process
+ * keeps the bus quiet, every process on the udpm group wakes for every
+ * message), while the arena, robots and command center go on with ticks
+ * k, k+1, ... (the launcher runs the camera on another CPU than theirs).
+ * Frame k's CAMERA_POSES (and CAMERA_IMAGE, a JPEG under 60 KB, if the
+ * scenario asks) is published at the next camera tick at the earliest,
+ * before that tick's ack: which tick a pose message goes out in is fixed,
+ * so every run is the same. It is stamped with frame k's utime;
+ * publish_utime is the utime of the tick it is published in, and a reader
+ * that must be deterministic takes it from tick publish_utime + 1 on (as
+ * the command center does with statuses). Tick 0, the start barrier, is
+ * only acked; a repeated tick gets the stored ack again; tick -1 ends the
+ * process.
  *
  * Faults (scenario camera section): a dropped frame (drop_probability, from
  * the camera's own seeded generator) publishes nothing; with latency_ms the
  * poses of frame k are published at the first camera tick at or after
- * utime_k + latency, still stamped with utime_k. The tracker is calibrated
+ * utime_k + latency (and after utime_k: latency 0 = the next camera tick),
+ * still stamped with utime_k. The tracker is calibrated
  * at start as a real set-up would be: intrinsics from the camera model (what
  * cv::calibrateCamera gives), the pose by solvePnP on the grid's corner
  * points as seen in the image (surveyed points, 0.2 px measuring noise).
@@ -31,7 +42,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
+#include <algorithm>
 #include <deque>
 #include <string>
 #include <vector>
@@ -63,6 +76,7 @@ struct Frame {                  /* poses waiting for their publish time */
     int32_t seq;
     float detect_ms;
     std::vector<ftb_camera_pose_t> poses;
+    std::vector<uint8_t> jpeg;  /* CAMERA_IMAGE, if the scenario asks for it */
 };
 
 struct Camera {
@@ -79,8 +93,21 @@ struct Camera {
     ftb_sim_ack_t ack;
     std::deque<Frame> pending;
     long rendered = 0, dropped = 0, published = 0, markers = 0;
-    double detect_ms_sum = 0;
+    double detect_ms_sum = 0, render_ms_sum = 0;
+    /* steady state: CPU from the first ack of tick 0 (start-up done) to tick -1 */
+    int32_t last_tick = 0;           /* highest tick number seen */
+    int steady = 0;                  /* the window is open */
+    double steady_wall0 = 0, steady_cpu0 = 0;
+    double cpu_render_s = 0, cpu_detect_s = 0, cpu_output_s = 0;   /* this thread's, in the window */
 };
+
+double cpu_s(clockid_t clock)
+{
+    struct timespec ts;
+    clock_gettime(clock, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+double thread_cpu_s() { return cpu_s(CLOCK_THREAD_CPUTIME_ID); }
 
 Camera *g;   /* for the LCM callback only */
 
@@ -93,6 +120,8 @@ void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *)
     }
     Camera *c = g;
     double period_ms = 1000.0 / c->scn.camera.fps;
+    if (t.tick > c->last_tick)
+        c->last_tick = t.tick;
     if (t.tick < 0) {
         c->ended = 1;
     } else if (t.tick == c->acked_tick) {
@@ -140,21 +169,18 @@ void save_frame(Camera *c, const uint8_t *px, int stride, const tracker_marker_t
     }
 }
 
-void publish_image(Camera *c, const uint8_t *px, int stride)
+/* The frame as a JPEG under IMAGE_MAX_BYTES into *buf (left empty if none fits). */
+void encode_image(Camera *c, const uint8_t *px, int stride, std::vector<uint8_t> *buf)
 {
     const scn_camera_t *k = &c->scn.camera;
     cv::Mat gray(k->height_px, k->width_px, CV_8UC1, (void *)px, (size_t)stride);
-    std::vector<uint8_t> buf;
     for (int q = k->jpeg_quality; q >= 5; q -= 10) {   /* the bus carries < 64 KB a message */
-        cv::imencode(".jpg", gray, buf, { cv::IMWRITE_JPEG_QUALITY, q });
-        if (buf.size() <= IMAGE_MAX_BYTES)
+        cv::imencode(".jpg", gray, *buf, { cv::IMWRITE_JPEG_QUALITY, q });
+        if (buf->size() <= IMAGE_MAX_BYTES)
             break;
     }
-    if (buf.size() > IMAGE_MAX_BYTES)
-        return;
-    ftb_camera_image_t m = { c->utime, c->seq, (int16_t)k->width_px, (int16_t)k->height_px,
-                             FTB_CAMERA_IMAGE_T_FORMAT_JPEG, (int32_t)buf.size(), buf.data() };
-    ftb_camera_image_t_publish(c->lcm, "CAMERA_IMAGE", &m);
+    if (buf->size() > IMAGE_MAX_BYTES)
+        buf->clear();
 }
 
 /* Render, track and queue the frame of the current tick. 0, or -1 on a
@@ -169,15 +195,22 @@ int take_frame(Camera *c)
         return 0;
     }
     int stride, n = 0;
+    double tr = bus_wall_s(), cr = thread_cpu_s();
     const uint8_t *px = cam_render_frame(c->render, c->truth.data(), (int)c->truth.size(), &stride);
     tracker_marker_t m[MAX_MARKERS];
-    double t0 = bus_wall_s();
+    double t0 = bus_wall_s(), c0 = thread_cpu_s();
+    c->render_ms_sum += (t0 - tr) * 1e3;
+    c->cpu_render_s += c0 - cr;
     if (tracker_detect(c->tracker, px, k->width_px, k->height_px, stride, m, MAX_MARKERS, &n)) {
         fprintf(stderr, "camera: frame %d: %s\n", (int)seq, tracker_error(c->tracker));
         return -1;
     }
-    Frame f{ c->utime, c->utime + (int64_t)llround(k->latency_ms * 1000.0), seq,
-             (float)((bus_wall_s() - t0) * 1e3), {} };
+    double c1 = thread_cpu_s();
+    c->cpu_detect_s += c1 - c0;
+    /* pipelined: rendered after the ack, so due at the next camera tick at the earliest */
+    int64_t latency_us = std::max<int64_t>(1, llround(k->latency_ms * 1000.0));
+    Frame f{ c->utime, c->utime + latency_us, seq,
+             (float)((bus_wall_s() - t0) * 1e3), {}, {} };
     for (int i = 0; i < n; i++)
         f.poses.push_back(ftb_camera_pose_t{
             c->utime, (int8_t)m[i].shape, (int16_t)m[i].robot_id, (float)m[i].x_mm,
@@ -189,9 +222,10 @@ int take_frame(Camera *c)
     if (c->save_dir)
         save_frame(c, px, stride, m, n);
     if (k->publish_image)
-        publish_image(c, px, stride);
+        encode_image(c, px, stride, &f.jpeg);
     c->pending.push_back(f);
     c->seq++;
+    c->cpu_output_s += thread_cpu_s() - c1;
     return 0;
 }
 
@@ -205,9 +239,55 @@ void publish_due(Camera *c)
                                  (int16_t)k->height_px, f.detect_ms, (int16_t)f.poses.size(),
                                  f.poses.data() };
         ftb_camera_poses_t_publish(c->lcm, "CAMERA_POSES", &m);
+        if (!f.jpeg.empty()) {
+            ftb_camera_image_t im = { f.utime, f.seq, (int16_t)k->width_px, (int16_t)k->height_px,
+                                      FTB_CAMERA_IMAGE_T_FORMAT_JPEG, (int32_t)f.jpeg.size(),
+                                      f.jpeg.data() };
+            ftb_camera_image_t_publish(c->lcm, "CAMERA_IMAGE", &im);
+        }
         c->published++;
         c->pending.pop_front();
     }
+}
+
+/* The CPU the whole process used per tick from the first ack of tick 0 to
+ * the end (tick -1): start-up (OpenCV, noise table, background,
+ * calibration) left out; split into rendering, detection, output (pose
+ * messages, JPEG, saved frames) and the rest (waking for and reading every
+ * message on the bus, acks). On stderr unless --quiet; as JSON into the
+ * file $FTB_CAMERA_STATS if set (tools/bench.py --camera), with the
+ * window's CLOCK_MONOTONIC ends so other processes can be measured over
+ * the same window. */
+void report_steady(Camera *c, double wall1, double cpu1)
+{
+    int ticks = std::max(1, (int)c->last_tick);
+    double total = cpu1 - c->steady_cpu0;
+    double rest = total - c->cpu_render_s - c->cpu_detect_s - c->cpu_output_s;
+    double us = 1e6 / ticks;
+    if (!c->quiet)
+        fprintf(stderr, "camera: steady state (%d ticks after tick 0, %ld frames): %.1f us of CPU "
+                        "per tick = rendering %.1f + detection %.1f + output %.1f + bus and "
+                        "acks %.1f\n",
+                ticks, c->rendered, total * us, c->cpu_render_s * us, c->cpu_detect_s * us,
+                c->cpu_output_s * us, rest * us);
+    const char *path = getenv("FTB_CAMERA_STATS");
+    if (!path || !*path)
+        return;
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        fprintf(stderr, "camera: cannot write %s\n", path);
+        return;
+    }
+    fprintf(f, "{\"ticks\": %d, \"frames\": %ld, \"wall0_s\": %.6f, \"wall1_s\": %.6f, "
+               "\"cpu_s\": %.6f, \"cpu_us_per_tick\": %.2f, \"render_us_per_tick\": %.2f, "
+               "\"detect_us_per_tick\": %.2f, \"output_us_per_tick\": %.2f, "
+               "\"bus_us_per_tick\": %.2f, \"render_us_per_frame\": %.2f, "
+               "\"detect_us_per_frame\": %.2f}\n",
+            ticks, c->rendered, c->steady_wall0, wall1, total, total * us, c->cpu_render_s * us,
+            c->cpu_detect_s * us, c->cpu_output_s * us, rest * us,
+            c->rendered ? 1e6 * c->cpu_render_s / c->rendered : 0.0,
+            c->rendered ? 1e6 * c->cpu_detect_s / c->rendered : 0.0);
+    fclose(f);
 }
 
 /* Intrinsics from the model; pose by solvePnP on the surveyed grid corners. */
@@ -296,22 +376,37 @@ int main(int argc, char **argv)
         if (!c->have_tick)
             continue;
         c->have_tick = 0;
-        if (c->tick > 0) {   /* tick 0 is the start barrier: ack only */
-            if (take_frame(c)) {
-                c->failed = 1;
-                break;
-            }
+        /* frames rendered after earlier acks that are due now go out before this ack */
+        if (c->tick > 0) {
+            double p0 = thread_cpu_s();
             publish_due(c);
+            c->cpu_output_s += thread_cpu_s() - p0;
         }
         c->ack = ftb_sim_ack_t{ c->utime, c->tick, 0, 0, nullptr, nullptr };
         ftb_sim_ack_t_publish(c->lcm, "SIM_ACK_CAMERA", &c->ack);
         c->acked_tick = c->tick;
+        if (c->tick == 0 && !c->steady) {   /* start-up is over: open the window */
+            c->steady = 1;
+            c->steady_wall0 = bus_wall_s();
+            c->steady_cpu0 = cpu_s(CLOCK_PROCESS_CPUTIME_ID);
+            c->cpu_render_s = c->cpu_detect_s = c->cpu_output_s = 0;
+        }
+        /* then this tick's frame, from the truth copied in on_tick(), while the
+         * others go on (tick 0 is the start barrier: ack only) */
+        if (c->tick > 0 && take_frame(c)) {
+            c->failed = 1;
+            break;
+        }
     }
+    if (c->steady)
+        report_steady(c, bus_wall_s(), cpu_s(CLOCK_PROCESS_CPUTIME_ID));
     if (!c->quiet)
         fprintf(stderr, "camera: %ld frames rendered, %ld dropped, %ld published (%ld still "
-                        "delayed at the end), %.1f markers a frame, detection %.3f ms mean\n",
+                        "delayed at the end), %.1f markers a frame, rendering %.3f ms and "
+                        "detection %.3f ms mean\n",
                 c->rendered, c->dropped, c->published, (long)c->pending.size(),
                 c->rendered ? (double)c->markers / c->rendered : 0.0,
+                c->rendered ? c->render_ms_sum / c->rendered : 0.0,
                 c->rendered ? c->detect_ms_sum / c->rendered : 0.0);
     cam_render_destroy(c->render);
     tracker_destroy(c->tracker);

@@ -369,13 +369,16 @@ def test_camera():
     frames = got["frames"]
     expect = camera_frame_times(s["sim_time_s"])
     times = [f["utime"] for f in frames]
-    check(times == expect[:len(times)] and len(expect) - len(times) <= 1,
+    # pipelined (sim/camera/main.cpp): a frame goes out at the next camera tick, so the last is not sent
+    check(times == expect[:len(times)] and len(expect) - len(times) <= 2,
           "a frame on every camera tick: %d frames, %d camera ticks" % (len(times), len(expect)))
     fps = (len(times) - 1) / ((times[-1] - times[0]) * 1e-6) if len(times) > 1 else 0
     check(abs(fps - 30) < 0.5, "CAMERA_POSES at 30 fps of simulated time: %.2f fps" % fps)
     gaps = sorted(set(b - a for a, b in zip(times, times[1:])))
     check(set(gaps) <= {30000, 40000}, "frame intervals are 30 or 40 ms (10 ms ticks): %s us" % gaps)
-    check(all(f["pub"] == f["utime"] for f in frames), "without latency each frame is published at its own time")
+    nxt = dict(zip(expect, expect[1:]))
+    check(all(f["pub"] == nxt.get(f["utime"]) for f in frames),
+          "without latency each frame is published at the next camera tick (rendered after the ack)")
     errs = [e for f in frames for e in f["errs"].values()]
     complete = sum(len(f["errs"]) == 3 for f in frames)
     check(complete == len(frames), "all 3 robots in every frame: %d of %d frames" % (complete, len(frames)))
@@ -417,9 +420,84 @@ def test_camera():
     check(worst_mm <= limit_mm, "delayed poses match the truth at the frame's own utime: worst %.2f mm" % worst_mm)
 
 
+# Reads a camera master run's log: every POSE_FIX_Rnn message and each
+# robot's last status pose_fixes count, as JSON.
+MASTER_LOG_READER = r"""
+import json, sys
+sys.path.insert(0, sys.argv[2])
+import lcm
+from ftb import pose_fix_t, robot_status_t
+fixes, last = [], {}
+for ev in lcm.EventLog(sys.argv[1], "r"):
+    if ev.channel.startswith("POSE_FIX_R"):
+        m = pose_fix_t.decode(ev.data)
+        fixes.append([ev.channel, m.utime, m.ref_utime, m.x_mm, m.y_mm, m.theta_rad, m.has_heading])
+    elif ev.channel.startswith("STATUS_R"):
+        m = robot_status_t.decode(ev.data)
+        last[m.robot_id] = m.pose_fixes
+print(json.dumps({"fixes": fixes, "pose_fixes": last}))
+"""
+
+
+def test_camera_master():
+    """Camera master mode: the command center's fixes from CAMERA_POSES hold odometry to the camera's accuracy; without them it drifts."""
+    bound_mm, bound_deg, drift_mm = 5.0, 1.5, 30.0
+    runs = []
+    for _ in range(2):
+        rc, out, err, run_dir, s = run(scn("camera_master"))
+        check(rc == 0 and s is not None and s["result"] == "ok",
+              "camera master run exits 0 (%d) %s" % (rc, err.strip()[-300:]))
+        if not s:
+            return
+        venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+        p = subprocess.run([venv_py, "-c", MASTER_LOG_READER, os.path.join(run_dir, "bus.lcmlog"),
+                            os.path.join(ROOT, "build", "lcmtypes", "python")],
+                           capture_output=True, text=True, timeout=300)
+        check(p.returncode == 0, "camera master log readable (exit %d) %s" % (p.returncode, p.stderr.strip()[-300:]))
+        if p.returncode:
+            return
+        runs.append((s, json.loads(p.stdout)))
+    s, got = runs[0]
+    print("    realtime factor %.0fx; %d fixes sent" % (s["realtime_factor"], len(got["fixes"])))
+    for r in s["robots"]:
+        n = got["pose_fixes"].get(str(r["id"]), 0)
+        check(n > 0, "R%02d applied position fixes: status pose_fixes %d" % (r["id"], n))
+        check(r["odom_error_mm"] is not None and r["odom_error_mm"] <= bound_mm,
+              "R%02d odometry with fixes within %.0f mm of the truth: %.2f mm" % (r["id"], bound_mm, r["odom_error_mm"]))
+        check(r["odom_error_deg"] is not None and r["odom_error_deg"] <= bound_deg,
+              "R%02d odometry heading with fixes within %.1f deg: %.2f deg" % (r["id"], bound_deg, r["odom_error_deg"]))
+    sent = {}
+    for f in got["fixes"]:
+        sent[f[0]] = sent.get(f[0], 0) + 1
+    for r in s["robots"]:
+        ch = "POSE_FIX_R%02d" % r["id"]
+        refs = [f[2] for f in got["fixes"] if f[0] == ch]
+        check(len(refs) == len(set(refs)), "%s: at most one fix per status (%d fixes, %d statuses)"
+              % (ch, len(refs), len(set(refs))))
+        check(got["pose_fixes"].get(str(r["id"]), 0) <= sent.get(ch, 0),
+              "R%02d applied no more fixes than were sent (%d of %d)"
+              % (r["id"], got["pose_fixes"].get(str(r["id"]), 0), sent.get(ch, 0)))
+    check(runs[0][1]["fixes"] == runs[1][1]["fixes"], "the same fixes, bit for bit, in two runs (%d, %d)"
+          % (len(runs[0][1]["fixes"]), len(runs[1][1]["fixes"])))
+    # The same run without master mode: odometry alone.
+    with open(scn("camera_master")) as f:
+        text = f.read()
+    plain = os.path.join(RUNS, "camera_no_master.yaml")
+    with open(plain, "w") as f:
+        f.write(text.replace("name: camera_master", "name: camera_no_master").replace("master: true", "master: false"))
+    rc, out, err, run_dir, s2 = run(plain)
+    check(rc == 0 and s2 is not None, "run without master mode exits 0 (%d) %s" % (rc, err.strip()[-300:]))
+    if not s2:
+        return
+    worst = max(r["odom_error_mm"] for r in s2["robots"])
+    check(worst > drift_mm, "without fixes odometry drifts: worst %.1f mm > %.0f mm (%s)" % (
+        worst, drift_mm, ", ".join("R%02d %.1f mm %.1f deg" % (r["id"], r["odom_error_mm"], r["odom_error_deg"])
+                                   for r in s2["robots"])))
+
+
 TESTS = [test_square, test_log_readable, test_spy_decodes, test_straight_and_turn, test_determinism, test_process_layouts_agree, test_rfid_geometry,
          test_noise_determinism, test_bad_scenarios,
-         test_robot_dies, test_garbage_messages, test_camera]
+         test_robot_dies, test_garbage_messages, test_camera, test_camera_master]
 
 
 def main():

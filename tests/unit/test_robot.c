@@ -347,6 +347,31 @@ static void test_travel_trigger_every_100mm(void **state)
                     at_mm[k] <= 100.0f * (float)(k + 1) + 1.3f * (float)(k + 1));
 }
 
+/* robot_pose_fix: the correction is added to the estimate and counted;
+ * without a heading the heading is kept. */
+static void test_pose_fix(void **state)
+{
+    (void)state;
+    robot_t r;
+    robot_status_t st;
+    assert_int_equal(robot_init(&r, &cfg, 100.0f, 50.0f, 0.0f, 0, 0, 0), ERR_OK);
+    robot_pose_fix(&r, 20.0f, -10.0f, 0.1f, 1);
+    robot_get_status(&r, &st);
+    assert_near(st.x_mm, 120.0f, 1e-4f);
+    assert_near(st.y_mm, 40.0f, 1e-4f);
+    assert_near(st.theta_rad, 0.1f, 1e-6f);
+    assert_int_equal(st.pose_fixes, 1);
+    robot_pose_fix(&r, -20.0f, 10.0f, 0.5f, 0);   /* no heading: only the position */
+    robot_get_status(&r, &st);
+    assert_near(st.x_mm, 100.0f, 1e-4f);
+    assert_near(st.y_mm, 50.0f, 1e-4f);
+    assert_near(st.theta_rad, 0.1f, 1e-6f);
+    assert_int_equal(st.pose_fixes, 2);
+    robot_pose_fix(&r, 0.0f, 0.0f, 6.2f, 1);      /* the heading stays wrapped to (-pi, pi] */
+    robot_get_status(&r, &st);
+    assert_near(st.theta_rad, 6.3f - 6.2831853f, 1e-5f);
+}
+
 static void test_grid_commands(void **state)
 {
     robot_t r;
@@ -418,6 +443,7 @@ int main(void)
         cmocka_unit_test(test_tag_read_rectifies_and_triggers),
         cmocka_unit_test(test_travel_trigger_every_100mm),
         cmocka_unit_test(test_grid_commands),
+        cmocka_unit_test(test_pose_fix),
         cmocka_unit_test(test_grid_command_off_grid_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -21,7 +21,7 @@
 #define AVR_FRAME_SYNC 0xA5u
 /* Largest payload the parser takes [bytes]; its RAM cost. An encoded
  * ftb_task_t is 25 bytes. */
-#define AVR_FRAME_MAX_PAYLOAD 32u
+#define AVR_FRAME_MAX_PAYLOAD 40u
 /* Bytes a frame adds to its payload: sync, channel, length, 2 checksum. */
 #define AVR_FRAME_OVERHEAD 5u
 

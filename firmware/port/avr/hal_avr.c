@@ -265,20 +265,39 @@ void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
     OCR1B = avr_duty_to_ocr(duty_right_permille);
 }
 
+/* A whole frame for another channel than the one asked for waits here
+ * until that channel is read (the loop reads tasks, then fixes, each tick),
+ * so neither kind swallows the other. One frame: a second one for the
+ * waiting channel before it is read replaces it. */
+static uint8_t avr_held_ch = 0xffu, avr_held_len;
+static uint8_t avr_held[AVR_FRAME_MAX_PAYLOAD];
+
+static int avr_copy_frame(const uint8_t *src, uint8_t len, uint8_t *buf, uint16_t max_len)
+{
+    uint8_t i;
+    if (len > max_len)
+        return ERR_FULL;
+    for (i = 0; i < len; i++)
+        buf[i] = src[i];
+    return len;
+}
+
 int hal_radio_recv(hal_channel_t ch, uint8_t *buf, uint16_t max_len)
 {
+    if (avr_held_ch == (uint8_t)ch) {
+        avr_held_ch = 0xffu;
+        return avr_copy_frame(avr_held, avr_held_len, buf, max_len);
+    }
     while (avr_rx_tail != avr_rx_head) {
         uint8_t b = avr_rx_buf[avr_rx_tail];
         avr_rx_tail = (uint8_t)((avr_rx_tail + 1u) & (AVR_RX_RING - 1u));
-        if (avr_frame_parse_byte(&avr_parser, b) == 1 && avr_parser.ch == (uint8_t)ch) {
-            uint8_t i;
-            if (avr_parser.len > max_len)
-                return ERR_FULL;
-            for (i = 0; i < avr_parser.len; i++)
-                buf[i] = avr_parser.buf[i];
-            return avr_parser.len;
-        }
-        /* frames for other channels and bad frames are dropped */
+        if (avr_frame_parse_byte(&avr_parser, b) != 1)
+            continue;                               /* not a whole frame yet, or a bad one */
+        if (avr_parser.ch == (uint8_t)ch)
+            return avr_copy_frame(avr_parser.buf, avr_parser.len, buf, max_len);
+        avr_held_ch = avr_parser.ch;
+        avr_held_len = avr_parser.len;
+        (void)avr_copy_frame(avr_parser.buf, avr_parser.len, avr_held, sizeof avr_held);
     }
     return 0;
 }

@@ -1,5 +1,5 @@
 /* hashgen_host: build-time helper, runs on the build machine (not on the
- * AVR). Prints ftb_hashes.h: the LCM type hashes of the two radio messages
+ * AVR). Prints ftb_hashes.h: the LCM type hashes of the radio messages
  * as constants, taken from lcm-gen's own __<type>_get_hash(), so the .lcm
  * files stay the one source of truth (mk/avr.mk regenerates the header when
  * lcm-gen runs again). The AVR image then needs neither the generated .c
@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdint.h>
 
+#include "ftb_pose_fix_t.h"
 #include "ftb_robot_status_t.h"
 #include "ftb_task_t.h"
 
@@ -19,8 +20,10 @@ int main(void)
            "/* LCM type hashes: the first 8 bytes of each encoded message, big-endian */\n"
            "#define FTB_TASK_T_HASH 0x%016llxULL\n"
            "#define FTB_ROBOT_STATUS_T_HASH 0x%016llxULL\n"
+           "#define FTB_POSE_FIX_T_HASH 0x%016llxULL\n"
            "#endif\n",
            (unsigned long long)(uint64_t)__ftb_task_t_get_hash(),
-           (unsigned long long)(uint64_t)__ftb_robot_status_t_get_hash());
+           (unsigned long long)(uint64_t)__ftb_robot_status_t_get_hash(),
+           (unsigned long long)(uint64_t)__ftb_pose_fix_t_get_hash());
     return ferror(stdout) ? 1 : 0;
 }

@@ -9,6 +9,7 @@
 
 #include "bus.h"
 #include "err.h"
+#include "ftb_pose_fix_t.h"
 #include "ftb_sim_ack_t.h"
 #include "ftb_sim_tick_t.h"
 #include "ftb_task_t.h"
@@ -30,6 +31,7 @@ typedef struct {               /* one hosted robot */
     uint16_t rfid_tag_id;      /* read during the last tick, 0 = none */
     double fault_exit_s;       /* < 0: none */
     rx_queue_t rx_task;
+    rx_queue_t rx_fix;         /* POSE_FIX_Rnn */
 } hosted_t;
 
 static struct {
@@ -90,10 +92,8 @@ static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
     ftb_sim_tick_t_decode_cleanup(&t);
 }
 
-static void on_task(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void enqueue(hosted_t *r, rx_queue_t *q, const lcm_recv_buf_t *rb, const char *channel)
 {
-    hosted_t *r = user;
-    rx_queue_t *q = &r->rx_task;
     if (q->count == RX_SLOTS || rb->data_size > RX_BYTES) {
         fprintf(stderr, "%s: %s: dropped a %u-byte message (queue full or too long)\n",
                 r->name, channel, (unsigned)rb->data_size);
@@ -103,6 +103,18 @@ static void on_task(const lcm_recv_buf_t *rb, const char *channel, void *user)
     memcpy(q->data[slot], rb->data, rb->data_size);
     q->len[slot] = (int)rb->data_size;
     q->count++;
+}
+
+static void on_task(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    hosted_t *r = user;
+    enqueue(r, &r->rx_task, rb, channel);
+}
+
+static void on_fix(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    hosted_t *r = user;
+    enqueue(r, &r->rx_fix, rb, channel);
 }
 
 int hal_host_setup(lcm_t *lcm, const char *name, const int ids[], int n, double idle_timeout_s)
@@ -119,7 +131,7 @@ int hal_host_setup(lcm_t *lcm, const char *name, const int ids[], int n, double 
     lcm_subscribe(lcm, "SIM_TICK", on_tick, NULL);
     for (int k = 0; k < n; k++) {
         hosted_t *r = &H.r[k];
-        char env[32], ch_task[16];
+        char env[32], ch_task[16], ch_fix[16];
         r->id = ids[k];
         snprintf(r->name, sizeof r->name, "R%02d", ids[k]);
         snprintf(r->ch_status, sizeof r->ch_status, "STATUS_R%02d", ids[k]);
@@ -127,6 +139,8 @@ int hal_host_setup(lcm_t *lcm, const char *name, const int ids[], int n, double 
         snprintf(env, sizeof env, "FTB_FAULT_EXIT_R%02d", ids[k]);
         r->fault_exit_s = getenv(env) ? atof(getenv(env)) : -1.0;
         lcm_subscribe(lcm, ch_task, on_task, r);
+        snprintf(ch_fix, sizeof ch_fix, "POSE_FIX_R%02d", ids[k]);
+        lcm_subscribe(lcm, ch_fix, on_fix, r);
         H.ack_ids[k] = (int16_t)ids[k];
     }
     H.ack.n_robots = (int16_t)n;
@@ -220,24 +234,33 @@ void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
     H.ack_motors[H.cur].duty_right_permille = duty_right_permille;
 }
 
-/* Lockstep rule: at tick k a robot sees only the tasks the command center
- * sent before k (task.utime < tick k's utime). One sent during k may or may
- * not have arrived yet, depending on scheduling; it waits for tick k+1, so
- * every run sees every task at the same tick. */
-static int sent_before_this_tick(const uint8_t *data, int len)
+/* Lockstep rule: at tick k a robot sees only the tasks (and pose fixes) the
+ * command center sent before k (message utime < tick k's utime). One sent
+ * during k may or may not have arrived yet, depending on scheduling; it
+ * waits for tick k+1, so every run sees every message at the same tick. */
+static int sent_before_this_tick(hal_channel_t ch, const uint8_t *data, int len)
 {
-    ftb_task_t t;
-    if (ftb_task_t_decode(data, 0, len, &t) < 0)
-        return 1;   /* undecodable: let the firmware count and drop it */
-    return t.utime < H.utime;
+    int64_t utime;
+    if (ch == HAL_CH_TASK) {
+        ftb_task_t t;
+        if (ftb_task_t_decode(data, 0, len, &t) < 0)
+            return 1;   /* undecodable: let the firmware count and drop it */
+        utime = t.utime;
+    } else {
+        ftb_pose_fix_t f;
+        if (ftb_pose_fix_t_decode(data, 0, len, &f) < 0)
+            return 1;
+        utime = f.utime;
+    }
+    return utime < H.utime;
 }
 
 int hal_radio_recv(hal_channel_t ch, uint8_t *buf, uint16_t max_len)
 {
-    if (ch != HAL_CH_TASK)
+    if (ch != HAL_CH_TASK && ch != HAL_CH_POSE_FIX)
         return 0;
-    rx_queue_t *q = &H.r[H.cur].rx_task;
-    if (q->count == 0 || !sent_before_this_tick(q->data[q->head], q->len[q->head]))
+    rx_queue_t *q = ch == HAL_CH_TASK ? &H.r[H.cur].rx_task : &H.r[H.cur].rx_fix;
+    if (q->count == 0 || !sent_before_this_tick(ch, q->data[q->head], q->len[q->head]))
         return 0;
     int len = q->len[q->head];
     if (len <= max_len)

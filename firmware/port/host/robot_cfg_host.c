@@ -31,6 +31,11 @@ int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *st
         .reader_offset_mm = (float)s->rfid.reader_offset_mm,
         .tag_entry_mm = s->rfid.fix_at_entry ? (float)s->rfid.radius_mm : 0.0f,
     };
+    /* end tolerances no finer than one encoder tick can resolve, or a
+     * coarse encoder (paper 003's) would hunt for ever around the target */
+    float mm_per_tick = (float)(2.0 * M_PI * m->wheel_radius_mm / m->ticks_per_rev);
+    cfg->motion.tol_dist_mm = fmaxf(cfg->motion.tol_dist_mm, 0.75f * mm_per_tick);
+    cfg->motion.tol_angle_rad = fmaxf(cfg->motion.tol_angle_rad, mm_per_tick / (float)m->wheel_base_mm);
     if (s->faults.turns_calibrated)   /* the wheel base a turn calibration would find */
         cfg->odom.wheel_base_mm *= (float)(0.5 * (s->faults.scale_left + s->faults.scale_right));
     if (!scenario_grid_cfg(s, &cfg->grid))

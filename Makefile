@@ -69,7 +69,7 @@ $(DEPS_STAMP): tools/deps.sh
 	@tools/deps.sh
 	@mkdir -p $(BUILD) && touch $@
 
-.PHONY: help deps build sim test unit integration spy replay bench clean
+.PHONY: help deps build sim test unit integration spy replay bench exp-drift exp-grid clean
 help: ## list every target and variable
 	@echo "formation testbed: make TARGET [VARIABLE=value ...]"
 	@echo
@@ -123,6 +123,12 @@ replay: $(DEPS_STAMP) ## replay LOG with lcm-logplayer (watch it with make spy)
 
 bench: build $(BUILD)/bin/bench-physics ## speed benchmark: realtime factor and where the time per tick goes
 	@python3 tools/bench.py
+
+exp-drift: build $(VENV)/.ok ## issue 3 drift experiment: odometry error with and without RFID tags, 8 seeds, PNG
+	@$(VENV)/bin/python tools/exp_drift.py
+
+exp-grid: build $(VENV)/.ok ## issue 3 grid experiment: 40-primitive tour of the 7x7 grid over 20 seeds, PNG
+	@$(VENV)/bin/python tools/exp_grid.py
 
 clean: ## remove build/ (runs/ is kept)
 	rm -rf $(BUILD)

@@ -14,26 +14,22 @@ error of each run. Exit 1 if a run with tags ever reached r + 2 cm.
 import argparse
 import datetime
 import os
-import re
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import plot_run  # noqa: E402
+from runlib import run_scenario  # noqa: E402
 
 RADIUS_MM = 30.0          # rfid.radius_mm of scenarios/drift_tags.yaml
 BOUND_MM = RADIUS_MM + 20.0
 
 
 def run(scenario, seed, runs_dir):
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "run.py"), scenario, "--speed", "max",
-                        "--quiet", "--no-plots", "--private-bus", "--seed", str(seed), "--runs-dir", runs_dir],
-                       capture_output=True, text=True)
-    m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
-    if p.returncode or not m:
-        sys.exit("exp_drift: %s seed %d failed:\n%s" % (scenario, seed, p.stderr))
-    truth, est, reads = plot_run.read_run(os.path.join(m.group(1), "bus.lcmlog"))
+    rc, _, err, run_dir, _ = run_scenario(scenario, "--seed", str(seed), runs_dir=runs_dir)
+    if rc or not run_dir:
+        sys.exit("exp_drift: %s seed %d failed:\n%s" % (scenario, seed, err))
+    truth, est, reads = plot_run.read_run(os.path.join(run_dir, "bus.lcmlog"))
     series = plot_run.error_series(truth, est)[1]
     return series, len(reads.get(1, []))
 

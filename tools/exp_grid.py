@@ -18,7 +18,6 @@ import datetime
 import math
 import os
 import re
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -26,6 +25,7 @@ sys.path.insert(0, os.path.join(ROOT, "tools"))
 sys.path.insert(0, os.path.join(ROOT, "build", "lcmtypes", "python"))
 import lcm  # noqa: E402
 from ftb import robot_status_t, sim_tick_t  # noqa: E402
+from runlib import run_scenario  # noqa: E402
 
 HEADING_LIMIT_DEG = 2.0
 DIRS = {0: math.pi / 2, 1: 0.0, 2: -math.pi / 2, 3: math.pi}   # N E S W, world angle
@@ -62,14 +62,11 @@ def expected(start, cmds):
 
 
 def run_seed(scenario, seed, runs_dir):
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "run.py"), scenario, "--speed", "max",
-                        "--quiet", "--no-plots", "--private-bus", "--seed", str(seed), "--runs-dir", runs_dir],
-                       capture_output=True, text=True)
-    m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
-    if p.returncode or not m:
-        sys.exit("exp_grid: seed %d failed:\n%s" % (seed, p.stderr))
+    rc, _, err, run_dir, _ = run_scenario(scenario, "--seed", str(seed), runs_dir=runs_dir)
+    if rc or not run_dir:
+        sys.exit("exp_grid: seed %d failed:\n%s" % (seed, err))
     truth, status = {}, []
-    for ev in lcm.EventLog(os.path.join(m.group(1), "bus.lcmlog"), "r"):
+    for ev in lcm.EventLog(os.path.join(run_dir, "bus.lcmlog"), "r"):
         if ev.channel == "SIM_TICK":
             t = sim_tick_t.decode(ev.data)
             truth[t.utime] = (t.truth[0].x_mm, t.truth[0].y_mm, t.truth[0].theta_rad)

@@ -19,6 +19,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 HERE = os.path.join(ROOT, "tests", "integration")
 RUNS = os.path.join(ROOT, "build", "test-runs")
 RUN = [sys.executable, os.path.join(ROOT, "tools", "run.py")]
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+from runlib import run_scenario  # noqa: E402
 
 failures = []
 
@@ -31,16 +33,7 @@ def check(ok, what):
 
 def run(scenario, *args, env=None, timeout=600):
     """Run a scenario headless at max speed; return (rc, stdout, stderr, run_dir, summary)."""
-    p = subprocess.run(RUN + [scenario, "--speed", "max", "--quiet", "--no-plots", "--private-bus", "--runs-dir", RUNS] + list(args),
-                       capture_output=True, text=True, timeout=timeout,
-                       env=dict(os.environ, **(env or {})))
-    m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
-    run_dir = os.path.join(os.getcwd(), m.group(1)) if m else None
-    summary = None
-    if run_dir and os.path.exists(os.path.join(run_dir, "summary.json")):
-        with open(os.path.join(run_dir, "summary.json")) as f:
-            summary = json.load(f)
-    return p.returncode, p.stdout, p.stderr, run_dir, summary
+    return run_scenario(scenario, *args, runs_dir=RUNS, env=env, timeout=timeout)
 
 
 def scn(name):

@@ -1,0 +1,29 @@
+"""Run a scenario through the launcher headless, for tools and tests.
+
+    run_scenario(path, "--seed", "3") -> (exit code, stdout, stderr, run folder or None,
+                                          summary dict or None)
+
+Always SPEED=max, --quiet, --no-plots, on a private bus (parallel runs never
+meet); runs_dir defaults to build/test-runs.
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def run_scenario(path, *args, runs_dir=None, env=None, timeout=900):
+    runs_dir = runs_dir or os.path.join(ROOT, "build", "test-runs")
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "run.py"), path, "--speed", "max", "--quiet",
+                        "--no-plots", "--private-bus", "--runs-dir", runs_dir] + list(args),
+                       capture_output=True, text=True, timeout=timeout, env=dict(os.environ, **(env or {})))
+    m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
+    run_dir = os.path.join(os.getcwd(), m.group(1)) if m else None
+    summary = None
+    if run_dir and os.path.exists(os.path.join(run_dir, "summary.json")):
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            summary = json.load(f)
+    return p.returncode, p.stdout, p.stderr, run_dir, summary

@@ -17,4 +17,6 @@ if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
     exit 2
 fi
 echo "spy: watching $url"
-exec java -Djava.net.preferIPv4Stack=true -cp "$cp" lcm.spy.Spy --lcm-url="$url" "$@"
+# --add-exports: jide-oss (a jchart2d dependency) reaches into Swing internals
+exec java -Djava.net.preferIPv4Stack=true --add-exports java.desktop/sun.swing=ALL-UNNAMED \
+    -cp "$cp" lcm.spy.Spy --lcm-url="$url" "$@"

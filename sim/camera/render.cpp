@@ -1,21 +1,30 @@
 /* render: overhead camera image synthesis (see render.h).
  *
  * How a frame is made, cheaply enough for 30 fps of simulated time at many
- * times real time:
+ * times real time (about 0.1 ms for three robots):
  *   - at creation, the static scene (floor, grid lines, walls, reference
- *     square) is drawn once, 4x supersampled, into a sharp background and a
- *     blurred copy; exposure gain is applied to every colour;
- *   - per frame, each robot (and the object) is drawn into the sharp image
- *     in a small window around it, 4x supersampled (sub-pixel edges, so the
- *     tracker's sub-pixel centres are measured against a true edge), every
- *     3-D point projected through the full camera model (distortion
- *     included: polygon edges are cut into short pieces so straight edges
- *     bend as a real lens bends them);
- *   - only those windows are blurred (from the sharp image, into the
- *     blurred background copy), and Gaussian noise is added to the whole
- *     frame from a table of seeded samples at a random offset per frame
- *     (the table is two frames long, so the noise differs frame to frame;
- *     it is shifted, not redrawn: a cost/realism trade-off).
+ *     square and the object, which is not in the physics) is drawn once,
+ *     4x supersampled, into a sharp background, blurred into a second and
+ *     noised into a third (noisy_bg); exposure gain is applied to every
+ *     colour;
+ *   - per frame, only what changed is touched: the windows the robots
+ *     covered in the last frame are restored from the static images; each
+ *     robot (body 2x, marker 4x supersampled: sub-pixel edges, so the
+ *     tracker's sub-pixel centres are measured against a true edge) is
+ *     drawn into the sharp image in a small window around it, every 3-D
+ *     point projected through the full camera model (distortion included:
+ *     polygon edges are cut into short pieces so straight edges bend as a
+ *     real lens bends them); only those windows, grown by the blur radius,
+ *     are blurred (blur_rect(), the same fixed-point kernel as the
+ *     background's, so no seam) into the frame;
+ *   - noise: Gaussian samples from a seeded table (two frames long) at a
+ *     random offset per frame (shifted, not redrawn), added to this frame's
+ *     robot windows and to the windows of the static markers (reference
+ *     square, object); elsewhere (floor, grid, walls, far below the
+ *     tracker's threshold) the frame keeps one frozen sample of the noise,
+ *     the same in every frame. If the noise could carry a background pixel
+ *     over the threshold (level + 5 sigma >= 128), it is added to the
+ *     whole frame every frame instead. See cam_render_frame().
  * Gray levels: floor 70, grid lines 95, walls 105, robot bodies 40, markers
  * and the reference square 235, the heading dot 40, the object 100.
  */
@@ -50,10 +59,20 @@ struct cam_render {
     const scn_camera_t *cam;
     double R[9], C[3];         /* world -> camera rotation, camera centre */
     double fx, fy, cx, cy;
-    cv::Mat sharp_bg, blurred_bg, sharp, frame;
+    /* static scene (the object included): sharp, blurred, blurred + the
+     * frozen noise (static_noise only) */
+    cv::Mat sharp_bg, blurred_bg, noisy_bg;
+    cv::Mat sharp;             /* sharp_bg + this frame's robots (in sharp_dirty) */
+    cv::Mat clean;             /* blurred, no noise: full-noise mode only */
+    cv::Mat frame;             /* the output */
+    std::vector<cv::Rect> sharp_dirty;   /* where sharp differs from sharp_bg */
+    std::vector<cv::Rect> dirty;         /* where frame (clean) differs from noisy_bg (blurred_bg) */
+    std::vector<cv::Rect> live;          /* static markers, noised afresh every frame */
     std::vector<uint8_t> noise_up, noise_down;   /* max(n, 0), max(-n, 0) of the samples */
     cam_rng_t rng;
     int ksize;                 /* blur kernel size (odd), 0 = no blur */
+    uint16_t blur_w[32];       /* its weights, fixed point: they sum to 256 */
+    int static_noise;          /* 1: noise frozen outside the windows (see cam_render_frame) */
 };
 
 extern "C" uint64_t cam_rng_next(cam_rng_t *r)
@@ -104,12 +123,28 @@ static void camera_rotation(const scn_camera_t *c, double R[9])
         R[i] = w2c.val[i];
 }
 
-/* Supersampled drawing into a window of an image. */
+/* Supersampled drawing into a window of an image: shapes are filled into
+ * a label image at scale x the window (label 0 = the image as it was, 1..
+ * = the gray levels in palette, later shapes over earlier ones), and each
+ * pixel of the window then becomes the mean of its scale x scale
+ * sub-pixels (the old pixel's level for label 0), rounded: what painting
+ * into the image upsampled and averaging it down gives, without the
+ * resampling. */
 struct Canvas {
     const cam_render_t *r;
     cv::Rect win;              /* window in frame pixels */
     int scale;                 /* supersampling factor */
-    cv::Mat sub;               /* scale x the window */
+    cv::Mat sub;               /* labels, scale x the window */
+    mutable std::vector<uint8_t> palette;   /* label l + 1 -> gray level */
+
+    uint8_t label(uint8_t level) const
+    {
+        for (size_t i = 0; i < palette.size(); i++)
+            if (palette[i] == level)
+                return (uint8_t)(i + 1);
+        palette.push_back(level);
+        return (uint8_t)palette.size();
+    }
 
     cv::Point to_sub(double u, double v) const
     {
@@ -122,7 +157,8 @@ struct Canvas {
         std::vector<cv::Point> px;
         for (size_t i = 0; i < pts.size(); i++) {
             const P3 &a = pts[i], &b = pts[(i + 1) % pts.size()];
-            double len = sqrt(pow(b.x - a.x, 2) + pow(b.y - a.y, 2) + pow(b.z - a.z, 2));
+            double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+            double len = sqrt(dx * dx + dy * dy + dz * dz);
             int n = std::max(1, (int)ceil(len / kSegmentMm));
             for (int k = 0; k < n; k++) {
                 double f = (double)k / n, u, v;
@@ -132,7 +168,7 @@ struct Canvas {
             }
         }
         if (px.size() >= 3)
-            cv::fillPoly(sub, std::vector<std::vector<cv::Point>>{ px }, cv::Scalar(level),
+            cv::fillPoly(sub, std::vector<std::vector<cv::Point>>{ px }, cv::Scalar(label(level)),
                          cv::LINE_8, kShift);
     }
     /* A box's silhouette: the convex hull of its 8 projected corners. */
@@ -148,7 +184,7 @@ struct Canvas {
         if (px.size() < 3)
             return;
         cv::convexHull(px, hull);
-        cv::fillConvexPoly(sub, hull, cv::Scalar(level), cv::LINE_8, kShift);
+        cv::fillConvexPoly(sub, hull, cv::Scalar(label(level)), cv::LINE_8, kShift);
     }
 };
 
@@ -194,16 +230,72 @@ static cv::Rect window_of(const cam_render_t *r, const std::vector<P3> &bottom, 
     return w & cv::Rect(0, 0, r->scn.camera.width_px, r->scn.camera.height_px);
 }
 
+/* w grown by m on every side, inside the frame. */
+static cv::Rect grow(const cam_render_t *r, cv::Rect w, int m)
+{
+    if (w.width <= 0 || w.height <= 0)
+        return cv::Rect();
+    return (w + cv::Point(-m, -m) + cv::Size(2 * m, 2 * m)) &
+           cv::Rect(0, 0, r->scn.camera.width_px, r->scn.camera.height_px);
+}
+
 /* Draw through a supersampled canvas over win of img, then back. */
 template <class F>
 static void draw_window(const cam_render_t *r, cv::Mat &img, cv::Rect win, int scale, F f)
 {
     if (win.width <= 0 || win.height <= 0)
         return;
-    Canvas cv_{ r, win, scale, cv::Mat() };
-    cv::resize(img(win), cv_.sub, cv::Size(), scale, scale, cv::INTER_NEAREST);
+    static thread_local cv::Mat labels;   /* reused: no allocation per window */
+    labels.create(win.height * scale, win.width * scale, CV_8UC1);
+    labels.setTo(0);
+    Canvas cv_{ r, win, scale, labels, {} };
     f(cv_);
-    cv::resize(cv_.sub, img(win), win.size(), 0, 0, cv::INTER_AREA);
+    if (cv_.palette.empty())
+        return;
+    int n2 = scale * scale;
+    int level[256] = { 0 };
+    for (size_t i = 0; i < cv_.palette.size(); i++)
+        level[i + 1] = cv_.palette[i];
+    for (int y = 0; y < win.height; y++) {
+        uint8_t *out = img.ptr<uint8_t>(win.y + y) + win.x;
+        const uint8_t *row0 = labels.ptr<uint8_t>(y * scale);
+        for (int x = 0; x < win.width; x++) {
+            const uint8_t *blk = row0 + x * scale;
+            if (scale == 4) {   /* most pixels are one label throughout: 4 words */
+                uint32_t w0, w1, w2, w3;
+                memcpy(&w0, blk, 4), memcpy(&w1, blk + labels.step, 4);
+                memcpy(&w2, blk + 2 * labels.step, 4), memcpy(&w3, blk + 3 * labels.step, 4);
+                if ((w0 | w1 | w2 | w3) == 0)
+                    continue;
+                if (w0 == w1 && w0 == w2 && w0 == w3 && w0 == (w0 & 0xff) * 0x01010101u) {
+                    out[x] = (uint8_t)level[w0 & 0xff];
+                    continue;
+                }
+            } else if (scale == 2) {
+                uint16_t w0, w1;
+                memcpy(&w0, blk, 2), memcpy(&w1, blk + labels.step, 2);
+                if ((w0 | w1) == 0)
+                    continue;
+                if (w0 == w1 && w0 == (w0 & 0xff) * 0x0101u) {
+                    out[x] = (uint8_t)level[w0 & 0xff];
+                    continue;
+                }
+            }
+            int sum = 0, empty = 0;
+            for (int j = 0; j < scale; j++) {
+                const uint8_t *q = blk + j * labels.step;
+                for (int i = 0; i < scale; i++) {
+                    int l = q[i];
+                    sum += level[l];
+                    empty += l == 0;
+                }
+            }
+            if (empty == n2)
+                continue;   /* untouched */
+            sum += empty * out[x];
+            out[x] = (uint8_t)((sum + n2 / 2) / n2);
+        }
+    }
 }
 
 /* The heading dot on a marker whose front is at th. */
@@ -263,6 +355,84 @@ static cv::Rect draw_object(const cam_render_t *r, cv::Mat &img)
     return win;
 }
 
+/* Gaussian weights of the blur in 8-bit fixed point, summing to 256. */
+static void blur_weights(cam_render_t *r)
+{
+    int k = r->ksize / 2;
+    double g[32], sum = 0;
+    for (int i = 0; i < r->ksize; i++)
+        sum += g[i] = exp(-0.5 * (i - k) * (i - k) / (r->cam->blur_sigma_px * r->cam->blur_sigma_px));
+    int total = 0;
+    for (int i = 0; i < r->ksize; i++)
+        total += r->blur_w[i] = (uint16_t)lround(256 * g[i] / sum);
+    r->blur_w[k] = (uint16_t)(r->blur_w[k] + 256 - total);   /* exact sum, still symmetric */
+}
+
+static int reflect101(int i, int n)
+{
+    if (n == 1)
+        return 0;
+    while (i < 0 || i >= n)
+        i = i < 0 ? -i : 2 * n - 2 - i;
+    return i;
+}
+
+/* The separable Gaussian blur of src over rect out (read from out grown
+ * by the kernel radius; OpenCV's BORDER_REFLECT_101 at the frame's edges)
+ * into dst(out): rows, then columns, 8-bit weights each, rounded once.
+ * The same arithmetic for the static background (the whole frame, at
+ * creation) and each window (per frame), so a window joins its
+ * surroundings without a seam. GaussianBlur() itself costs ~10 us a call
+ * on a window of a robot's size, mostly set-up. */
+#pragma GCC push_options
+#pragma GCC optimize("O3")   /* vectorized loops */
+static void blur_rect(const cam_render_t *r, const cv::Mat &src, cv::Rect out, cv::Mat &dst)
+{
+    const int K = r->ksize, k = K / 2, W = src.cols, H = src.rows, w = out.width;
+    const uint16_t *wt = r->blur_w;
+    static thread_local std::vector<uint16_t> rows;
+    static thread_local std::vector<uint8_t> line;
+    rows.resize((size_t)(out.height + 2 * k) * w);
+    line.resize((size_t)w + 2 * k);
+    for (int j = 0; j < out.height + 2 * k; j++) {
+        const uint8_t *p = src.ptr<uint8_t>(reflect101(out.y - k + j, H));
+        uint8_t *__restrict l = line.data();
+        int x0 = out.x - k, x1 = out.x + w + k;   /* [x0, x1) with the edges reflected */
+        int a = std::max(x0, 0), b = std::min(x1, W);
+        for (int x = x0; x < a; x++)
+            l[x - x0] = p[reflect101(x, W)];
+        memcpy(l + (a - x0), p + a, (size_t)(b - a));
+        for (int x = b; x < x1; x++)
+            l[x - x0] = p[reflect101(x, W)];
+        uint16_t *__restrict h = rows.data() + (size_t)j * w;
+        for (int x = 0; x < w; x++)
+            h[x] = 0;
+        for (int i = 0; i < K; i++) {
+            const uint16_t c = wt[i];
+            const uint8_t *__restrict q = l + i;
+            for (int x = 0; x < w; x++)
+                h[x] = (uint16_t)(h[x] + c * q[x]);
+        }
+    }
+    static thread_local std::vector<uint32_t> acc;
+    acc.resize((size_t)w);
+    for (int y = 0; y < out.height; y++) {
+        uint32_t *__restrict v = acc.data();
+        for (int x = 0; x < w; x++)
+            v[x] = 1u << 15;   /* rounding */
+        for (int i = 0; i < K; i++) {
+            const uint32_t c = wt[i];
+            const uint16_t *__restrict h = rows.data() + (size_t)(y + i) * w;
+            for (int x = 0; x < w; x++)
+                v[x] += c * h[x];
+        }
+        uint8_t *__restrict o = dst.ptr<uint8_t>(out.y + y) + out.x;
+        for (int x = 0; x < w; x++)
+            o[x] = (uint8_t)(v[x] >> 16);
+    }
+}
+#pragma GCC pop_options
+
 static void draw_background(cam_render_t *r)
 {
     const scenario_t *s = &r->scn;
@@ -294,11 +464,17 @@ static void draw_background(cam_render_t *r)
             c.box(rect(xb + w / 2, my, M_PI / 2, yb - ya + 2 * w, w, 0), kWallHeightMm, gray(r, WALL));
         }
     });
+    /* the object is static: part of the background (drawn first, as the
+     * robots may stand in front of it), its window noised every frame */
+    if (k->has_object)
+        r->live.push_back(grow(r, draw_object(r, r->sharp_bg), r->ksize / 2));
+    double rx, ry;
+    cam_render_reference(r, &rx, &ry);
+    r->live.push_back(grow(r, window_of(r, rect(rx, ry, 0, k->ref_side_mm, k->ref_side_mm, 0), 0, 2),
+                           r->ksize / 2));
+    r->blurred_bg = r->sharp_bg.clone();
     if (r->ksize)
-        cv::GaussianBlur(r->sharp_bg, r->blurred_bg, cv::Size(r->ksize, r->ksize),
-                         k->blur_sigma_px);
-    else
-        r->blurred_bg = r->sharp_bg.clone();
+        blur_rect(r, r->sharp_bg, cv::Rect(0, 0, k->width_px, k->height_px), r->blurred_bg);
 }
 
 extern "C" cam_render_t *cam_render_create(const scenario_t *s, uint64_t seed, char *err,
@@ -319,6 +495,10 @@ extern "C" cam_render_t *cam_render_create(const scenario_t *s, uint64_t seed, c
     r->cy = 0.5 * (k->height_px - 1);
     r->ksize = k->blur_sigma_px > 0.05 ? 2 * (int)ceil(3 * k->blur_sigma_px) + 1 : 0;
     r->rng.s = seed ^ 0x63616d657261ULL;   /* "camera" */
+    if (r->ksize > 31)
+        r->ksize = 31;   /* sigma up to 5 px */
+    if (r->ksize)
+        blur_weights(r);
     draw_background(r);
     size_t n = (size_t)k->width_px * k->height_px * 2;
     r->noise_up.resize(n);
@@ -330,57 +510,116 @@ extern "C" cam_render_t *cam_render_create(const scenario_t *s, uint64_t seed, c
         r->noise_up[i] = (uint8_t)std::max(z, 0.0);
         r->noise_down[i] = (uint8_t)std::max(-z, 0.0);
     }
-    r->frame.create(k->height_px, k->width_px, CV_8UC1);
+    /* Frozen noise outside the windows only where it cannot carry a pixel of
+     * the floor, a grid line or a wall over the tracker's threshold (level
+     * + 5 sigma below the default 128): then no binary image depends on it. */
+    int top = std::max({ (int)gray(r, FLOOR), (int)gray(r, GRID), s->walls ? (int)gray(r, WALL) : 0 });
+    r->static_noise = k->noise_sigma <= 0 || top + 5 * k->noise_sigma < 128;
+    r->sharp = r->sharp_bg.clone();
+    if (k->noise_sigma > 0 && r->static_noise) {
+        cv::Mat up(k->height_px, k->width_px, CV_8UC1, r->noise_up.data());
+        cv::Mat down(k->height_px, k->width_px, CV_8UC1, r->noise_down.data());
+        cv::add(r->blurred_bg, up, r->noisy_bg);
+        cv::subtract(r->noisy_bg, down, r->noisy_bg);
+    } else {
+        r->noisy_bg = r->blurred_bg;
+    }
+    if (!r->static_noise)
+        r->clean = r->blurred_bg.clone();
+    r->frame = r->noisy_bg.clone();
     return r;
 }
 
 extern "C" void cam_render_destroy(cam_render_t *r) { delete r; }
 
-/* Saturating add of the samples at a random offset: two SIMD passes. */
-static void add_noise(cam_render_t *r)
+/* Saturating add of the samples at table offset off over rect w of the
+ * frame (the whole frame if w is empty): two SIMD passes. */
+static void add_noise(cam_render_t *r, size_t off, cv::Rect w, const cv::Mat &from)
 {
-    if (r->cam->noise_sigma <= 0)
-        return;
-    size_t n = r->frame.total();
-    size_t off = cam_rng_next(&r->rng) % (r->noise_up.size() - n + 1);
     cv::Mat up(r->frame.rows, r->frame.cols, CV_8UC1, r->noise_up.data() + off);
     cv::Mat down(r->frame.rows, r->frame.cols, CV_8UC1, r->noise_down.data() + off);
-    cv::add(r->frame, up, r->frame);
-    cv::subtract(r->frame, down, r->frame);
+    if (w.width <= 0 || w.height <= 0)
+        w = cv::Rect(0, 0, r->frame.cols, r->frame.rows);
+    cv::Mat out = r->frame(w);
+    cv::add(from(w), up(w), out);
+    cv::subtract(out, down(w), out);
 }
 
+/* The blurred pixels of rect out of the sharp image (read from a window
+ * the blur radius wider, so they are exact) into dst. */
+static void blur_into(cam_render_t *r, cv::Rect out, cv::Mat &dst)
+{
+    if (!r->ksize)
+        r->sharp(out).copyTo(dst(out));
+    else
+        blur_rect(r, r->sharp, out, dst);
+}
+
+/* A frame is the static scene (floor, grid, walls, reference square, the
+ * object: drawn and blurred once at creation) with the robots drawn over
+ * it in small windows. Only what changes is touched: the windows of the
+ * last frame are restored from the static images, this frame's robots are
+ * drawn into the sharp image (4x supersampled, see draw_marker) and only
+ * their windows, grown by the blur radius, are blurred into the frame.
+ * Noise: the samples of the table at a random offset per frame (one draw
+ * of the renderer's generator per frame, as before), added
+ *   - static_noise (the default camera): within this frame's robot windows
+ *     and the windows of the static markers (reference square, object), so
+ *     everything the tracker can find is noised afresh every frame; the
+ *     rest of the frame (floor, grid lines, walls, well below the
+ *     threshold) carries a frozen sample of the same noise (the table at
+ *     offset 0), the same in every frame (fixed-pattern noise);
+ *   - otherwise (noise strong enough to reach the threshold from the
+ *     background): to the whole frame, as a real sensor does.
+ * Within the windows the pixels are those the renderer always made; the
+ * same seed and poses give the same frames, bit for bit. */
 extern "C" const uint8_t *cam_render_frame(cam_render_t *r, const cam_body_t *robots, int n,
                                            int *stride)
 {
-    r->sharp_bg.copyTo(r->sharp);
-    r->blurred_bg.copyTo(r->frame);
-    std::vector<cv::Rect> wins;
-    if (r->cam->has_object)   /* the object first: robots may stand in front of it */
-        wins.push_back(draw_object(r, r->sharp));
-    for (int i = 0; i < n; i++)
-        wins.push_back(draw_body(r, r->sharp, &robots[i]));
+    for (const cv::Rect &w : r->sharp_dirty)   /* undo the last frame */
+        r->sharp_bg(w).copyTo(r->sharp(w));
+    r->sharp_dirty.clear();
+    cv::Mat &clean = r->static_noise ? r->frame : r->clean;
+    const cv::Mat &bg = r->static_noise ? r->noisy_bg : r->blurred_bg;
+    for (const cv::Rect &w : r->dirty)
+        bg(w).copyTo(clean(w));
+    r->dirty.clear();
+    /* bodies first, then markers (see draw_body); each robot's windows as one */
+    std::vector<cv::Rect> wins((size_t)std::max(n, 0));
+    for (int i = 0; i < n; i++) {
+        wins[i] = draw_body(r, r->sharp, &robots[i]);
+        if (wins[i].width > 0)
+            r->sharp_dirty.push_back(wins[i]);
+    }
     for (int i = 0; i < n; i++) {
         cv::Rect m = draw_marker(r, r->sharp, &robots[i]);
-        if (m.width > 0)
-            wins.push_back(m);
-    }
-    cv::Rect all(0, 0, r->frame.cols, r->frame.rows);
-    int k = r->ksize / 2;
-    for (const cv::Rect &w : wins) {
-        if (w.width <= 0 || w.height <= 0)
-            continue;
-        if (!r->ksize) {
-            r->sharp(w).copyTo(r->frame(w));
-            continue;
+        if (m.width > 0 && m.height > 0) {
+            r->sharp_dirty.push_back(m);
+            wins[i] = wins[i].width > 0 ? (wins[i] | m) : m;
         }
-        /* blur a window k wider than the one written, so its edge is exact */
-        cv::Rect out = (w + cv::Point(-k, -k) + cv::Size(2 * k, 2 * k)) & all;
-        cv::Rect src = (out + cv::Point(-k, -k) + cv::Size(2 * k, 2 * k)) & all;
-        cv::Mat tmp;
-        cv::GaussianBlur(r->sharp(src), tmp, cv::Size(r->ksize, r->ksize), r->cam->blur_sigma_px);
-        tmp(out - src.tl()).copyTo(r->frame(out));
     }
-    add_noise(r);
+    size_t off = 0;
+    int noise = r->cam->noise_sigma > 0;
+    if (noise)
+        off = cam_rng_next(&r->rng) % (r->noise_up.size() - r->frame.total() + 1);
+    if (r->static_noise && noise)   /* the static markers: the background, noised afresh */
+        for (const cv::Rect &w : r->live)
+            add_noise(r, off, w, r->blurred_bg);
+    for (const cv::Rect &w : wins) {
+        cv::Rect out = grow(r, w, r->ksize / 2);
+        if (out.width <= 0 || out.height <= 0)
+            continue;
+        blur_into(r, out, clean);
+        if (r->static_noise && noise)   /* overlaps: blurred again, so noised once */
+            add_noise(r, off, out, r->frame);
+        r->dirty.push_back(out);
+    }
+    if (!r->static_noise) {
+        if (noise)
+            add_noise(r, off, cv::Rect(), r->clean);
+        else
+            r->clean.copyTo(r->frame);
+    }
     *stride = (int)r->frame.step;
     return r->frame.ptr<uint8_t>();
 }

@@ -17,18 +17,14 @@
 #include <math.h>
 #include <cmocka.h>
 
+#include "assert_near.h"
+
 #include "grid.h"
 #include "err.h"
 
 #define PI_F 3.14159265f
 
 static const grid_cfg_t cfg = { 7, 7, 170, 0, 0 };
-
-static void assert_near(float got, float want, float tol)
-{
-    if (!(fabsf(got - want) <= tol))
-        fail_msg("got %.5f, want %.5f +- %.5f", (double)got, (double)want, (double)tol);
-}
 
 static grid_pose_t pose(uint8_t col, uint8_t row, uint8_t heading)
 {

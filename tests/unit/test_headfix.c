@@ -5,18 +5,14 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "assert_near.h"
+
 #include "err.h"
 #include "headfix.h"
 
 #define DEG_F (3.14159265f / 180.0f)
 
 static const headfix_cfg_t cfg = { 0.5f, 250.0f, 15.0f * DEG_F };
-
-static void assert_near(float got, float want, float tol)
-{
-    if (!(fabsf(got - want) <= tol))
-        fail_msg("got %.6f, want %.6f +- %.6f", (double)got, (double)want, (double)tol);
-}
 
 static void test_bad_cfg(void **state)
 {

@@ -15,6 +15,8 @@
 #include <math.h>
 #include <cmocka.h>
 
+#include "assert_near.h"
+
 #include "odom.h"
 #include "speedctl.h"
 #include "motion.h"
@@ -122,12 +124,6 @@ static int sim_run(sim_t *s, int max_steps)
     for (k = 0; k < 50; k++)
         (void)sim_step(s);
     return n;
-}
-
-static void assert_near(float got, float want, float tol)
-{
-    if (!(fabsf(got - want) <= tol))
-        fail_msg("got %.5f, want %.5f +- %.5f", (double)got, (double)want, (double)tol);
 }
 
 static void test_idle_outputs_zero(void **state)

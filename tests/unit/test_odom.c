@@ -13,6 +13,8 @@
 #include <math.h>
 #include <cmocka.h>
 
+#include "assert_near.h"
+
 #include "odom.h"
 #include "err.h"
 
@@ -26,12 +28,6 @@ static const odom_cfg_t cfg = {
     1, 1,    /* left_sign, right_sign */
     4        /* speed_window [updates] */
 };
-
-static void assert_near(float got, float want, float tol)
-{
-    if (!(fabsf(got - want) <= tol))
-        fail_msg("got %.5f, want %.5f +- %.5f", (double)got, (double)want, (double)tol);
-}
 
 static void test_init_rejects_bad_cfg(void **state)
 {

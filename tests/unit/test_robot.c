@@ -12,6 +12,8 @@
 #include <math.h>
 #include <cmocka.h>
 
+#include "assert_near.h"
+
 #include <string.h>
 
 #include "robot.h"
@@ -47,12 +49,6 @@ static int offer(robot_t *r, int16_t seq, int8_t kind, int32_t arg, int16_t spee
 {
     robot_task_t t = task(seq, kind, arg, speed_mm_s);
     return robot_offer_task(r, &t);
-}
-
-static void assert_near(float got, float want, float tol)
-{
-    if (!(fabsf(got - want) <= tol))
-        fail_msg("got %.5f, want %.5f +- %.5f", (double)got, (double)want, (double)tol);
 }
 
 static void test_init(void **state)

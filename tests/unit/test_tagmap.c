@@ -12,16 +12,12 @@
 #include <math.h>
 #include <cmocka.h>
 
+#include "assert_near.h"
+
 #include "tagmap.h"
 #include "err.h"
 
 #define PI_F 3.14159265f
-
-static void assert_near(float got, float want, float tol)
-{
-    if (!(fabsf(got - want) <= tol))
-        fail_msg("got %.5f, want %.5f +- %.5f", (double)got, (double)want, (double)tol);
-}
 
 /* a map of three tags added out of order: 30 (-100, 2000), 10 (170, 85), 20 (0, -5) */
 static void three_tags(tagmap_t *m, tagmap_entry_t *storage, uint16_t capacity)

@@ -60,6 +60,7 @@ HOST_LIBS := $(BUILD)/lib/libcommon.a $(BUILD)/lib/libsim.a $(BUILD)/lib/libcore
 -include mk/host.mk
 -include mk/avr.mk
 -include mk/camera.mk
+-include mk/fuzz.mk
 
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
@@ -111,7 +112,7 @@ $(SPYCHECK): tools/SpyCheck.java $(BUILD)/ftb_types.jar
 integration: build $(VENV)/.ok $(SPYCHECK) ## run the integration tests (whole scenarios in lockstep)
 	@python3 tests/integration/run_all.py
 
-test: unit integration firmware-check ## everything CI runs: unit + integration + AVR build check
+test: unit integration firmware-check fuzz-smoke ## everything CI runs: unit + integration + AVR build check + fuzz smoke
 
 spy: $(DEPS_STAMP) $(BUILD)/ftb_types.jar ## lcm-spy decoding our types (LCM_DEFAULT_URL selects the bus)
 	@tools/spy.sh $(BUILD)/ftb_types.jar

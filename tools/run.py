@@ -35,10 +35,9 @@ LOGGER_SHIM = os.path.join(ROOT, "build", "lib", "liblogger_unbounded.so")
 # CPU placement. Lockstep is a ping-pong of small UDP messages between the
 # processes of a run; on this 2-core VM it goes faster on one core than
 # spread over two (cross-core wakeups cost more than they gain), and
-# lcm-logger, which must take every message of the bus, keeps up only when
-# it has a core of its own: LCM's udpm queue holds 30 messages and drops the
-# newest when the logger is not scheduled in time. So the lockstep processes
-# share all CPUs but the last, and the logger gets the last. FTB_PIN=none
+# lcm-logger, which takes every message of the bus, then has a core of its
+# own and never holds the lockstep up. So the lockstep processes share all
+# CPUs but the last, and the logger gets the last. FTB_PIN=none
 # turns this off. (Measured on this machine: 3 robots at SPEED=max, 34x
 # spread over both cores, 75-95x split.)
 # The camera (sim/camera) is the exception: it acks its tick at once and

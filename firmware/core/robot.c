@@ -49,6 +49,7 @@ int robot_offer_task(robot_t *r, const robot_task_t *t)
 {
     int32_t max_arg, min_arg;
     uint8_t tail;
+    grid_pose_t next = r->grid_plan;           /* where the grid tasks end if t is taken */
 
     if (t->seq < r->next_task_seq)
         return 1;                              /* repeat: already taken */
@@ -64,12 +65,8 @@ int robot_offer_task(robot_t *r, const robot_task_t *t)
     else if (t->kind == ROBOT_TASK_GRID) {
         /* refused if there is no grid, the letter is unknown, or an F would
          * leave the grid from where the queued grid tasks end */
-        grid_pose_t next = r->grid_plan;
         if (!r->has_grid || grid_apply(&r->cfg->grid, &next, (uint8_t)t->arg) != ERR_OK)
             return robot_refuse(r, ERR_RANGE);
-        if (r->queue_count >= ROBOT_TASK_QUEUE_LEN)
-            return robot_refuse(r, ERR_FULL);
-        r->grid_plan = next;
         max_arg = 127;                         /* the letter, checked by grid_apply() */
     } else
         return robot_refuse(r, ERR_KIND);
@@ -80,6 +77,7 @@ int robot_offer_task(robot_t *r, const robot_task_t *t)
     if (r->queue_count >= ROBOT_TASK_QUEUE_LEN)
         return robot_refuse(r, ERR_FULL);
 
+    r->grid_plan = next;                       /* unchanged unless t is a grid task */
     tail = (uint8_t)((r->queue_head + r->queue_count) % ROBOT_TASK_QUEUE_LEN);
     r->queue[tail] = *t;
     r->queue_count++;

@@ -293,7 +293,7 @@ static int robot_done(const cc_robot_t *r)
     return r->have_status && r->st.tasks_done >= r->r->n_tasks && r->st.active_kind == 0;
 }
 
-static void print_progress(int tty, double now_s, int final)
+static void print_progress(int tty, double now_s)
 {
     static int drawn;
     if (tty && drawn)
@@ -325,7 +325,6 @@ static void print_progress(int tty, double now_s, int final)
                robot_done(r) ? "  done" : "", tty ? "\033[K" : "");
     }
     drawn = 1;
-    (void)final;
     fflush(stdout);
 }
 
@@ -405,7 +404,7 @@ int main(int argc, char **argv)
             all_done &= robot_done(r);
         }
         if (!cli.quiet && (now_s >= next_print_s || (all_done && !done_reported))) {
-            print_progress(tty, now_s, all_done);
+            print_progress(tty, now_s);
             next_print_s = now_s + print_every_s;
             done_reported = all_done;
         }
@@ -416,7 +415,7 @@ int main(int argc, char **argv)
         C.acked_tick = C.tick;
     }
     if (!cli.quiet)
-        print_progress(tty, (double)C.utime * 1e-6, 1);
+        print_progress(tty, (double)C.utime * 1e-6);
     lcm_destroy(C.lcm);
     return failed ? 1 : 0;
 }

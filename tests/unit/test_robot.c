@@ -424,6 +424,11 @@ static void test_grid_command_off_grid_refused(void **state)
     robot_get_status(&r, &s);
     assert_int_equal(s.next_task_seq, 2);
     assert_int_equal(s.rejected, 2);
+    /* AND an F refused for its speed leaves the plan where it was: (0, 0) N */
+    assert_int_equal(offer(&r, 2, ROBOT_TASK_GRID, 'F', 5000), ERR_RANGE);
+    assert_int_equal(r.grid_plan.row, 0);
+    assert_int_equal(offer(&r, 2, ROBOT_TASK_GRID, 'F', 0), ERR_OK);
+    assert_int_equal(r.grid_plan.row, 1);
 }
 
 int main(void)

@@ -33,7 +33,7 @@ include $(CONFIG_MK)
 endif
 CC       ?= gcc
 HOST_CFLAGS := -std=c99 -Wall -Wextra -Werror -Wno-format-truncation -O2 -g -D_DEFAULT_SOURCE -MMD -MP \
-               -Ifirmware/core -Ifirmware/hal -Ifirmware/port -Icommon -Isim/arena -Ihost/planner \
+               -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Icommon -Isim/arena -Ihost/planner -Ihost/robot \
                -I$(BUILD)/lcmtypes/c
 HOST_LDLIBS := -lode -llcm -lyaml -lm
 
@@ -114,7 +114,7 @@ help: ## list every target and variable
 	    "LOG=<file>" "log for replay and export (runs/<run>/bus.lcmlog)" \
 	    "RUN=runs/<run>" "run whose bus make spy or make view watches (spy: default the newest live one)" \
 	    "TARGET=atmega16" "firmware target: atmega16, atmega328p, esp8266" \
-	    "BOARD=generic" "AVR board profile (firmware/port/avr/boards/): generic, sparkv, uno" \
+	    "BOARD=generic" "AVR board profile (boards/): generic, sparkv, uno" \
 	    "ROBOT_ID=1" "robot number of the firmware image (build/avr/<board>/r<n>/)" \
 	    "LF=1" "make firmware: the ATmega328P image with the leader-follower mode instead of paper 000's" \
 	    "KIN=1" "make exp-001 / exp-004: sim-lf (kinematic) instead of the ODE arena" \

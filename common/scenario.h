@@ -67,7 +67,7 @@ typedef struct {
     double x_mm, y_mm, theta_rad;        /* start pose, axle centre, world frame */
     /* firmware: "" = the host build (build/bin/robot); "atmega16" or
      * "atmega328p" = its AVR image under simavr (build/bin/avr-robot), on
-     * board (firmware/port/avr/boards/<board>.h; "" = the chip's default
+     * board (boards/<board>.h; "" = the chip's default
      * board, which tools/run.py picks and checks) */
     char firmware[SCN_FIRMWARE_LEN], board[SCN_FIRMWARE_LEN];
     int n_tasks;

@@ -59,8 +59,4 @@ typedef struct {
     double object_marker_length_mm, object_marker_width_mm;       /* rectangle on top (120 x 70) */
 } scn_camera_t;
 
-/* Read root's `camera` mapping (if any) into s->camera; called by
- * scenario_load() after the robots are read. 0 or -1 with L->err set. */
-int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s);
-
 #endif

@@ -32,7 +32,4 @@ typedef struct {
     double tolerance_mm;
 } scn_drill_t;
 
-/* Read root's `drill` mapping (after robots, grid, objects and camera). 0 or -1 with L->err set. */
-int scenario_load_drill(yc_t *L, const yaml_node_t *root, struct scenario *s);
-
 #endif

@@ -50,10 +50,6 @@ typedef struct {
 
 struct scenario;
 
-/* Read the formation section of root into s->formation (after the robots
- * and the radio). 0 or -1 with L->err set. */
-int scenario_load_formation(yc_t *L, const yaml_node_t *root, struct scenario *s);
-
 /* The index of robot id among the followers (its slot), or -1. */
 int scenario_formation_slot(const scn_formation_t *f, int id);
 

@@ -64,8 +64,4 @@ typedef struct {
  * activated first: paper 5.1 names those two; sim002 refuses others). */
 void scenario_init002_law(const scn_init002_t *c, init002_cfg_t *g);
 
-/* Read root's `init002` mapping (if any) into s->init002; called by
- * scenario_load() after the robots are read. 0 or -1 with L->err set. */
-int scenario_load_init002(yc_t *L, const yaml_node_t *root, struct scenario *s);
-
 #endif

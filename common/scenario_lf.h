@@ -103,10 +103,6 @@ typedef struct {
 
 struct scenario;
 
-/* Read the leader_follower section of root into s->lf (after the robots
- * and the radio). 0 or -1 with L->err set. */
-int scenario_load_lf(yc_t *L, const yaml_node_t *root, struct scenario *s);
-
 /* Robot id's entry among the followers, or NULL. */
 const scn_lf_follower_t *scenario_lf_follower(const scn_lf_t *lf, int id);
 

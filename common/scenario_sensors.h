@@ -76,14 +76,6 @@ typedef struct {
     double period_ms;         /* each robot broadcasts its state this often */
 } scn_radio_t;
 
-/* Read the rfid, faults, calibration, grid and radio sections of root into s (called by
- * scenario_load() after the arena is read). 0 or -1 with L->err set. */
-int scenario_load_sensors(yc_t *L, const yaml_node_t *root, struct scenario *s);
-
-/* Read robot_model.range_sensors (a list) into out; 0 or -1. */
-int scenario_load_ranges(yc_t *L, const yaml_node_t *model, const char *path,
-                         scn_range_t out[], int *n);
-
 /* Centre of grid cell (col, row) [mm]. */
 void scenario_cell_centre(const scn_grid_t *g, int col, int row, double *x_mm, double *y_mm);
 

@@ -80,15 +80,6 @@ typedef struct {
 
 struct scenario;
 
-/* Read obstacles, objects, goal and limits of root into s->world (after the
- * arena and the robot model, before the robots). 0 or -1 with L->err set. */
-int scenario_load_world(yc_t *L, const yaml_node_t *root, struct scenario *s);
-
-/* Refuse a robot start pose (x, y, theta) that overlaps an obstacle, a wall
- * segment or an object: yc_fail() on node `at`, field `path`. */
-int scenario_check_start(yc_t *L, const struct scenario *s, double x_mm, double y_mm, double theta_rad,
-                         const yaml_node_t *at, const char *path);
-
 /* The robot's footprint: the circle around the bounding rectangle of its
  * chassis and wheel boxes; its centre lies centre_back_mm behind the axle
  * centre along the heading. */

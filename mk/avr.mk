@@ -5,7 +5,7 @@
 #        build/avr/<board>/r<n>/robot.elf, .hex, sizes and the budget
 #   make firmware-check     every board, the budgets, the images in simavr
 #
-# A board profile is one header, firmware/port/avr/boards/<board>.h: pins,
+# A board profile is one header, boards/<board>.h: pins,
 # clock, encoder kind, fuses. This file reads its BOARD_MCU, BOARD_F_CPU
 # and BOARD_FUSES lines; the C code includes it whole (AVR_BOARD_H).
 # Objects are built per board (build/avr/<board>/obj/), the robot number
@@ -16,12 +16,12 @@
 # has mutable static data (.data/.bss/common symbols).
 
 AVR_TARGETS := atmega16 atmega328p
-AVR_BOARDS  := $(sort $(patsubst firmware/port/avr/boards/%.h,%,$(wildcard firmware/port/avr/boards/*.h)))
+AVR_BOARDS  := $(sort $(patsubst boards/%.h,%,$(wildcard boards/*.h)))
 # the board of a TARGET given alone
 AVR_BOARD_atmega16   := generic
 AVR_BOARD_atmega328p := uno
 # one "#define BOARD_<field> value" line of a board header
-avr_board_field = $(shell sed -n 's/^.define BOARD_$(2)  *//p' firmware/port/avr/boards/$(1).h 2>/dev/null)
+avr_board_field = $(shell sed -n 's/^.define BOARD_$(2)  *//p' boards/$(1).h 2>/dev/null)
 ifdef BOARD
 TARGET ?= $(call avr_board_field,$(BOARD),MCU)
 else
@@ -132,9 +132,9 @@ AVR_LCMC  := $(BUILD)/lcmtypes/c-nopubsub
 AVR_OPT = -Os -flto -ffat-lto-objects -mstrict-X \
           -fno-split-wide-types -fno-inline-small-functions -fno-move-loop-invariants \
           -fno-tree-loop-ivcanon -fno-tree-scev-cprop
-AVR_CFLAGS_BASE = -mmcu=$(AVR_MCU_$(TARGET)) -DF_CPU=$(F_CPU) -DAVR_BOARD_H='"boards/$(BOARD).h"' $(AVR_OPT) -std=c99 \
+AVR_CFLAGS_BASE = -mmcu=$(AVR_MCU_$(TARGET)) -DF_CPU=$(F_CPU) -DAVR_BOARD_H='"$(BOARD).h"' -Iboards $(AVR_OPT) -std=c99 \
                   -ffunction-sections -fdata-sections -mcall-prologues -mrelax \
-                  -Ifirmware/core -Ifirmware/hal -Ifirmware/port -Ifirmware/port/avr \
+                  -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr \
                   -isystem $(AVR_INC) $(AVR_SIZES_D)
 AVR_CFLAGS  = $(AVR_CFLAGS_BASE) -Wall -Wextra -Werror
 AVR_LDFLAGS = -mmcu=$(AVR_MCU_$(TARGET)) $(AVR_OPT) -mcall-prologues -mrelax -Wl,--gc-sections
@@ -147,10 +147,9 @@ AVR_FORBIDDEN := malloc calloc realloc free strdup \
     perror fdevopen exit abort atexit system getenv time clock sleep usleep
 
 AVR_CORE_SRC  := $(CORE_SRC)
-# hashgen_host.c runs on the build machine (see the ftb_hashes.h rule)
-# main_avr.c is built per robot (below)
-AVR_PORT_SRC  := $(filter-out firmware/port/avr/hashgen_host.c firmware/port/avr/main_avr.c,$(sort $(wildcard firmware/port/avr/*.c)))
-AVR_LOOP_SRC  := $(wildcard firmware/port/shell/*.c)
+# main_avr.c is built per robot (below); the frame codec is proto/'s
+AVR_PORT_SRC  := $(filter-out firmware/port/avr/main_avr.c,$(sort $(wildcard firmware/port/avr/*.c))) proto/avr_frame.c
+AVR_LOOP_SRC  := $(wildcard firmware/shell/*.c)
 AVR_OBJ        = $(patsubst %.c,$(AVR_BOARD_DIR)/obj/%.o,$(1))
 AVR_CORE_OBJ  := $(call AVR_OBJ,$(AVR_CORE_SRC))
 AVR_ID_OBJ    := $(AVR_DIR)/main_avr.o
@@ -161,14 +160,14 @@ AVR_ALL_OBJ   := $(AVR_CORE_OBJ) $(call AVR_OBJ,$(AVR_PORT_SRC) $(AVR_LOOP_SRC))
 # the image, board header and chip signature these variables make (for
 # tools/run.py and flash-check)
 avr-print-image: avr-target-ok
-	@echo $(AVR_DIR)/robot.elf firmware/port/avr/boards/$(BOARD).h $(AVR_SIG_$(TARGET))
+	@echo $(AVR_DIR)/robot.elf boards/$(BOARD).h $(AVR_SIG_$(TARGET))
 
 avr-target-ok:
 	@case " $(AVR_BOARDS) " in *" $(BOARD) "*) ;; \
-	 *) echo "firmware: unknown BOARD '$(BOARD)' (no firmware/port/avr/boards/$(BOARD).h); boards: $(AVR_BOARDS)" >&2; exit 2;; esac
+	 *) echo "firmware: unknown BOARD '$(BOARD)' (no boards/$(BOARD).h); boards: $(AVR_BOARDS)" >&2; exit 2;; esac
 	@case " $(AVR_TARGETS) " in *" $(TARGET) "*) ;; \
 	 *) echo "firmware: unknown TARGET '$(TARGET)'; valid targets: $(AVR_TARGETS)" >&2; exit 2;; esac
-	@test "$(call avr_board_field,$(BOARD),MCU)" = "$(TARGET)" || { echo "firmware: BOARD=$(BOARD) is an $(call avr_board_field,$(BOARD),MCU) (firmware/port/avr/boards/$(BOARD).h: BOARD_MCU), not TARGET=$(TARGET)" >&2; exit 2; }
+	@test "$(call avr_board_field,$(BOARD),MCU)" = "$(TARGET)" || { echo "firmware: BOARD=$(BOARD) is an $(call avr_board_field,$(BOARD),MCU) (boards/$(BOARD).h: BOARD_MCU), not TARGET=$(TARGET)" >&2; exit 2; }
 	@case "$(ROBOT_ID)" in [1-9]|[1-9][0-9]) ;; *) echo "firmware: ROBOT_ID '$(ROBOT_ID)' is not a robot number 1..99" >&2; exit 2;; esac
 	@command -v $(AVR_CC) >/dev/null || { echo "firmware: $(AVR_CC) not found (apt-get install gcc-avr avr-libc)" >&2; exit 2; }
 
@@ -190,15 +189,15 @@ AVR_SIM_CHECK := $(BUILD)/avr/avr_sim_check
 AVR_SIM_LCM_C := $(addprefix $(AVR_LCMC)/,ftb_task_t.c ftb_radio_msg_t.c ftb_robot_status_t.c ftb_pose_fix_t.c \
                  ftb_formation_cmd_t.c)
 $(AVR_SIM_CHECK): tests/avr/avr_sim_check.c sim/avrsim/avrsim.c sim/avrsim/avrsim.h \
-                  firmware/port/avr/avr_frame.c firmware/port/avr/avr_frame.h $(LCM_STAMP)
+                  proto/avr_frame.c proto/avr_frame.h $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -DAVR_FRAME_MAX_PAYLOAD=255 -Wall -Wextra -Werror \
-	    -I/usr/include/simavr -Isim/avrsim -Ifirmware/port/avr -Ifirmware/port -Ifirmware/core -I$(AVR_LCMC) \
+	    -I/usr/include/simavr -Isim/avrsim -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) \
 	    -c tests/avr/avr_sim_check.c -o $@.o
 	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -I/usr/include/simavr \
 	    -c sim/avrsim/avrsim.c -o $@-avrsim.o
-	$(CC) -std=c99 -O1 -DAVR_FRAME_MAX_PAYLOAD=255 -w -Ifirmware/port/avr -Ifirmware/port -Ifirmware/core \
-	    -I$(AVR_LCMC) $@.o $@-avrsim.o firmware/port/avr/avr_frame.c $(AVR_SIM_LCM_C) -lsimavr -o $@
+	$(CC) -std=c99 -O1 -DAVR_FRAME_MAX_PAYLOAD=255 -w -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core \
+	    -I$(AVR_LCMC) $@.o $@-avrsim.o proto/avr_frame.c $(AVR_SIM_LCM_C) -lsimavr -o $@
 
 .PHONY: avr-sim-check
 avr-sim-check: $(AVR_SIM_CHECK)
@@ -209,15 +208,15 @@ avr-sim-check: $(AVR_SIM_CHECK)
 	  $(AVR_SIM_CHECK) $(BUILD)/avr/$(b)/r1/robot.elf $(call avr_board_field,$(b),MCU) $(call avr_board_field,$(b),F_CPU) $(b) \
 	    formation 2>&1 | { grep -v '^Loaded' || true; };)
 
-# The LCM type hashes of the radio messages (firmware/port/radio_table.h)
+# The LCM type hashes of the radio messages (proto/radio_table.h)
 # as constants (robot_loop.c on the AVR): printed by a host program from
 # lcm-gen's __<type>_get_hash(),
 # regenerated whenever lcm-gen runs, so a .lcm change changes them. The AVR
 # image links none of lcm-gen's C.
 AVR_HASHES_H := $(AVR_INC)/ftb_hashes.h
-$(AVR_HASHES_H): firmware/port/avr/hashgen_host.c firmware/port/radio_table.h $(LCM_STAMP)
+$(AVR_HASHES_H): proto/hashgen_host.c proto/radio_table.h $(LCM_STAMP)
 	@mkdir -p $(dir $@) $(BUILD)/avr/hashgen
-	$(CC) -std=c99 -O1 -w -Ifirmware/port -Ifirmware/core -I$(AVR_LCMC) $< \
+	$(CC) -std=c99 -O1 -w -Iproto -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) $< \
 	    $(patsubst lcmtypes/%.lcm,$(AVR_LCMC)/ftb_%.c,$(LCM_SRC)) -o $(BUILD)/avr/hashgen/hashgen
 	$(BUILD)/avr/hashgen/hashgen > $@.tmp && mv $@.tmp $@
 
@@ -297,7 +296,7 @@ AVRSIM_SRC := sim/avrsim/main.c sim/avrsim/avrsim.c
 AVRSIM_OBJ := $(call OBJ,$(AVRSIM_SRC)) $(BUILD)/obj/avrsim/avr_frame.o
 $(call OBJ,$(AVRSIM_SRC)): HOST_CFLAGS += -I/usr/include/simavr -Isim/avrsim -Ifirmware/port/avr \
                                           -DAVR_FRAME_MAX_PAYLOAD=255
-$(BUILD)/obj/avrsim/avr_frame.o: firmware/port/avr/avr_frame.c
+$(BUILD)/obj/avrsim/avr_frame.o: proto/avr_frame.c
 	@mkdir -p $(dir $@)
 	$(CC) $(HOST_CFLAGS) -DAVR_FRAME_MAX_PAYLOAD=255 -Wno-type-limits -Ifirmware/port/avr -c $< -o $@
 $(BIN)/avr-robot: HOST_LDLIBS += -lsimavr

@@ -21,11 +21,11 @@ ESP_IROM_MAX := 786432
 ESP_DRAM_MAX := 81920
 ESP_CFLAGS = --specs=$(ESP_SPECS) -mlongcalls -Os -std=c99 -ffunction-sections -fdata-sections \
              -DESP_ROBOT_ID=$(ROBOT_ID) -DNEIGH_MAX=8 -DROBOT_RADIO_RX_MAX=4 -DROBOT_MAX_RANGES=4 \
-             -Ifirmware/core -Ifirmware/hal -Ifirmware/port -Ifirmware/port/avr -isystem $(AVR_INC) \
+             -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr -isystem $(AVR_INC) \
              -Wall -Wextra -Werror
 ESP_LDFLAGS = --specs=$(ESP_SPECS) -nostartfiles -T firmware/port/esp8266/esp8266.ld -Wl,--gc-sections \
               -Wl,-Map,$(ESP_DIR)/robot.map
-ESP_SRC  := $(CORE_SRC) $(wildcard firmware/port/shell/*.c) firmware/port/avr/avr_frame.c \
+ESP_SRC  := $(CORE_SRC) $(wildcard firmware/shell/*.c) proto/avr_frame.c \
             $(wildcard firmware/port/esp8266/*.c) firmware/port/esp8266/rom_thunks.S
 ESP_OBJ  := $(patsubst %.S,$(ESP_DIR)/obj/%.o,$(patsubst %.c,$(ESP_DIR)/obj/%.o,$(ESP_SRC)))
 

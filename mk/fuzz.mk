@@ -7,7 +7,7 @@ FUZZ_RUNS  ?= 20000
 FUZZ_SMOKE_RUNS ?= 3000
 FUZZ_CFLAGS := -std=c99 -O1 -g -D_DEFAULT_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
                -Wall -Wextra -Werror -Wno-format-truncation \
-               -Ifirmware/core -Ifirmware/hal -Ifirmware/port -Ifirmware/port/avr -Icommon \
+               -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr -Icommon \
                -I$(BUILD)/lcmtypes/c
 FUZZ_LCM_C := $(LCM_C)
 FUZZ_CORE  := $(CORE_SRC)
@@ -19,10 +19,10 @@ $(FUZZ_DIR)/fuzz_scenario: tests/fuzz/fuzz_scenario.c tests/fuzz/driver.c $(FUZZ
 $(FUZZ_DIR)/fuzz_radio: tests/fuzz/fuzz_radio.c tests/fuzz/driver.c $(SHELL_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
-$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c firmware/port/host/hal_host.c common/bus.c common/bus_filter.c $(FUZZ_CORE) $(LCM_STAMP)
+$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/bus.c common/bus_filter.c $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(FUZZ_CFLAGS) -Ifirmware/port/host $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
-$(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c firmware/port/avr/avr_frame.c
+	$(CC) $(FUZZ_CFLAGS) -Ihost/robot $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
+$(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c proto/avr_frame.c
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $^ -o $@
 # the command center's bus handlers (host/cc): real LCM over memq://
@@ -35,10 +35,10 @@ $(FUZZ_DIR)/seeds/cc.bin:
 	@mkdir -p $(dir $@)
 	python3 -c "import sys; sys.stdout.buffer.write(bytes(range(256)) + bytes([0x81, 40] + [0]*40 + [0x80, 8, 1] + [0]*7))" > $@
 
-$(FUZZ_DIR)/seeds/.ok: tests/fuzz/make_seeds.c firmware/port/avr/avr_frame.c $(LCM_STAMP)
+$(FUZZ_DIR)/seeds/.ok: tests/fuzz/make_seeds.c proto/avr_frame.c $(LCM_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -Ifirmware/port/avr -Ifirmware/port -Ifirmware/core -I$(BUILD)/lcmtypes/c tests/fuzz/make_seeds.c \
-	    firmware/port/avr/avr_frame.c $(FUZZ_LCM_C) -w -llcm -o $(FUZZ_DIR)/make_seeds
+	$(CC) -std=c99 -O1 -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(BUILD)/lcmtypes/c tests/fuzz/make_seeds.c \
+	    proto/avr_frame.c $(FUZZ_LCM_C) -w -llcm -o $(FUZZ_DIR)/make_seeds
 	$(FUZZ_DIR)/make_seeds $(dir $@)
 	@touch $@
 

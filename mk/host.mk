@@ -1,12 +1,12 @@
 # Host programs (one process each) and the unit tests. Included by Makefile.
 BIN := $(BUILD)/bin
 
-SHELL_SRC := $(wildcard firmware/port/shell/*.c)
-ROBOT_SRC := $(wildcard firmware/port/host/*.c) $(SHELL_SRC)
+SHELL_SRC := $(wildcard firmware/shell/*.c)
+ROBOT_SRC := $(wildcard host/robot/*.c) $(SHELL_SRC)
 $(BIN)/robot: $(call OBJ,$(ROBOT_SRC)) $(HOST_LIBS)
 $(BIN)/arena: $(call OBJ,sim/arena/main.c) $(HOST_LIBS)
 $(BIN)/cc: $(call OBJ,$(wildcard host/cc/*.c)) $(HOST_LIBS)
-$(BIN)/scenario-check: $(call OBJ,tools/scenario_check.c) $(HOST_LIBS)
+$(BIN)/scenario-check: $(call OBJ,tools/launch/scenario_check.c tools/launch/scenario_json.c) $(HOST_LIBS)
 $(BIN)/bench-physics: $(call OBJ,tools/bench_physics.c) $(HOST_LIBS)
 $(BIN)/bench-planner: $(call OBJ,tools/bench_planner.c) $(HOST_LIBS)
 $(BIN)/sim002: $(call OBJ,tools/sim002.c) $(HOST_LIBS)
@@ -30,7 +30,7 @@ UNIT_SRC  := $(sort $(wildcard tests/unit/test_*.c))
 UNIT_BINS := $(patsubst tests/unit/%.c,$(BUILD)/test/%,$(UNIT_SRC))
 # tests of the ports link the port's objects too (with their own fake HAL)
 $(BUILD)/test/test_robot_loop: $(call OBJ,$(SHELL_SRC))
-$(BUILD)/test/test_hal_host: $(call OBJ,firmware/port/host/hal_host.c)
+$(BUILD)/test/test_hal_host: $(call OBJ,host/robot/hal_host.c)
 $(BUILD)/test/%: $(BUILD)/obj/tests/unit/%.o $(HOST_LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(filter %.o,$^) $(HOST_LIBS) $(HOST_LDLIBS) -lcmocka -o $@

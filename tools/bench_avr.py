@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """bench_avr: the AVR images on the chip model, in a moving run. For each
-board profile (firmware/port/avr/boards/), the default square with R01 on
+board profile (boards/), the default square with R01 on
 that board's image under simavr (build/bin/avr-robot); prints per board
 R01's end error, its statuses, robot_step's worst and mean cycles, the
 cycles awake per 10 ms control tick (worst, mean: the whole tick with its
@@ -22,12 +22,12 @@ OUT = os.path.join(ROOT, "build", "bench-avr")
 
 
 def board_mcu(board):
-    with open(os.path.join(ROOT, "firmware", "port", "avr", "boards", board + ".h")) as f:
+    with open(os.path.join(ROOT, "boards", board + ".h")) as f:
         return re.search(r"(?m)^#define BOARD_MCU\s+(\S+)", f.read()).group(1)
 
 
 def main():
-    boards = sorted(f[:-2] for f in os.listdir(os.path.join(ROOT, "firmware", "port", "avr", "boards"))
+    boards = sorted(f[:-2] for f in os.listdir(os.path.join(ROOT, "boards"))
                     if f.endswith(".h"))
     ap = argparse.ArgumentParser(description="the AVR images in the default square: cycles per tick, stack")
     ap.add_argument("--boards", default=",".join(boards), help="comma list (default: every board profile)")

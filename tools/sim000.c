@@ -2,7 +2,7 @@
  * a scenario with a formation section (scenarios/paper000_track.yaml is
  * S000-1) run with the firmware modules coord (A10) and trigger (A6) and,
  * inside them, formation, coordmove and avoid, and with the command
- * center's decisions of common/formation_plan.c (A9). Labelled "kinematic"
+ * center's decisions of host/planner/formation_plan.c (A9). Labelled "kinematic"
  * wherever it is reported: it is not the arena.
  *
  * From the scenario: the robots and their starts, the target's task list

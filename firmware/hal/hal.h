@@ -1,7 +1,7 @@
 /* hal: the seam between the robot logic and its hardware.
  *
  * One implementation per target (firmware/port/<target>/hal_*.c), chosen at
- * link time. The shared control loop (firmware/port/shell/robot_loop.c) is
+ * link time. The shared control loop (firmware/shell/robot_loop.c) is
  * the only caller; firmware/core/ never includes this header.
  *
  * Timing: hal_wait_tick() blocks until the next control period starts (a

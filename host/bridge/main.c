@@ -1,5 +1,5 @@
 /* serial-bridge: real robots on the bus. The AVR frame protocol
- * (firmware/port/avr/avr_frame.h) on a serial line or in UDP datagrams,
+ * (proto/avr_frame.h) on a serial line or in UDP datagrams,
  * turned into the robots' LCM channels and back.
  *
  *   --device PATH --baud B --id N   one robot on a cable (a USB-serial

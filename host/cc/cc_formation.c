@@ -1,7 +1,7 @@
 /* cc_formation: paper 000's formation decisions (A9) on the bus.
  *
  * With a formation section the command center keeps a formation_plan_t
- * (common/formation_plan.h) fed with the followers' reported estimates
+ * (host/planner/formation_plan.h) fed with the followers' reported estimates
  * (their statuses from before this tick: never ground truth) and sends the
  * command in force on FORMATION_CMD: at once when it changes, and again
  * every CC_FORMATION_REPEAT_S (a robot takes a command only if its seq is

@@ -70,7 +70,7 @@ static const char USAGE[] =
     "  --scenario FILE   scenario of the run (YAML)\n"
     "  --id N            the robot this image is (its ROBOT_ID)\n"
     "  --elf FILE        the image, build/avr/<board>/r<nn>/robot.elf\n"
-    "  --board FILE      its board profile, firmware/port/avr/boards/<board>.h (pins, clock)\n"
+    "  --board FILE      its board profile, boards/<board>.h (pins, clock)\n"
     "  --uart-pty FILE   the UART on a pty (its path written to FILE) for serial-bridge,\n"
     "                    instead of the frames to and from the bus in this process\n"
     "  --lcm URL         LCM provider URL (default: LCM_DEFAULT_URL)\n"

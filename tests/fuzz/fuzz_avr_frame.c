@@ -1,4 +1,4 @@
-/* fuzz_avr_frame: the AVR radio's frame parser (firmware/port/avr/avr_frame.c,
+/* fuzz_avr_frame: the AVR radio's frame parser (proto/avr_frame.c,
  * plain C) on arbitrary bytes: every frame it accepts has a length within
  * AVR_FRAME_MAX_PAYLOAD, and it never reads or writes out of bounds. */
 #include <stdint.h>

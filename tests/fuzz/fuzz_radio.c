@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "hal.h"
-#include "shell/robot_loop.h"
+#include "robot_loop.h"
 
 static const uint8_t *msg;     /* the message the fake radio holds, if any */
 static uint16_t msg_len;

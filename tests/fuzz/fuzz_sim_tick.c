@@ -1,4 +1,4 @@
-/* fuzz_sim_tick: the host HAL's handlers of bus input (firmware/port/host/
+/* fuzz_sim_tick: the host HAL's handlers of bus input (host/robot/
  * hal_host.c: SIM_TICK with its sensors and radio deliveries, TASK_Rnn,
  * POSE_FIX_Rnn) on arbitrary bytes, over a real LCM (memq://, in process):
  * each input is published on the three channels of a HAL hosting robots 1

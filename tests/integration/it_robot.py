@@ -187,7 +187,7 @@ def test_avr_tools_bad_input():
     """avr-robot, serial-bridge and stk500_target refuse bad input with a message naming it and exit 2 (3 for a device that is not there)."""
     import subprocess
     bad_board = os.path.join(RUNS, "board_no_mcu.h")
-    with open(os.path.join(ROOT, "firmware", "port", "avr", "boards", "sparkv.h")) as f:
+    with open(os.path.join(ROOT, "boards", "sparkv.h")) as f:
         with open(bad_board, "w") as g:
             g.write("".join(l for l in f if not l.startswith("#define BOARD_MCU")))
     elf = os.path.join(ROOT, "build", "avr", "sparkv", "r1", "robot.elf")
@@ -198,7 +198,7 @@ def test_avr_tools_bad_input():
         ([avr, "--scenario", scn("avr_square"), "--id", "1", "--elf", elf, "--board", bad_board], 2,
          "board_no_mcu.h: no '#define BOARD_MCU' line"),
         ([avr, "--scenario", scn("avr_square"), "--id", "1", "--elf", "/nonexistent.elf", "--board",
-          os.path.join(ROOT, "firmware", "port", "avr", "boards", "sparkv.h")], 2, "/nonexistent.elf: cannot read the ELF image"),
+          os.path.join(ROOT, "boards", "sparkv.h")], 2, "/nonexistent.elf: cannot read the ELF image"),
         ([bridge, "--device", "/dev/nonexistent-tty", "--baud", "38400", "--id", "1"], 3,
          "--device /dev/nonexistent-tty: No such file or directory"),
         ([bridge, "--device", "/dev/null", "--baud", "12345", "--id", "1"], 2, "--baud one of 9600 19200 38400 57600 115200"),

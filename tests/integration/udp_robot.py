@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A pretend Wi-Fi robot and command center for serial-bridge --udp (the
 integration test test_udp_bridge in it_robot.py): the robot side is a UDP
-socket sending frames (firmware/port/avr/avr_frame.h) as an ESP8266 modem
+socket sending frames (proto/avr_frame.h) as an ESP8266 modem
 would; the bus side is LCM.
 
     build/venv/bin/python tests/integration/udp_robot.py BRIDGE_PORT LCM_URL

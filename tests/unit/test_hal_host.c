@@ -1,4 +1,4 @@
-/* test_hal_host: the host HAL (firmware/port/host/hal_host.c) over a real
+/* test_hal_host: the host HAL (host/robot/hal_host.c) over a real
  * LCM in process (memq://): the SIM_TICK it takes and the ones it counts and
  * ignores (another run's, forged sensors, bad radio deliveries, counts that
  * do not fit the message), each robot's sensors through hal_read_inputs(),
@@ -19,7 +19,7 @@
 #include "bus.h"
 #include "err.h"
 #include "hal.h"
-#include "host/hal_host.h"
+#include "hal_host.h"
 #include "ftb_pose_fix_t.h"
 #include "ftb_radio_msg_t.h"
 #include "ftb_sim_ack_t.h"

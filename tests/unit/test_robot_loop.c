@@ -1,4 +1,4 @@
-/* test_robot_loop: the port shell (firmware/port/shell/robot_loop.c) on the
+/* test_robot_loop: the port shell (firmware/shell/robot_loop.c) on the
  * host build, through a fake HAL written here: inputs in (clock, encoders
  * from an ideal plant driven by the motor duties, range readings, radio
  * messages as LCM bytes made with lcm-gen's encoders), outputs checked
@@ -19,7 +19,7 @@
 
 #include "err.h"
 #include "hal.h"
-#include "shell/robot_loop.h"
+#include "robot_loop.h"
 #include "ftb_formation_cmd_t.h"
 #include "ftb_pose_fix_t.h"
 #include "ftb_radio_msg_t.h"

@@ -1,5 +1,5 @@
 /* main_avr: entry point of the ATmega firmware: the fixed configuration of
- * this robot and the shared control loop (firmware/port/shell/robot_loop.c) over
+ * this robot and the shared control loop (firmware/shell/robot_loop.c) over
  * hal_avr.c. The one object built per robot (build/avr/<board>/r<nn>/):
  * make ROBOT_ID=nn STATUS_MS= RADIO_MS= [GRID= START=] set AVR_ROBOT_ID,
  * AVR_STATUS_MS, AVR_RADIO_MS [AVR_GRID, AVR_START], so a new robot
@@ -19,7 +19,7 @@
 
 #include "hal.h"
 #include "robot.h"
-#include "shell/robot_loop.h"
+#include "robot_loop.h"
 
 #if !defined(AVR_ROBOT_ID) || !defined(AVR_STATUS_MS) || !defined(AVR_RADIO_MS)
 #error "AVR_ROBOT_ID, AVR_STATUS_MS and AVR_RADIO_MS (make ROBOT_ID= STATUS_MS= RADIO_MS=) must be set by the build"

@@ -1,5 +1,5 @@
 /* main_esp8266: entry point of the ESP8266 firmware: the fixed robot
- * configuration and the shared control loop (firmware/port/shell) over
+ * configuration and the shared control loop (firmware/shell) over
  * hal_esp8266.c.
  *
  * call_user_start() is where the ROM boot loader jumps once it has copied
@@ -11,7 +11,7 @@
 
 #include "hal.h"
 #include "robot.h"
-#include "shell/robot_loop.h"
+#include "robot_loop.h"
 
 /* The default robot (robot.h); a real robot needs its measured values. */
 static const robot_cfg_t esp_robot_cfg = ROBOT_CFG_DEFAULTS;

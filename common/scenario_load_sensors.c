@@ -1,5 +1,5 @@
 /* scenario_sensors: see scenario_sensors.h. */
-#include "scenario_sensors.h"
+#include "scenario_sections.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -46,12 +46,6 @@ static int load_grid(yc_t *L, const yaml_node_t *root, scenario_t *s)
                        g->cols, g->rows, g->cell_mm, g->origin_x_mm, g->origin_y_mm);
     g->enabled = 1;
     return 0;
-}
-
-void scenario_cell_centre(const scn_grid_t *g, int col, int row, double *x_mm, double *y_mm)
-{
-    *x_mm = g->origin_x_mm + (col + 0.5) * g->cell_mm;
-    *y_mm = g->origin_y_mm + (row + 0.5) * g->cell_mm;
 }
 
 static int add_tag(yc_t *L, const yaml_node_t *at, const char *field, scenario_t *s, int id,

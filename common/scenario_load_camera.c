@@ -7,7 +7,7 @@
  * marker height on top of the chassis) are worked out here, once, so the
  * emulator, the tracker and the checks all see the same camera.
  */
-#include "scenario_camera.h"
+#include "scenario_sections.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -1,5 +1,5 @@
 /* scenario_formation: the formation section (see scenario_formation.h). */
-#include "scenario_formation.h"
+#include "scenario_sections.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -130,10 +130,3 @@ int scenario_load_formation(yc_t *L, const yaml_node_t *root, scenario_t *s)
     return 0;
 }
 
-int scenario_formation_slot(const scn_formation_t *f, int id)
-{
-    for (int i = 0; i < f->n_followers; i++)
-        if (f->follower_id[i] == id)
-            return i;
-    return -1;
-}

@@ -1,5 +1,5 @@
 /* scenario_world: see scenario_world.h. */
-#include "scenario_world.h"
+#include "scenario_sections.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -26,31 +26,6 @@ static int get_pair(yc_t *L, const yaml_node_t *map, const char *path, const cha
     return yc_parse_number(L, yaml_document_get_node(L->doc, n->data.sequence.items.start[0]), field, lo, hi, a) ||
            yc_parse_number(L, yaml_document_get_node(L->doc, n->data.sequence.items.start[1]), field, lo, hi, b)
                ? -1 : 0;
-}
-
-double scenario_obstacle_distance_mm(const scn_obstacle_t *o, double px, double py)
-{
-    double dx = px - o->x_mm, dy = py - o->y_mm;
-    if (o->kind == SCN_OBST_CYLINDER)
-        return fmax(0, hypot(dx, dy) - o->radius_mm);
-    /* box or wall: into the shape's own frame */
-    double c = cos(o->theta_rad), s = sin(o->theta_rad);
-    double lx = fabs(c * dx + s * dy) - 0.5 * o->length_mm;
-    double ly = fabs(-s * dx + c * dy) - 0.5 * o->width_mm;
-    return hypot(fmax(lx, 0), fmax(ly, 0));
-}
-
-void scenario_footprint(const scenario_t *s, double *centre_back_mm, double *radius_mm)
-{
-    const scn_robot_model_t *m = &s->model;
-    /* physics.c: the axle sits a quarter chassis length ahead of the chassis
-     * centre; wheel boxes are 2 r long and wheel_width wide at +-wheel_base/2 */
-    double ax = 0.25 * m->chassis_length_mm;
-    double back = fmax(ax + 0.5 * m->chassis_length_mm, m->wheel_radius_mm);
-    double front = fmax(0.5 * m->chassis_length_mm - ax, m->wheel_radius_mm);
-    double half_w = fmax(0.5 * m->chassis_width_mm, 0.5 * (m->wheel_base_mm + m->wheel_width_mm));
-    *centre_back_mm = 0.5 * (back - front);
-    *radius_mm = hypot(0.5 * (back + front), half_w);
 }
 
 static const char *obstacle_kind_name(scn_obstacle_kind_t k)

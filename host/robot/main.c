@@ -17,7 +17,7 @@
 #include "cli.h"
 #include "hal_host.h"
 #include "robot_cfg_host.h"
-#include "shell/robot_loop.h"
+#include "robot_loop.h"
 
 typedef struct {
     robot_cfg_t cfg;

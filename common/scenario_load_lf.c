@@ -1,5 +1,5 @@
 /* scenario_lf: the leader_follower section (see scenario_lf.h). */
-#include "scenario_lf.h"
+#include "scenario_sections.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -189,10 +189,3 @@ int scenario_load_lf(yc_t *L, const yaml_node_t *root, scenario_t *s)
     return 0;
 }
 
-const scn_lf_follower_t *scenario_lf_follower(const scn_lf_t *lf, int id)
-{
-    for (int i = 0; i < lf->n_followers; i++)
-        if (lf->followers[i].id == id)
-            return &lf->followers[i];
-    return NULL;
-}

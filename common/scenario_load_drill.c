@@ -1,5 +1,5 @@
 /* scenario_drill: see scenario_drill.h. */
-#include "scenario_drill.h"
+#include "scenario_sections.h"
 
 #include <string.h>
 

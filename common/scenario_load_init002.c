@@ -1,5 +1,5 @@
 /* scenario_init002: see scenario_init002.h. */
-#include "scenario_init002.h"
+#include "scenario_sections.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -150,23 +150,3 @@ int scenario_load_init002(yc_t *L, const yaml_node_t *root, scenario_t *s)
     return 0;
 }
 
-void scenario_init002_law(const scn_init002_t *c, init002_cfg_t *g)
-{
-    memset(g, 0, sizeof *g);
-    g->vhrt = (vhrt_cfg_t){ (float)c->head_mm, (float)c->lambda_per_s[0], (float)c->lambda_per_s[1] };
-    for (int p = 0; p < PLL3_POINTS; p++)
-        g->pll3.point[p] = (pll3_point_t){ (float)c->points_mm[p][0], (float)c->points_mm[p][1] };
-    g->pll3.ramp_s = (float)c->ramp_s;
-    g->pll3.s_min = (float)c->s_min;
-    g->pll3.s_hysteresis = (float)c->s_hysteresis;
-    g->pll3.k_l_per_s = (float)c->k_l_per_s;
-    g->radius_mm = (float)c->radius_mm;
-    g->delta1_mm = (float)c->deltas_mm[0];
-    g->delta2_mm = (float)c->deltas_mm[1];
-    g->guard = (uint8_t)c->guard;
-    g->fixed_leaders = (uint8_t)c->fixed_leaders;
-    for (int j = 0; c->fixed_leaders && j < 2; j++) {
-        g->lead_priority[j] = (uint8_t)(c->fixed_ids[j] == c->leader_id ? 1 : 2);
-        g->fixed_l_des_mm[j] = (float)c->fixed_l_des_mm[j];
-    }
-}

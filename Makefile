@@ -34,7 +34,7 @@ endif
 CC       ?= gcc
 HOST_CFLAGS := -std=c99 -Wall -Wextra -Werror -Wno-format-truncation -O2 -g -D_DEFAULT_SOURCE -MMD -MP \
                -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Icommon -Isim/arena -Ihost/planner -Ihost/robot \
-               -I$(BUILD)/lcmtypes/c
+               -I$(BUILD)/lcmtypes/c -I$(BUILD)/proto
 HOST_LDLIBS := -lode -llcm -lyaml -lm
 
 # ---- run settings (make sim ...) ----
@@ -50,8 +50,15 @@ LCM_SRC   := $(sort $(wildcard lcmtypes/*.lcm))
 LCM_NAMES := $(patsubst lcmtypes/%.lcm,ftb_%,$(LCM_SRC))
 LCM_C     := $(addprefix $(BUILD)/lcmtypes/c/,$(addsuffix .c,$(LCM_NAMES)))
 LCM_STAMP := $(BUILD)/lcmtypes/.stamp
+# the radio table (proto/msggen.py reads its rows)
+RADIO_TABLE := $(firstword $(wildcard proto/radio_table.h firmware/port/radio_table.h))
 
-$(LCM_STAMP): $(LCM_SRC)
+# lcm-gen's code for every language, and proto/msggen.py's (build/proto/:
+# the heap-free codecs, field checks, kind enums and the channel doc that
+# every side shares; proto/msg.h)
+$(LCM_STAMP): $(LCM_SRC) proto/msggen.py $(RADIO_TABLE)
+	@mkdir -p $(BUILD)/proto
+	python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --out $(BUILD)/proto
 	@mkdir -p $(BUILD)/lcmtypes/c $(BUILD)/lcmtypes/c-nopubsub $(BUILD)/lcmtypes/java
 	lcm-gen -c --c-cpath $(BUILD)/lcmtypes/c --c-hpath $(BUILD)/lcmtypes/c $(LCM_SRC)
 	lcm-gen -c --c-no-pubsub --c-cpath $(BUILD)/lcmtypes/c-nopubsub \
@@ -66,6 +73,7 @@ CORE_SRC   := $(sort $(wildcard firmware/core/*.c))
 COMMON_SRC := $(sort $(wildcard common/*.c))
 SIMLIB_SRC := $(filter-out sim/arena/main.c,$(sort $(wildcard sim/arena/*.c)))
 PLANNER_SRC := $(sort $(wildcard host/planner/*.c))
+PROTO_SRC  := proto/msg.c   # the generated code's run-time (avr_frame.c: per side, its own payload limit)
 OBJ = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
 
 $(BUILD)/obj/%.o: %.c $(LCM_STAMP)
@@ -81,11 +89,12 @@ $(BUILD)/lib/libcommon.a:   $(call OBJ,$(COMMON_SRC))
 $(BUILD)/lib/libsim.a:      $(call OBJ,$(SIMLIB_SRC))
 $(BUILD)/lib/libplanner.a:  $(call OBJ,$(PLANNER_SRC))
 $(BUILD)/lib/liblcmtypes.a: $(call OBJ,$(LCM_C))
+$(BUILD)/lib/libproto.a:    $(call OBJ,$(PROTO_SRC))
 $(BUILD)/lib/%.a:
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
-HOST_LIBS := $(BUILD)/lib/libplanner.a $(BUILD)/lib/libcommon.a $(BUILD)/lib/libsim.a $(BUILD)/lib/libcore.a $(BUILD)/lib/liblcmtypes.a
+HOST_LIBS := $(BUILD)/lib/libplanner.a $(BUILD)/lib/libcommon.a $(BUILD)/lib/libsim.a $(BUILD)/lib/libcore.a $(BUILD)/lib/libproto.a $(BUILD)/lib/liblcmtypes.a
 
 -include mk/host.mk
 -include mk/avr.mk

@@ -1,0 +1,81 @@
+/* msg: see msg.h. */
+#include "msg.h"
+
+#ifndef __AVR__
+#define PROTO_RD(p) (*(p))
+#else
+#define PROTO_RD(p) pgm_read_byte(p)
+#endif
+
+/* One walk for both directions (one copy in flash): each primitive is read
+ * whole, then written byte-reversed, so in place works too. */
+__attribute__((noinline))
+static uint8_t *proto_swap(uint8_t *wire, uint8_t *mem, const uint8_t *desc, uint8_t n, uint8_t to_wire)
+{
+    uint16_t off = 0;
+    while (n-- > 0) {
+        uint8_t b = PROTO_RD(desc);
+        uint8_t size = (uint8_t)(1u << (b & 3u)), cnt = (uint8_t)((b >> 2) + 1u);
+        desc++;
+        if (PROTO_MAX_ALIGN > 1u) {
+            uint8_t a = size < PROTO_MAX_ALIGN ? size : (uint8_t)PROTO_MAX_ALIGN;
+            off = (uint16_t)((off + a - 1u) & ~(unsigned)(a - 1u));
+        }
+        while (cnt-- > 0) {
+            uint8_t t[8], i;
+            uint8_t *from = to_wire ? mem + off : wire, *to = to_wire ? wire : mem + off;
+            for (i = 0; i < size; i++)
+                t[i] = from[i];
+            for (i = 0; i < size; i++)
+                to[i] = t[size - 1u - i];
+            wire += size;
+            off = (uint16_t)(off + size);
+        }
+    }
+    return wire;
+}
+
+void proto_unpack(void *dst, const uint8_t *src, const uint8_t *desc, uint8_t n)
+{
+    proto_swap((uint8_t *)(uintptr_t)src, dst, desc, n, 0);
+}
+
+uint8_t *proto_pack(uint8_t *dst, const void *src, const uint8_t *desc, uint8_t n)
+{
+    return proto_swap(dst, (uint8_t *)(uintptr_t)src, desc, n, 1);
+}
+
+uint8_t *proto_put_be(uint8_t *p, uint32_t v, uint8_t n)
+{
+    while (n-- > 0)
+        *p++ = (uint8_t)(v >> (8u * n));
+    return p;
+}
+
+uint32_t proto_get_be(const uint8_t *p, uint8_t n)
+{
+    uint32_t v = 0;
+    while (n-- > 0)
+        v = (v << 8) | *p++;
+    return v;
+}
+
+int proto_hash_is(const uint8_t *p, uint32_t hi, uint32_t lo)
+{
+    return proto_get_be(p, 4) == hi && proto_get_be(p + 4, 4) == lo;
+}
+
+/* long multiplication by 1000, one byte of now_ms at a time from the least
+ * significant; the carry stays below 2^18 */
+uint8_t *proto_put_utime_ms(uint8_t *p, uint32_t now_ms)
+{
+    uint32_t carry = 0;
+    uint8_t i = 8;
+    while (i-- > 0) {
+        carry += (uint16_t)((uint8_t)now_ms) * 1000UL;
+        now_ms >>= 8;
+        p[i] = (uint8_t)carry;
+        carry >>= 8;
+    }
+    return p + 8;
+}

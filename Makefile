@@ -51,7 +51,7 @@ LCM_NAMES := $(patsubst lcmtypes/%.lcm,ftb_%,$(LCM_SRC))
 LCM_C     := $(addprefix $(BUILD)/lcmtypes/c/,$(addsuffix .c,$(LCM_NAMES)))
 LCM_STAMP := $(BUILD)/lcmtypes/.stamp
 # the radio table (proto/msggen.py reads its rows)
-RADIO_TABLE := $(firstword $(wildcard proto/radio_table.h firmware/port/radio_table.h))
+RADIO_TABLE := proto/radio_table.h
 
 # lcm-gen's code for every language, and proto/msggen.py's (build/proto/:
 # the heap-free codecs, field checks, kind enums and the channel doc that

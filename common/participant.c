@@ -5,24 +5,22 @@
 #include <string.h>
 
 #include "bus.h"
-#include "bus_filter.h"
 #include "lockstep.h"
 
-static void on_tick_msg(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void on_tick_msg(void *user, const char *channel, const void *data, int len)
 {
-    participant_on_tick(user, channel, rb->data, (int)rb->data_size);
+    participant_on_tick(user, channel, data, len);
 }
 
-int participant_init(participant_t *p, lcm_t *lcm, const char *name, const participant_cfg_t *cfg)
+int participant_init(participant_t *p, tx_t *tx, const char *name, const participant_cfg_t *cfg)
 {
     memset(p, 0, sizeof *p);
     p->cfg = *cfg;
-    p->lcm = lcm;
+    p->tx = tx;
     snprintf(p->ack_channel, sizeof p->ack_channel, "SIM_ACK_%s", name);
     p->acked_tick = -1;
     p->latest_utime = -1;
-    lcm_subscription_t *s = bus_subscribe(lcm, "SIM_TICK", on_tick_msg, p);
-    return s ? 0 : -1;
+    return tx_subscribe(tx, "SIM_TICK", on_tick_msg, p, 0);
 }
 
 /* The first tick after `after` that we take part in. */
@@ -65,7 +63,7 @@ void participant_on_tick(participant_t *p, const char *channel, const void *data
     if (t.tick < 0) {
         p->ended = 1;
     } else if (t.tick == p->acked_tick) {
-        ftb_sim_ack_t_publish(p->lcm, p->ack_channel, &p->ack);   /* our ack went missing */
+        TX_PUBLISH(p->tx, ftb_sim_ack_t, p->ack_channel, &p->ack);   /* our ack went missing */
     } else if (t.tick > p->acked_tick && !p->have_tick &&
                lockstep_takes_part(t.tick, p->cfg.tick_ms, p->cfg.period_ms)) {
         if (p->have_decoded)
@@ -84,7 +82,7 @@ int participant_wait(participant_t *p, double silence_s)
     double last_rx = bus_wall_s();
     long seen = p->ticks_seen;
     while (!p->have_tick && !p->ended) {
-        int rc = lcm_handle_timeout(p->lcm, 100);
+        int rc = lcm_handle_timeout(tx_lcm_of(p->tx), 100);
         if (rc < 0)
             return -1;
         if (p->ticks_seen != seen) {
@@ -97,12 +95,21 @@ int participant_wait(participant_t *p, double silence_s)
     return p->have_tick ? 1 : 0;
 }
 
+int participant_take(participant_t *p)
+{
+    if (p->have_tick) {
+        p->have_tick = 0;
+        return 1;
+    }
+    return p->ended ? 0 : 2;
+}
+
 void participant_ack(participant_t *p, ftb_sim_ack_t *ack)
 {
     ack->utime = p->tick.utime;
     ack->run_id = p->cfg.run_id;
     ack->tick = p->tick.tick;
-    ftb_sim_ack_t_publish(p->lcm, p->ack_channel, ack);
+    TX_PUBLISH(p->tx, ftb_sim_ack_t, p->ack_channel, ack);
     p->ack = *ack;
     p->acked_tick = ack->tick;
 }

@@ -22,12 +22,12 @@
 #ifndef PARTICIPANT_H
 #define PARTICIPANT_H
 
-#include <lcm/lcm.h>
 #include <stdint.h>
 
 #include "channel.h"
 #include "ftb_sim_ack_t.h"
 #include "ftb_sim_tick_t.h"
+#include "transport.h"
 
 typedef struct {
     const char *who;            /* for messages: "cc" */
@@ -38,7 +38,7 @@ typedef struct {
 
 typedef struct {
     participant_cfg_t cfg;
-    lcm_t *lcm;
+    tx_t *tx;                   /* the bus, or one process (transport.h) */
     char ack_channel[CHANNEL_LEN];   /* SIM_ACK_<name> */
     int32_t acked_tick;         /* last tick we acked, -1 before the first */
     int64_t latest_utime;       /* utime of the newest valid tick of our run seen [us] */
@@ -50,9 +50,9 @@ typedef struct {
     ftb_sim_ack_t ack;          /* the last ack sent: repeats of its tick get it again */
 } participant_t;
 
-/* Subscribe to SIM_TICK on lcm and set up. name is the ack channel's suffix
+/* Subscribe to SIM_TICK on tx and set up. name is the ack channel's suffix
  * ("CC" -> SIM_ACK_CC). Returns 0, or -1 if the subscription failed. */
-int participant_init(participant_t *p, lcm_t *lcm, const char *name, const participant_cfg_t *cfg);
+int participant_init(participant_t *p, tx_t *tx, const char *name, const participant_cfg_t *cfg);
 
 /* Handle one SIM_TICK message (what the SIM_TICK subscription calls; public
  * for the fuzz target). */
@@ -60,8 +60,13 @@ void participant_on_tick(participant_t *p, const char *channel, const void *data
 
 /* Wait for the next tick to work on. Returns 1 (a tick: participant_tick()),
  * 0 the run has ended, -1 LCM failed, -2 no valid SIM_TICK for silence_s of
- * wall time. */
+ * wall time. Over LCM only. */
 int participant_wait(participant_t *p, double silence_s);
+
+/* In one process (no waiting; the tick was delivered when the arena
+ * published it): 1 a tick to work on (participant_tick()), 0 the run has
+ * ended, 2 none for us this time. */
+int participant_take(participant_t *p);
 
 /* The tick to work on; valid until the next participant_wait(). */
 static inline const ftb_sim_tick_t *participant_tick(const participant_t *p) { return &p->tick; }

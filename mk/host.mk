@@ -6,6 +6,12 @@ ROBOT_SRC := $(wildcard host/robot/*.c) $(SHELL_SRC)
 $(BIN)/robot: $(call OBJ,$(ROBOT_SRC)) $(HOST_LIBS)
 $(BIN)/arena: $(call OBJ,sim/arena/main.c) $(HOST_LIBS)
 $(BIN)/cc: $(call OBJ,$(wildcard host/cc/*.c)) $(HOST_LIBS)
+# the in-process batch runner: the arena (libsim), the command center and the
+# host robots without their processes' main.c, on one transport (sim/batch)
+BATCH_SRC := sim/batch/main.c $(filter-out host/cc/main.c,$(wildcard host/cc/*.c)) \
+             $(filter-out %/main.c,$(ROBOT_SRC))
+$(call OBJ,sim/batch/main.c): HOST_CFLAGS += -Ihost/cc -Ihost/robot
+$(BIN)/batch: $(call OBJ,$(BATCH_SRC)) $(HOST_LIBS)
 $(BIN)/scenario-check: $(call OBJ,tools/launch/scenario_check.c tools/launch/scenario_json.c) $(HOST_LIBS)
 $(BIN)/bench-physics: $(call OBJ,tools/bench_physics.c) $(HOST_LIBS)
 $(BIN)/bench-planner: $(call OBJ,tools/bench_planner.c) $(HOST_LIBS)
@@ -22,7 +28,7 @@ $(BUILD)/lib/liblogger_unbounded.so: tools/logger_unbounded.c
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC $< -o $@ -ldl -llcm
 
-HOST_BINS := $(BIN)/robot $(BIN)/arena $(BIN)/cc $(BIN)/scenario-check \
+HOST_BINS := $(BIN)/robot $(BIN)/arena $(BIN)/cc $(BIN)/batch $(BIN)/scenario-check \
              $(BIN)/sim002 $(BIN)/sim000 $(BIN)/formation-cmd $(BUILD)/lib/liblogger_unbounded.so
 
 # ---- unit tests: tests/unit/test_<module>.c, one executable each ----

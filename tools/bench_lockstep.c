@@ -118,7 +118,7 @@ static int run_echo(lcm_t *lcm, const cli_t *cli, int is_cc)
     participant_cfg_t cfg = { "bench-lockstep", cli->run_id, scn.tick_ms,
                               is_cc ? scn.status_period_ms : scn.tick_ms };
     static participant_t p;
-    if (participant_init(&p, lcm, name, &cfg))
+    if (participant_init(&p, tx_lcm(lcm), name, &cfg))
         return 3;
     static int16_t ids[SCN_MAX_ROBOTS];
     static ftb_motor_cmd_t motors[SCN_MAX_ROBOTS];

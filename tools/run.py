@@ -2,7 +2,7 @@
 """Launcher: run one scenario with every process it needs, and record it.
 
     tools/run.py SCENARIO [--speed max|FACTOR] [--duration S] [--seed N]
-                 [--runs-dir DIR] [--quiet] [--lcm-url URL]
+                 [--runs-dir DIR] [--quiet] [--lcm-url URL] [--in-process [--no-log]]
 
 It checks its flags and validates the scenario first (exit 2 with a clear
 message, file:line: field: message for the scenario, before any run folder
@@ -24,7 +24,17 @@ Whatever happens to the launcher, no process of the run outlives it: every
 child gets PR_SET_PDEATHSIG, and SIGINT, SIGTERM, SIGHUP and SIGQUIT stop
 the run as Ctrl-C does. summary.json is written for every run that
 started: by the arena, or by the launcher from what it knows if the arena
-could not. Exit status: 0 ok, 1 run failed (a process died or stalled, or
+could not.
+
+With --in-process the whole run is one process instead (build/bin/batch,
+sim/batch/main.c): the arena's engine, every robot's firmware and the
+command center stepped in turn with no bus in between, for experiments and
+sweeps. The run folder is the same (summary.json with the same fields and
+truth hash, bus.lcmlog written from inside the process unless --no-log,
+stderr.txt, plots); a scenario it cannot run (a robot on its AVR image, the
+camera) is refused before the folder is made, naming it (exit 2).
+
+Exit status: 0 ok, 1 run failed (a process died or stalled, or
 the run's result is not ok), 2 bad input, 130 interrupted. The last line
 printed names the run folder.
 """
@@ -364,7 +374,7 @@ def write_json(path, obj):
 
 def check_flags(a):
     """Every flag checked before a run folder is made: exit 2 with what is wrong."""
-    if a.speed != "max":
+    if a.speed not in (None, "max"):
         try:
             v = float(a.speed)
             if not (math.isfinite(v) and 0.01 <= v <= 1000):
@@ -419,10 +429,119 @@ def launcher_summary(info, a, run_id, url, failure, wall_s):
             "sim_time_s": None, "realtime_factor": None, "truth_hash": None, "robots": []}
 
 
+def check_in_process(a):
+    """--in-process: the flags that need a bus refused, then the scenario asked of the batch
+    runner itself (a robot on its AVR image, the camera: exit 2 naming it), before any folder."""
+    if not os.path.exists(os.path.join(BIN, "batch")):
+        fail("%s is missing: run make build" % os.path.join(BIN, "batch"), 2)
+    for flag, given in (("--view", a.view), ("--lcm-url", a.lcm_url), ("--robots-per-process", a.robots_per_process),
+                        ("--robots-netns", a.robots_netns), ("--no-robots", a.no_robots),
+                        ("--avr-serial", a.avr_serial)):
+        if given:
+            fail("--in-process: %s needs the bus (processes); leave out one of the two" % flag, 2)
+    if a.speed not in (None, "max"):
+        fail("--in-process runs as fast as it goes: --speed %s needs the bus (leave out --in-process)" % a.speed, 2)
+    p = subprocess.run([os.path.join(BIN, "batch"), "--check", "--scenario", a.scenario], capture_output=True,
+                       text=True)
+    if p.returncode != 0:
+        sys.stderr.write(p.stderr.replace("batch: ", "run: --in-process: ", 1))
+        sys.exit(2)
+
+
+def run_in_process(a, info, run_dir, scn):
+    """The whole run in one process (build/bin/batch, sim/batch/main.c): the same run folder,
+    summary.json and truth hash as the processes on a bus; bus.lcmlog written from inside."""
+    run_id = int(a.run_id) if a.run_id is not None else new_run_id()
+    with open(os.path.join(run_dir, "run.id"), "w") as f:
+        f.write("%d\n" % run_id)
+    log = None if a.no_log else os.path.join(run_dir, "bus.lcmlog")
+    argv = [os.path.join(BIN, "batch"), "--scenario", scn, "--summary", os.path.join(run_dir, "summary.json")]
+    argv += (["--log", log] if log else []) + (["--quiet"] if a.quiet else [])
+    env = dict(os.environ, FTB_RUN_ID=str(run_id))
+    t_start = time.monotonic()
+    failure, code, interrupted = None, 0, []
+    with open(os.path.join(run_dir, "stderr.txt"), "w") as stderr_log:
+        procs = Procs(stderr_log)
+        try:
+            p = procs.start("batch", argv, env=env)
+            rc = p.wait()
+        except KeyboardInterrupt:
+            interrupted.append(signal.SIGINT)
+            procs.kill_all()
+            rc = 130
+        procs.flush_stderr()
+    if rc == 130 or interrupted:
+        failure, code = "interrupted (SIGINT)", 130
+        print("run: %s" % failure, file=sys.stderr)
+    elif rc in (0, 1, 10):      # the arena's own verdict is in summary.json (10: a firmware fault, failed)
+        code = 0 if rc == 0 else 1
+    else:
+        failure, code = ("batch %s" % ("was killed by signal %d" % -rc if rc < 0 else "exited with status %d" % rc)), 1
+        print("run: run failed: %s" % failure, file=sys.stderr)
+    finish_run(a, info, run_dir, run_id, "in-process", log, failure, code, t_start, interrupted)
+
+
+def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted):
+    """The run's record from what the arena wrote (or the launcher's own if it
+    wrote none), its summary on stdout, the plots; exits with the run's status."""
+    summary_path = os.path.join(run_dir, "summary.json")
+    summary = None
+    if os.path.exists(summary_path):
+        summary, why = read_summary(summary_path)
+        if summary is None:
+            print("run: warning: %s; the launcher writes its own (the arena's is kept as "
+                  "summary.arena.txt)" % why, file=sys.stderr)
+            os.replace(summary_path, os.path.join(run_dir, "summary.arena.txt"))
+            failure = failure or "the arena's summary.json is unreadable: %s" % why
+            code = code or 1
+        elif summary.get("warnings"):
+            for w in summary["warnings"]:
+                print("run: warning: %s" % w, file=sys.stderr)
+    if summary is None:
+        print("run: the arena wrote no summary.json; the launcher writes one from what it knows",
+              file=sys.stderr)
+        summary = launcher_summary(info, a, run_id, url, failure or "the arena wrote no summary",
+                                   time.monotonic() - t_start)
+        code = code or 1
+    elif failure is not None and not failure.startswith("interrupted") and not (
+            failure.startswith("arena ") and summary.get("result") != "ok"):
+        # Another process failed, or the arena died without saying why: the record says so.
+        summary["result"], summary["end_reason"] = "failed", failure
+    summary["run_id"], summary["bus_url"] = run_id, url
+    summary["layout"] = "in-process" if a.in_process else "processes"
+    # Did lcm-logger keep up? Every tick, plus the end-of-run ticks.
+    try:
+        recorded = lcmlog.channel_counts(log).get("SIM_TICK", 0) if log else 0
+    except (OSError, lcmlog.LogError) as e:
+        print("run: warning: %s" % e, file=sys.stderr)
+        recorded = 0
+    summary["log_ticks_recorded"] = recorded
+    if log and isinstance(summary.get("ticks"), int) and recorded < summary["ticks"]:
+        print("run: warning: bus.lcmlog holds %d of the %d ticks: lcm-logger fell behind"
+              % (recorded, summary["ticks"]), file=sys.stderr)
+    write_json(summary_path, summary)
+    print_summary(summary, sys.stdout)
+    if code == 0 and summary.get("result") != "ok":
+        code = 1
+    try:
+        os.unlink(os.path.join(run_dir, "launcher.pid"))
+    except OSError:
+        pass
+    venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
+    if not a.no_plots and log and os.path.exists(log) and not interrupted:
+        if os.access(venv_py, os.X_OK):
+            subprocess.run([venv_py, os.path.join(ROOT, "tools", "plot_run.py"), run_dir],
+                           stdout=subprocess.DEVNULL)
+        else:
+            print("run: no plots (build/venv is missing: make build/venv/.ok)", file=sys.stderr)
+    print("run folder: %s" % os.path.relpath(run_dir, os.getcwd()))
+    sys.exit(code)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("scenario")
-    ap.add_argument("--speed", default="1", help="max, or a factor of real time in [0.01, 1000] (default 1)")
+    ap.add_argument("--speed", help="max, or a factor of real time in [0.01, 1000] (default 1; --in-process: max)")
     ap.add_argument("--duration", help="override duration_s [s], in [0.01, 86400]; the run is then "
                                        "judged by reaching it (goal: duration)")
     ap.add_argument("--seed", help="override the master seed, in [0, 4294967295]")
@@ -447,10 +566,19 @@ def main():
     ap.add_argument("--avr-serial", action="store_true",
                     help="each AVR robot's UART on a pty, carried to the bus by build/bin/serial-bridge (the "
                          "cable path of a real robot; runs on the bridge's wall clock, so not reproducible)")
+    ap.add_argument("--in-process", action="store_true",
+                    help="the whole run in one process (build/bin/batch): the arena's engine, every robot's "
+                         "firmware and the command center with no bus in between; the same truth hash, much faster; "
+                         "refused (exit 2) for a robot on its AVR image or the camera")
+    ap.add_argument("--no-log", action="store_true", help="--in-process: write no bus.lcmlog (faster)")
     ap.add_argument("--private-bus", action="store_true",
                     help="(the default now; kept so that older commands still work)")
     a = ap.parse_args()
     check_flags(a)
+    if a.in_process:
+        check_in_process(a)
+    if a.speed is None:
+        a.speed = "max" if a.in_process else "1"
     for path in [os.path.join(BIN, t) for t in ("scenario-check", "arena", "robot", "cc")] + [LOGGER_SHIM]:
         if not os.path.exists(path):
             fail("%s is missing: run make build" % path, 2)
@@ -472,6 +600,8 @@ def main():
     scn = os.path.join(run_dir, "scenario.yaml")
     with open(scn, "w") as f:
         f.write(as_run)
+    if a.in_process:
+        run_in_process(a, info, run_dir, scn)   # exits
 
     reservation = None
     if a.lcm_url:
@@ -612,57 +742,7 @@ def main():
             failure = "%s: %s" % (failure, arena_says)
         print("run: run failed: %s" % failure, file=sys.stderr)
 
-    summary_path = os.path.join(run_dir, "summary.json")
-    summary = None
-    if os.path.exists(summary_path):
-        summary, why = read_summary(summary_path)
-        if summary is None:
-            print("run: warning: %s; the launcher writes its own (the arena's is kept as "
-                  "summary.arena.txt)" % why, file=sys.stderr)
-            os.replace(summary_path, os.path.join(run_dir, "summary.arena.txt"))
-            failure = failure or "the arena's summary.json is unreadable: %s" % why
-            code = code or 1
-        elif summary.get("warnings"):
-            for w in summary["warnings"]:
-                print("run: warning: %s" % w, file=sys.stderr)
-    if summary is None:
-        print("run: the arena wrote no summary.json; the launcher writes one from what it knows",
-              file=sys.stderr)
-        summary = launcher_summary(info, a, run_id, url, failure or "the arena wrote no summary",
-                                   time.monotonic() - t_start)
-        code = code or 1
-    elif failure is not None and not failure.startswith("interrupted") and not (
-            failure.startswith("arena ") and summary.get("result") != "ok"):
-        # Another process failed, or the arena died without saying why: the record says so.
-        summary["result"], summary["end_reason"] = "failed", failure
-    summary["run_id"], summary["bus_url"] = run_id, url
-    # Did lcm-logger keep up? Every tick, plus the end-of-run ticks.
-    try:
-        recorded = lcmlog.channel_counts(log).get("SIM_TICK", 0)
-    except (OSError, lcmlog.LogError) as e:
-        print("run: warning: %s" % e, file=sys.stderr)
-        recorded = 0
-    summary["log_ticks_recorded"] = recorded
-    if isinstance(summary.get("ticks"), int) and recorded < summary["ticks"]:
-        print("run: warning: bus.lcmlog holds %d of the %d ticks: lcm-logger fell behind"
-              % (recorded, summary["ticks"]), file=sys.stderr)
-    write_json(summary_path, summary)
-    print_summary(summary, sys.stdout)
-    if code == 0 and summary.get("result") != "ok":
-        code = 1
-    try:
-        os.unlink(os.path.join(run_dir, "launcher.pid"))
-    except OSError:
-        pass
-    venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
-    if not a.no_plots and os.path.exists(log) and not interrupted:
-        if os.access(venv_py, os.X_OK):
-            subprocess.run([venv_py, os.path.join(ROOT, "tools", "plot_run.py"), run_dir],
-                           stdout=subprocess.DEVNULL)
-        else:
-            print("run: no plots (build/venv is missing: make build/venv/.ok)", file=sys.stderr)
-    print("run folder: %s" % os.path.relpath(run_dir, os.getcwd()))
-    sys.exit(code)
+    finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted)
 
 
 if __name__ == "__main__":

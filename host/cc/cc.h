@@ -1,9 +1,12 @@
 /* cc: the command center ("upper computer" of paper 000), minimal form.
  *
  * Four jobs, one file each, over one state (cc_t):
- *   main.c        the lockstep participant (common/participant.h): at the
+ *   main.c        the process: the bus, and the wait for each tick
+ *   cc_lockstep.c the lockstep participant (common/participant.h): at the
  *                 robots' status rate, works on and acks every tick that is
- *                 a multiple of status_period_ms on SIM_ACK_CC
+ *                 a multiple of status_period_ms on SIM_ACK_CC (the
+ *                 process and the in-process batch runner, sim/batch, both
+ *                 call cc_tick())
  *   cc_input.c    every message from the bus, checked field by field before
  *                 use (cc_on_status, cc_on_camera); a bad one is counted per
  *                 channel (bus.h) and ignored
@@ -100,7 +103,7 @@ typedef struct {
 
 typedef struct {
     scenario_t scn;
-    lcm_t *lcm;
+    tx_t *tx;                    /* the bus or one process (transport.h) */
     participant_t part;          /* the lockstep (SIM_TICK in, SIM_ACK_CC out) */
     int64_t utime;               /* the current tick's time [us] */
     cc_robot_t robots[SCN_MAX_ROBOTS];
@@ -113,6 +116,9 @@ typedef struct {
     int quiet;                   /* --quiet: no progress output */
     cc_drill_t drill;            /* the Drill, if the scenario has one */
     int wall_clock;              /* --wall-clock: real robots, no arena (cc_wall.c) */
+    int tty;                     /* stdout is a terminal: progress redrawn in place */
+    double print_every_s, next_print_s;   /* progress period and next line [sim s] */
+    int done_reported;           /* the all-done line is out */
 } cc_t;
 
 /* Set up c->robots for c->scn (loaded by the caller); no bus. */
@@ -132,6 +138,14 @@ void cc_on_task_request(cc_t *c, const char *channel, const void *data, int len)
 /* The work of one tick at c->utime, now_s = c->utime in s: settle
  * statuses, watch, feed tasks, send fixes. Returns 1 if every robot is done. */
 int cc_step(cc_t *c, double now_s);
+
+/* cc_lockstep.c: the work of the tick participant_tick() holds, and its
+ * ack: tick 0 (the start barrier) acks only; later ticks run cc_step(), print
+ * the progress and ack with FLAG_FAILED / FLAG_DONE. cc_progress_init()
+ * first (stdout a terminal or not); cc_progress_end() at the end. */
+void cc_progress_init(cc_t *c);
+void cc_tick(cc_t *c);
+void cc_progress_end(cc_t *c);
 
 /* cc_tasks.c */
 void cc_settle_status(const cc_t *c, cc_robot_t *r);

@@ -89,7 +89,7 @@ void cc_send_fix(cc_t *c, cc_robot_t *r)
         .theta_rad = best->has_heading ? angle_wrap_rad(best->theta_rad + angle_wrap_rad(at_s.theta_rad - at_f.theta_rad))
                                        : at_s.theta_rad,
         .has_heading = best->has_heading };
-    ftb_pose_fix_t_publish(c->lcm, r->ch_fix, &m);
+    TX_PUBLISH(c->tx, ftb_pose_fix_t, r->ch_fix, &m);
     r->last_fix_frame = best->utime;
     r->last_fix_ref = t_s;
     r->fixes_sent++;

@@ -71,6 +71,6 @@ void cc_formation_step(cc_t *c, double now_s)
         return;
     ftb_formation_cmd_t m;
     if (formation_plan_command(&c->plan, c->utime, &m) == 0)
-        ftb_formation_cmd_t_publish(c->lcm, "FORMATION_CMD", &m);
+        TX_PUBLISH(c->tx, ftb_formation_cmd_t, "FORMATION_CMD", &m);
     c->formation_next_s = now_s + CC_FORMATION_REPEAT_S;
 }

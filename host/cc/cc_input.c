@@ -7,7 +7,6 @@
 #include <string.h>
 
 #include "bus.h"
-#include "bus_filter.h"
 #include "cc.h"
 #include "ftb_camera_poses_t.h"
 #include "ftb_task_request_t.h"
@@ -212,38 +211,37 @@ void cc_on_task_request(cc_t *c, const char *channel, const void *data, int len)
                request_kind(m.kind)->key, m.value);
 }
 
-static void on_request_msg(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void on_request_msg(void *user, const char *channel, const void *data, int len)
 {
-    cc_on_task_request(user, channel, rb->data, (int)rb->data_size);
+    cc_on_task_request(user, channel, data, len);
 }
 
-static void on_status_msg(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void on_status_msg(void *user, const char *channel, const void *data, int len)
 {
-    cc_on_status(user, channel, rb->data, (int)rb->data_size);
+    cc_on_status(user, channel, data, len);
 }
 
-static void on_camera_msg(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void on_camera_msg(void *user, const char *channel, const void *data, int len)
 {
-    cc_on_camera(user, channel, rb->data, (int)rb->data_size);
+    cc_on_camera(user, channel, data, len);
 }
 
-static void on_formation_msg(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void on_formation_msg(void *user, const char *channel, const void *data, int len)
 {
-    cc_on_formation(user, channel, rb->data, (int)rb->data_size);
+    cc_on_formation(user, channel, data, len);
 }
 
 int cc_subscribe(cc_t *c)
 {
     /* Every robot sends a status per status period, all within one tick: the
      * queue (LCM's default is 30) must hold them all, with room for repeats. */
-    lcm_subscription_t *s = bus_subscribe(c->lcm, "STATUS_R.*", on_status_msg, c);
-    if (!s || lcm_subscription_set_queue_capacity(s, 4 * SCN_MAX_ROBOTS + 30) < 0)
+    if (tx_subscribe(c->tx, "STATUS_R.*", on_status_msg, c, 4 * SCN_MAX_ROBOTS + 30))
         return -1;
-    if (c->scn.camera.enabled && c->scn.camera.master && !bus_subscribe(c->lcm, "CAMERA_POSES", on_camera_msg, c))
+    if (c->scn.camera.enabled && c->scn.camera.master && tx_subscribe(c->tx, "CAMERA_POSES", on_camera_msg, c, 0))
         return -1;
-    if (c->has_plan && !bus_subscribe(c->lcm, "FORMATION_CMD", on_formation_msg, c))
+    if (c->has_plan && tx_subscribe(c->tx, "FORMATION_CMD", on_formation_msg, c, 0))
         return -1;
-    if (!bus_subscribe(c->lcm, "TASK_REQUEST", on_request_msg, c))
+    if (tx_subscribe(c->tx, "TASK_REQUEST", on_request_msg, c, 0))
         return -1;
     return 0;
 }

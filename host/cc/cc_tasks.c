@@ -65,7 +65,7 @@ static void send_task(cc_t *c, cc_robot_t *r, int seq, double now_s)
     double arg = t->kind == SCN_TASK_ROTATE ? t->value * 1000.0 : t->value;   /* rad -> mrad */
     ftb_task_t m = { .utime = c->utime, .seq = (int16_t)seq, .kind = (int8_t)t->kind,
                      .arg = (int32_t)lround(arg), .speed_mm_s = (int16_t)lround(t->speed_mm_s) };
-    ftb_task_t_publish(c->lcm, r->ch_task, &m);
+    TX_PUBLISH(c->tx, ftb_task_t, r->ch_task, &m);
     r->sent_at_s[seq] = now_s;
 }
 

@@ -35,7 +35,7 @@ int cc_run_wall(cc_t *c)
     for (long k = 1; !cc_stop && !all_done && !c->failed && k <= last; k++) {
         double due = t0 + k * period_s, now;
         while (!cc_stop && (now = bus_wall_s()) < due) {
-            if (lcm_handle_timeout(c->lcm, (int)((due - now) * 1000.0) + 1) < 0) {
+            if (lcm_handle_timeout(tx_lcm_of(c->tx), (int)((due - now) * 1000.0) + 1) < 0) {
                 fprintf(stderr, "cc: LCM receive failed\n");
                 return 3;
             }

@@ -14,7 +14,6 @@
  */
 #include <stdio.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "bus.h"
 #include "cc.h"
@@ -50,8 +49,9 @@ int main(int argc, char **argv)
     cli_load_scenario(&cli, &c.scn, "cc");
     cc_init(&c);
     c.quiet = cli.quiet;
-    c.lcm = lcm_create(cli.lcm_url);
-    if (!c.lcm) {
+    lcm_t *lcm = lcm_create(cli.lcm_url);
+    c.tx = tx_lcm(lcm);
+    if (!lcm || !c.tx) {
         fprintf(stderr, "cc: cannot open LCM at %s\n", cli.lcm_url);
         return 3;
     }
@@ -62,45 +62,29 @@ int main(int argc, char **argv)
         }
         int wrc = cc_run_wall(&c);
         bus_bad_print_totals("cc", stderr);
-        lcm_destroy(c.lcm);
+        tx_destroy(c.tx);
+        lcm_destroy(lcm);
         return wrc;
     }
     participant_cfg_t pcfg = { "cc", cli.run_id, c.scn.tick_ms, c.scn.status_period_ms };
-    if (participant_init(&c.part, c.lcm, "CC", &pcfg) || cc_subscribe(&c)) {
+    if (participant_init(&c.part, c.tx, "CC", &pcfg) || cc_subscribe(&c)) {
         fprintf(stderr, "cc: cannot subscribe on %s\n", cli.lcm_url);
         return 3;
     }
-    int tty = isatty(STDOUT_FILENO);
-    /* On a terminal redraw about 10 times a second of sim time; else every CC_PRINT_EVERY_S. */
-    double print_every_s = tty ? 0.1 : CC_PRINT_EVERY_S, next_print_s = 0;
-    int done_reported = 0, rc;
-    while ((rc = participant_wait(&c.part, 10.0 + c.scn.ack_timeout_s)) == 1) {
-        const ftb_sim_tick_t *t = participant_tick(&c.part);
-        c.utime = t->utime;
-        ftb_sim_ack_t ack = { 0 };
-        if (t->tick == 0) {   /* the start barrier (see sim_tick_t.lcm): ack only */
-            participant_ack(&c.part, &ack);
-            continue;
-        }
-        double now_s = (double)c.utime * 1e-6;
-        int all_done = cc_step(&c, now_s);
-        if (!cli.quiet && (now_s >= next_print_s || (all_done && !done_reported))) {
-            cc_print_progress(&c, tty, now_s);
-            next_print_s = now_s + print_every_s;
-            done_reported = all_done;
-        }
-        ack.flags = (int8_t)((c.failed ? FTB_SIM_ACK_T_FLAG_FAILED : 0) | (all_done ? FTB_SIM_ACK_T_FLAG_DONE : 0));
-        participant_ack(&c.part, &ack);
-    }
+    cc_progress_init(&c);
+    int rc;
+    while ((rc = participant_wait(&c.part, 10.0 + c.scn.ack_timeout_s)) == 1)
+        cc_tick(&c);
     if (rc == -1)
         fprintf(stderr, "cc: LCM receive failed\n");
     else if (rc == -2)
         fprintf(stderr, "cc: no SIM_TICK of this run for %.0f s: is the arena running?\n",
                 10.0 + c.scn.ack_timeout_s);
-    else if (!cli.quiet)
-        cc_print_progress(&c, tty, (double)c.utime * 1e-6);
+    else
+        cc_progress_end(&c);
     bus_bad_print_totals("cc", stderr);
     participant_done(&c.part);
-    lcm_destroy(c.lcm);
+    tx_destroy(c.tx);
+    lcm_destroy(lcm);
     return rc < 0 ? 3 : c.failed ? 1 : 0;
 }

@@ -27,7 +27,6 @@
 #include <string.h>
 
 #include "bus.h"
-#include "bus_filter.h"
 #include "err.h"
 #include "ftb_encoder_t.h"
 #include "ftb_formation_cmd_t.h"
@@ -86,7 +85,7 @@ static const row_t ROWS[HAL_CH_COUNT] = { RADIO_TABLE(HOST_X_ROW) };
 static int from_cc(hal_channel_t ch) { return ROWS[ch].dir == RADIO_FROM_CC || ROWS[ch].dir == RADIO_FROM_CC_ALL; }
 
 static struct {
-    lcm_t *lcm;
+    tx_t *tx;                  /* the bus, or one process (transport.h) */
     char name[24];             /* process name */
     char ch_ack[32];
     int64_t run_id;            /* this run's identity (FTB_RUN_ID), in SIM_TICK and SIM_ACK */
@@ -272,14 +271,13 @@ static int sim_tick_counts_fit(const uint8_t *d, int size)
 #undef FITS
 }
 
-static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void on_tick(void *user, const char *channel, const void *data, int size)
 {
     (void)user;
     ftb_sim_tick_t t;
     int idx[HAL_HOST_MAX_ROBOTS];
-    if (!sim_tick_counts_fit(rb->data, (int)rb->data_size) ||
-        ftb_sim_tick_t_decode(rb->data, 0, (int)rb->data_size, &t) < 0) {
-        bus_bad_message(H.name, channel, (int)rb->data_size);
+    if (!sim_tick_counts_fit(data, size) || ftb_sim_tick_t_decode(data, 0, size, &t) < 0) {
+        bus_bad_message(H.name, channel, size);
         return;
     }
     if (t.run_id != H.run_id) {
@@ -289,7 +287,7 @@ static void on_tick(const lcm_recv_buf_t *rb, const char *channel, void *user)
     } else if (t.tick == -1) {
         H.ended = 1;
     } else if (t.tick == H.tick && H.acked) {
-        ftb_sim_ack_t_publish(H.lcm, H.ch_ack, &H.ack);   /* our ack went missing */
+        TX_PUBLISH(H.tx, ftb_sim_ack_t, H.ch_ack, &H.ack);   /* our ack went missing */
     } else if (t.tick > H.tick) {
         if (t.utime < H.utime || t.utime < 0 || t.period_us <= 0)
             reject(channel, "tick %d: utime %lld / period %d us do not follow tick %d's utime %lld",
@@ -372,16 +370,16 @@ static const char *message_bad(hal_channel_t ch, const void *data, int len, char
 }
 
 /* A message from the command center (a RADIO_FROM_CC or _ALL row) for robot user. */
-static void on_message(const lcm_recv_buf_t *rb, const char *channel, void *user)
+static void on_message(void *user, const char *channel, const void *data, int size)
 {
     hosted_t *r = user;
     char why[120];
     for (int ch = 0; ch < HAL_CH_COUNT; ch++) {
         if (strcmp(channel, r->ch[ch]) != 0)
             continue;
-        const uint8_t *d = rb->data;
+        const uint8_t *d = data;
         uint64_t hash = (uint64_t)ROWS[ch].hash();
-        int len = (int)rb->data_size;
+        int len = size;
         const char *bad = NULL;
         if (len != ROWS[ch].len)
             snprintf(why, sizeof why, "%d bytes, not %d", len, ROWS[ch].len), bad = why;
@@ -399,20 +397,21 @@ static void on_message(const lcm_recv_buf_t *rb, const char *channel, void *user
     }
 }
 
-int hal_host_setup(lcm_t *lcm, const char *name, const int ids[], int n, double idle_timeout_s,
+int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double idle_timeout_s,
                    int64_t run_id)
 {
     if (n < 1 || n > HAL_HOST_MAX_ROBOTS)
         return -1;
     memset(&H, 0, sizeof H);
-    H.lcm = lcm;
+    H.tx = tx;
     H.n = n;
     H.tick = -1;
     H.run_id = run_id;
     H.idle_timeout_s = idle_timeout_s;
     snprintf(H.name, sizeof H.name, "%s", name);
     snprintf(H.ch_ack, sizeof H.ch_ack, "SIM_ACK_%s", name);
-    lcm_subscription_set_queue_capacity(bus_subscribe(lcm, "SIM_TICK", on_tick, NULL), SUB_QUEUE);
+    if (tx_subscribe(tx, "SIM_TICK", on_tick, NULL, SUB_QUEUE))
+        return -1;
     for (int k = 0; k < n; k++) {
         hosted_t *r = &H.r[k];
         char env[32];
@@ -423,9 +422,8 @@ int hal_host_setup(lcm_t *lcm, const char *name, const int ids[], int n, double 
                 snprintf(r->ch[ch], sizeof r->ch[ch], "%s", ROWS[ch].prefix);
             else
                 snprintf(r->ch[ch], sizeof r->ch[ch], "%s%02d", ROWS[ch].prefix, ids[k]);
-            if (from_cc(ch))
-                lcm_subscription_set_queue_capacity(bus_subscribe(lcm, r->ch[ch], on_message, r),
-                                                    SUB_QUEUE);
+            if (from_cc(ch) && tx_subscribe(tx, r->ch[ch], on_message, r, SUB_QUEUE))
+                return -1;
         }
         snprintf(env, sizeof env, "FTB_FAULT_EXIT_R%02d", ids[k]);
         r->fault_exit_s = getenv(env) ? atof(getenv(env)) : -1.0;
@@ -442,11 +440,44 @@ int hal_host_exit_status(void) { return H.exit_status; }
 
 void hal_host_select(int i) { H.cur = i; }
 
+/* The tick that came: 1 run it, 0 none (yet, or the start barrier, acked
+ * here), -1 the run has ended. */
+static int take_tick(void)
+{
+    if (H.ended)
+        return -1;
+    if (!H.have_tick)
+        return 0;
+    H.have_tick = 0;
+    if (H.tick == 0) {
+        /* Tick 0 is the start barrier: ack only. Until everyone has acked
+         * it, some process may not be listening yet, so nothing sent then
+         * can be relied on to reach it. The firmware starts at tick 1. */
+        hal_host_send_ack();
+        return 0;
+    }
+    for (int k = 0; k < H.n; k++) {
+        if (H.r[k].fault_exit_s >= 0 && (double)H.utime * 1e-6 >= H.r[k].fault_exit_s) {
+            fprintf(stderr, "%s: fault injection: exiting with status 42 at t=%.2f s\n",
+                    H.r[k].name, (double)H.utime * 1e-6);
+            exit(42);
+        }
+    }
+    return 1;
+}
+
+int hal_host_poll_tick(void)
+{
+    int rc = take_tick();
+    return rc == 1 ? 0 : rc < 0 ? -1 : 1;
+}
+
 int hal_host_wait_tick(void)
 {
     double last = bus_wall_s();
-    while (!H.have_tick && !H.ended) {
-        int rc = lcm_handle_timeout(H.lcm, 100);
+    int got;
+    while ((got = take_tick()) == 0) {
+        int rc = lcm_handle_timeout(tx_lcm_of(H.tx), 100);
         if (rc < 0) {
             fprintf(stderr, "%s: LCM receive failed\n", H.name);
             H.exit_status = 3;
@@ -461,24 +492,7 @@ int hal_host_wait_tick(void)
             return -1;
         }
     }
-    if (H.ended)
-        return -1;
-    H.have_tick = 0;
-    if (H.tick == 0) {
-        /* Tick 0 is the start barrier: ack only. Until everyone has acked
-         * it, some process may not be listening yet, so nothing sent then
-         * can be relied on to reach it. The firmware starts at tick 1. */
-        hal_host_send_ack();
-        return hal_host_wait_tick();
-    }
-    for (int k = 0; k < H.n; k++) {
-        if (H.r[k].fault_exit_s >= 0 && (double)H.utime * 1e-6 >= H.r[k].fault_exit_s) {
-            fprintf(stderr, "%s: fault injection: exiting with status 42 at t=%.2f s\n",
-                    H.r[k].name, (double)H.utime * 1e-6);
-            exit(42);
-        }
-    }
-    return 0;
+    return got == 1 ? 0 : -1;
 }
 
 void hal_host_send_ack(void)
@@ -488,13 +502,13 @@ void hal_host_send_ack(void)
     H.ack.flags = 0;
     for (int k = 0; k < H.n; k++)
         H.ack_motors[k].utime = H.utime;
-    ftb_sim_ack_t_publish(H.lcm, H.ch_ack, &H.ack);
+    TX_PUBLISH(H.tx, ftb_sim_ack_t, H.ch_ack, &H.ack);
     H.acked = 1;
 }
 
 /* ---- hal.h, for the selected robot ---- */
 
-int hal_init(void) { return H.lcm ? 0 : ERR_INVAL; }
+int hal_init(void) { return H.tx ? 0 : ERR_INVAL; }
 
 uint8_t hal_robot_id(void) { return (uint8_t)H.r[H.cur].id; }
 
@@ -560,7 +574,7 @@ int hal_radio_send(hal_channel_t ch, const uint8_t *buf, uint16_t len)
 {
     if ((unsigned)ch >= HAL_CH_COUNT || from_cc(ch))
         return ERR_INVAL;
-    return lcm_publish(H.lcm, H.r[H.cur].ch[ch], buf, len) == 0 ? ERR_OK : ERR_INVAL;
+    return tx_publish(H.tx, H.r[H.cur].ch[ch], buf, len) == 0 ? ERR_OK : ERR_INVAL;
 }
 
 /* The ack goes out once per tick for all hosted robots: hal_host_send_ack(). */

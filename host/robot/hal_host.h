@@ -21,24 +21,31 @@
 #ifndef HAL_HOST_H
 #define HAL_HOST_H
 
-#include <lcm/lcm.h>
 #include <stdint.h>
 
 #include "scenario.h"
+#include "transport.h"
 
 #define HAL_HOST_MAX_ROBOTS SCN_MAX_ROBOTS   /* one process may host every robot */
 
-/* Bind the HAL to an LCM instance (owned by the caller) for n robots.
+/* Bind the HAL to a transport (owned by the caller: the bus, or one
+ * process) for n robots.
  * name: process name for messages and the ack channel (R03, or R01-R03).
  * idle_timeout_s: wall time without SIM_TICK after which the arena is taken
  * to be gone. run_id: this run's identity (cli.run_id, FTB_RUN_ID): a
  * SIM_TICK of another run is counted and ignored; the acks carry it.
- * Returns 0 or -1 (n out of range). */
-int hal_host_setup(lcm_t *lcm, const char *name, const int ids[], int n, double idle_timeout_s,
+ * Returns 0 or -1 (n out of range, a subscription failed). */
+int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double idle_timeout_s,
                    int64_t run_id);
 
-/* Wait for the next tick: 0 = run it, -1 = stop (see hal_host_exit_status). */
+/* Wait for the next tick on the bus: 0 = run it, -1 = stop (see
+ * hal_host_exit_status). */
 int hal_host_wait_tick(void);
+
+/* In one process, after SIM_TICK was delivered: 0 = run it, 1 = nothing to
+ * run (none came, or it was the start barrier, acked here), -1 = the run
+ * has ended. */
+int hal_host_poll_tick(void);
 
 /* Make robot i (index into the ids given to setup) the one the HAL serves. */
 void hal_host_select(int i);

@@ -9,23 +9,12 @@
  * Exit status: 0 when the arena ends the run, 2 bad arguments or scenario,
  * 3 lost the arena or LCM, 10 a firmware fault.
  */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "bus.h"
 #include "cli.h"
-#include "hal_host.h"
-#include "robot_cfg_host.h"
-#include "robot_loop.h"
-
-typedef struct {
-    robot_cfg_t cfg;
-    tagmap_t tags;                               /* the scenario's tags, if any */
-    tagmap_entry_t tag_storage[TAGMAP_CAPACITY];
-    robot_loop_cfg_t lcfg;
-    robot_loop_t loop;
-} hosted_robot_t;
+#include "robots_host.h"
 
 static const char USAGE[] =
     "usage: robot --scenario FILE --id N[,N...] [--lcm URL] [--quiet]\n"
@@ -54,40 +43,22 @@ int main(int argc, char **argv)
     else
         snprintf(name, sizeof name, "R%02d-R%02d", cli.ids[0], cli.ids[cli.n_ids - 1]);
     cli_load_scenario(&cli, &scn, name);
-    for (int k = 0; k < cli.n_ids; k++) {
-        int idx = scenario_robot_index(&scn, cli.ids[k]);
-        if (idx < 0) {
-            fprintf(stderr, "%s: --id %d is not a robot of %s\n", name, cli.ids[k], scn.file);
-            return 2;
-        }
-        const scn_robot_t *me = &scn.robots[idx];
-        hosted_robot_t *h = &robots[k];
-        if (robot_cfg_from_scenario(&h->cfg, &h->tags, h->tag_storage, &scn))
-            return 2;
-        robot_cfg_lf_from_scenario(&h->cfg, &scn, cli.ids[k]);
-        robot_cfg_i002_from_scenario(&h->cfg, &scn, cli.ids[k]);
-        h->lcfg = (robot_loop_cfg_t){
-            .start_x_mm = (float)me->x_mm, .start_y_mm = (float)me->y_mm,
-            .start_theta_rad = (float)me->theta_rad,
-            .status_period_ms = (uint16_t)scn.status_period_ms,
-            /* with a radio section each robot broadcasts its state every period_ms */
-            .radio_period_ms = scn.radio.enabled ? (uint16_t)lround(scn.radio.period_ms) : 0 };
-        robot_loop_reset(&h->loop);
-    }
+    if (robots_host_init(robots, &scn, cli.ids, cli.n_ids, name))
+        return 2;
     lcm_t *lcm = lcm_create(cli.lcm_url);
     if (!lcm) {
         fprintf(stderr, "%s: cannot open LCM at %s\n", name, cli.lcm_url);
         return 3;
     }
-    hal_host_setup(lcm, name, cli.ids, cli.n_ids, 10.0 + scn.ack_timeout_s, cli.run_id);
-    int rc = 0;
-    while (rc == 0 && hal_host_wait_tick() == 0) {
-        for (int k = 0; k < cli.n_ids && rc == 0; k++) {
-            hal_host_select(k);
-            rc = robot_loop_step(&robots[k].loop, &robots[k].cfg, &robots[k].lcfg);
-        }
-        hal_host_send_ack();
+    tx_t *tx = tx_lcm(lcm);
+    if (!tx || hal_host_setup(tx, name, cli.ids, cli.n_ids, 10.0 + scn.ack_timeout_s, cli.run_id)) {
+        fprintf(stderr, "%s: cannot subscribe on %s\n", name, cli.lcm_url);
+        return 3;
     }
+    int rc = 0;
+    while (rc == 0 && hal_host_wait_tick() == 0)
+        rc = robots_host_step(robots, cli.n_ids);
+    tx_destroy(tx);
     lcm_destroy(lcm);
     bus_bad_print_totals(name, stderr);   /* the bus input refused, per channel */
     if (rc != 0) {

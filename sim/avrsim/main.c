@@ -481,7 +481,7 @@ int main(int argc, char **argv)
 #undef X_CH
     participant_t part;
     participant_cfg_t pcfg = { R.name, cli.run_id, scn.tick_ms, scn.tick_ms };
-    if (participant_init(&part, R.lcm, R.name, &pcfg)) {
+    if (participant_init(&part, tx_lcm(R.lcm), R.name, &pcfg)) {
         fprintf(stderr, "%s: cannot subscribe to SIM_TICK\n", R.name);
         return 3;
     }

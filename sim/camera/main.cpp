@@ -372,7 +372,7 @@ int main(int argc, char **argv)
         return 3;
     }
     participant_cfg_t pcfg = { "camera", cli.run_id, c->scn.tick_ms, 1000.0 / c->scn.camera.fps };
-    if (participant_init(&c->part, c->lcm, "CAMERA", &pcfg)) {
+    if (participant_init(&c->part, tx_lcm(c->lcm), "CAMERA", &pcfg)) {
         fprintf(stderr, "camera: cannot subscribe on %s\n", cli.lcm_url);
         return 3;
     }

@@ -146,15 +146,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         loaded = 1;
     }
-    if (c.lcm)
-        lcm_destroy(c.lcm);
+    if (c.tx)
+        tx_destroy(c.tx);
     memset(&c, 0, sizeof c);
     c.scn = scn;
     cc_init(&c);
     c.quiet = 1;   /* no line per appended task */
-    c.lcm = lcm_create("memq://");
+    c.tx = tx_inproc();   /* the messages it sends go nowhere */
     participant_cfg_t pcfg = { "cc", 0x1234, c.scn.tick_ms, c.scn.status_period_ms };
-    if (!c.lcm || participant_init(&c.part, c.lcm, "CC", &pcfg) || cc_subscribe(&c))
+    if (!c.tx || participant_init(&c.part, c.tx, "CC", &pcfg) || cc_subscribe(&c))
         abort();
     bytes_t b = { data, size };
     for (int k = 0; b.n > 0 && k < 64; k++) {
@@ -174,15 +174,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 camera_record(&rec, sel & 0x80);
             break;
         }
-        if (c.part.have_tick) {   /* what main.c does with a tick */
-            const ftb_sim_tick_t *t = participant_tick(&c.part);
-            c.utime = t->utime;
-            ftb_sim_ack_t ack = { 0 };
-            if (t->tick > 0)
-                ack.flags = (int8_t)(cc_step(&c, (double)c.utime * 1e-6) ? FTB_SIM_ACK_T_FLAG_DONE : 0);
-            participant_ack(&c.part, &ack);
-            c.part.have_tick = 0;
-        }
+        if (participant_take(&c.part) == 1)   /* what main.c does with a tick */
+            cc_tick(&c);
     }
     participant_done(&c.part);
     return 0;

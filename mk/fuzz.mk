@@ -12,20 +12,20 @@ FUZZ_CFLAGS := -std=c99 -O1 -g -D_DEFAULT_SOURCE -fsanitize=address,undefined -f
 FUZZ_LCM_C := $(LCM_C)
 FUZZ_CORE  := $(CORE_SRC)
 
-FUZZ_LOADER_SRC := $(filter-out common/participant.c common/bus_filter.c,$(COMMON_SRC))   # the LCM-free part of common/
+FUZZ_LOADER_SRC := $(filter-out common/participant.c common/bus_filter.c common/transport.c,$(COMMON_SRC))   # the LCM-free part of common/
 $(FUZZ_DIR)/fuzz_scenario: tests/fuzz/fuzz_scenario.c tests/fuzz/driver.c $(FUZZ_LOADER_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) -lyaml -lm -o $@
 $(FUZZ_DIR)/fuzz_radio: tests/fuzz/fuzz_radio.c tests/fuzz/driver.c $(SHELL_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
-$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/bus.c common/bus_filter.c $(FUZZ_CORE) $(LCM_STAMP)
+$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/bus.c common/bus_filter.c common/transport.c $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Ihost/robot $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
 $(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c proto/avr_frame.c
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $^ -o $@
-# the command center's bus handlers (host/cc): real LCM over memq://
+# the command center's bus handlers (host/cc), on the in-process transport (common/transport.h)
 FUZZ_CC_SRC := $(filter-out host/cc/main.c,$(wildcard host/cc/*.c))
 $(FUZZ_DIR)/fuzz_cc: tests/fuzz/fuzz_cc.c tests/fuzz/driver.c $(FUZZ_CC_SRC) $(COMMON_SRC) $(PLANNER_SRC) $(FUZZ_CORE) \
                      $(LCM_STAMP)

@@ -19,7 +19,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     lcm_t *lcm = lcm_create("memq://");
     if (!lcm)
         return 0;
-    hal_host_setup(lcm, "FUZZ", ids, 2, 0.0, 0);
+    tx_t *tx = tx_lcm(lcm);
+    if (!tx) {
+        lcm_destroy(lcm);
+        return 0;
+    }
+    hal_host_setup(tx, "FUZZ", ids, 2, 0.0, 0);
     lcm_publish(lcm, "SIM_TICK", data, (unsigned)size);
     lcm_publish(lcm, "TASK_R01", data, (unsigned)size);
     lcm_publish(lcm, "POSE_FIX_R02", data, (unsigned)size);
@@ -35,6 +40,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             while (hal_radio_recv((hal_channel_t)ch, buf, sizeof buf) != 0)
                 ;
     }
+    tx_destroy(tx);
     lcm_destroy(lcm);
     return 0;
 }

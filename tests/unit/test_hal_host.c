@@ -29,6 +29,7 @@
 #define RUN_ID 77
 
 static lcm_t *lcm;
+static tx_t *tx;   /* the HAL on the memq bus, as the robot process on udpm */
 static ftb_sim_ack_t last_ack;
 static int n_acks;
 static int n_radio_out;
@@ -56,7 +57,9 @@ static int setup(void **state)
     (void)state;
     lcm = lcm_create("memq://");
     assert_non_null(lcm);
-    assert_int_equal(hal_host_setup(lcm, "T", ids, 2, 0.5, RUN_ID), 0);
+    tx = tx_lcm(lcm);
+    assert_non_null(tx);
+    assert_int_equal(hal_host_setup(tx, "T", ids, 2, 0.5, RUN_ID), 0);
     ftb_sim_ack_t_subscribe(lcm, "SIM_ACK_T", on_ack, NULL);
     lcm_subscribe(lcm, "RADIO_R.*", on_radio_out, NULL);
     n_acks = 0;
@@ -67,6 +70,7 @@ static int setup(void **state)
 static int teardown(void **state)
 {
     (void)state;
+    tx_destroy(tx);
     lcm_destroy(lcm);
     return 0;
 }

@@ -21,7 +21,7 @@ static void usage(const usage_t *u, const char *why)
 }
 
 /* Printed after every program's own text on --help. */
-#define ENVIRONMENT "environment: FTB_RUN_ID (the run's 64-bit identity; tools/run.py sets it), " \
+#define ENVIRONMENT "environment: FTB_RUN_ID (the run's 64-bit identity; tools/launch/run.py sets it), " \
                     "LCM_DEFAULT_URL (the bus if --lcm is not given)\n"
 
 /* FTB_RUN_ID: a signed 64-bit decimal; unset or empty is 0. */

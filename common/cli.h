@@ -14,7 +14,7 @@
  * Each program passes its own usage text (what it does, the options it
  * takes, its exit codes); cli prints it for --help and names it on errors.
  *
- * From the environment (the launcher, tools/run.py, sets them):
+ * From the environment (the launcher, tools/launch/run.py, sets them):
  *   FTB_RUN_ID        the run's identity, a signed 64-bit decimal; every
  *                     lockstep message carries it (sim_tick_t.run_id,
  *                     sim_ack_t.run_id) and a message of another run is

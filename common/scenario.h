@@ -68,7 +68,7 @@ typedef struct {
     /* firmware: "" = the host build (build/bin/robot); "atmega16" or
      * "atmega328p" = its AVR image under simavr (build/bin/avr-robot), on
      * board (boards/<board>.h; "" = the chip's default
-     * board, which tools/run.py picks and checks) */
+     * board, which tools/launch/run.py picks and checks) */
     char firmware[SCN_FIRMWARE_LEN], board[SCN_FIRMWARE_LEN];
     int n_tasks;
     scn_task_t tasks[SCN_MAX_TASKS];

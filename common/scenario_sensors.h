@@ -45,7 +45,7 @@ typedef struct {
                                          N(0, std) (paper 003, docs/algorithms.md); 0 = none */
 } scn_faults_t;
 
-/* The firmware's own geometry, as a calibration found it (tools/calibrate.py,
+/* The firmware's own geometry, as a calibration found it (tools/exp/calibrate.py,
  * UMBmark): absent = the nominal robot_model. The arena's physics always
  * uses robot_model. */
 typedef struct {

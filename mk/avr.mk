@@ -33,14 +33,14 @@ endif
 # status period and state-broadcast period [ms] (0: none; main_avr.c).
 # Defaults: 10 Hz each (the default scenario's status rate; equal periods
 # keep the broadcast half a period from the status, so the two frames never
-# share a tick and the TX ring). tools/run.py builds a scenario's AVR
+# share a tick and the TX ring). tools/launch/run.py builds a scenario's AVR
 # robots with the scenario's periods.
 F_CPU     ?= $(call avr_board_field,$(BOARD),F_CPU)
 ROBOT_ID  ?= 1
 STATUS_MS ?= 100
 RADIO_MS  ?= 100
 # GRID="cols rows cell_mm origin_x_mm origin_y_mm" and START="x_mm y_mm theta_mrad":
-# a scenario's grid and this robot's start pose (tools/run.py), where the
+# a scenario's grid and this robot's start pose (tools/launch/run.py), where the
 # robot stands on a known cell as paper 003's robots do; empty: the default
 # 7 x 7 grid of 170 mm cells at (0, 0) and the frame (0, 0, 0) until a fix.
 GRID  ?=
@@ -158,7 +158,7 @@ AVR_ALL_OBJ   := $(AVR_CORE_OBJ) $(call AVR_OBJ,$(AVR_PORT_SRC) $(AVR_LOOP_SRC))
 .PHONY: firmware avr-firmware firmware-check avr-target-ok avr-print-image
 
 # the image, board header and chip signature these variables make (for
-# tools/run.py and flash-check)
+# tools/launch/run.py and flash-check)
 avr-print-image: avr-target-ok
 	@echo $(AVR_DIR)/robot.elf boards/$(BOARD).h $(AVR_SIG_$(TARGET))
 
@@ -286,7 +286,7 @@ avr-budget:
 
 .PHONY: bench-avr
 bench-avr: build ## the AVR images in the default square under simavr: cycles per control tick (worst, mean), stack, per board
-	@python3 tools/bench_avr.py
+	@python3 tools/bench/bench_avr.py
 
 # ---- the AVR image in a simulated run: build/bin/avr-robot (sim/avrsim) ----
 # A host program over libsimavr; the frame channel numbers are radio_table.h's
@@ -322,19 +322,19 @@ AVRDUDE_ARGS = -p $(AVR_PART_$(TARGET)) -c $(PROGRAMMER) -P $(PORT) $(if $(BAUD)
 
 .PHONY: flash flash-check
 flash: avr-firmware ## write the image with avrdude: BOARD= ROBOT_ID= PROGRAMMER=usbasp PORT=usb [BAUD=] [FUSES=1] (docs/hardware.md)
-	@command -v avrdude >/dev/null || { echo "flash: avrdude not found (tools/deps.sh installs it)" >&2; exit 2; }
+	@command -v avrdude >/dev/null || { echo "flash: avrdude not found (tools/launch/deps.sh installs it)" >&2; exit 2; }
 	avrdude $(AVRDUDE_ARGS)
 
 # Debian's avrdude 7.1 has no dryrun programmer: flash-check runs make flash
 # to the end with the arduino programmer (STK500 v1) over a pty against
-# tools/stk500_target.py, which keeps the pages written and compares them
+# tools/launch/stk500_target.py, which keeps the pages written and compares them
 # with the .hex, for every board.
-flash-check: ## make flash end to end for every board: avrdude's arduino programmer over a pty against tools/stk500_target.py
+flash-check: ## make flash end to end for every board: avrdude's arduino programmer over a pty against tools/launch/stk500_target.py
 	@set -e; for b in $(AVR_BOARDS); do \
 	  $(MAKE) --no-print-directory avr-firmware BOARD=$$b >/dev/null; \
 	  set -- $$($(MAKE) --no-print-directory -s avr-print-image BOARD=$$b); \
 	  echo "flash-check $$b:"; \
-	  python3 tools/stk500_target.py $${1%.elf}.hex $$3 --timeout 120 -- \
+	  python3 tools/launch/stk500_target.py $${1%.elf}.hex $$3 --timeout 120 -- \
 	    $(MAKE) --no-print-directory flash BOARD=$$b PROGRAMMER=arduino PORT={pty} BAUD=115200; done
 
 # ---- real robots on the bus: build/bin/serial-bridge (host/bridge) ----

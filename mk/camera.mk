@@ -6,7 +6,7 @@
 #   build/bin/bench-camera, make bench-camera: accuracy and speed benchmark
 CXX ?= g++
 # OPENCV_CFLAGS and OPENCV_LIBS come from pkg-config via $(CONFIG_MK)
-# (Makefile), read only once tools/deps.sh has installed OpenCV.
+# (Makefile), read only once tools/launch/deps.sh has installed OpenCV.
 OPENCV_LINK := -Wl,--as-needed $(OPENCV_LIBS) -lapriltag
 CAM_CXXFLAGS := -std=c++17 -O2 -g -Wall -Wextra -Werror -MMD -MP -D_DEFAULT_SOURCE \
                 $(filter -I%,$(HOST_CFLAGS)) -Ihost/tracker -Isim/camera $(OPENCV_CFLAGS)
@@ -20,7 +20,7 @@ CAMERA_LIBS := $(BUILD)/lib/libcamera.a $(BUILD)/lib/libtracker.a
 $(BUILD)/lib/libtracker.a: $(BUILD)/obj/host/tracker/tracker.o $(BUILD)/obj/host/tracker/cam_model.o
 $(BUILD)/lib/libcamera.a: $(BUILD)/obj/sim/camera/render.o
 # the C users of the C-style headers
-$(BUILD)/obj/tools/bench_camera.o $(BUILD)/obj/tests/unit/test_tracker.o: HOST_CFLAGS += $(CAM_INC)
+$(BUILD)/obj/tools/bench/bench_camera.o $(BUILD)/obj/tests/unit/test_tracker.o: HOST_CFLAGS += $(CAM_INC)
 
 CAM_LINK = $(CXX) $(filter %.o,$^) $(CAMERA_LIBS) $(HOST_LIBS) $(HOST_LDLIBS) $(OPENCV_LINK)
 $(BIN)/camera: $(patsubst %.cpp,$(BUILD)/obj/%.o,sim/camera/main.cpp) $(CAMERA_LIBS) $(HOST_LIBS)
@@ -29,7 +29,7 @@ $(BIN)/camera: $(patsubst %.cpp,$(BUILD)/obj/%.o,sim/camera/main.cpp) $(CAMERA_L
 $(BIN)/tracker: $(patsubst %.cpp,$(BUILD)/obj/%.o,host/tracker/main.cpp) $(CAMERA_LIBS) $(HOST_LIBS)
 	@mkdir -p $(dir $@)
 	$(CAM_LINK) -o $@
-$(BIN)/bench-camera: $(call OBJ,tools/bench_camera.c) $(CAMERA_LIBS) $(HOST_LIBS)
+$(BIN)/bench-camera: $(call OBJ,tools/bench/bench_camera.c) $(CAMERA_LIBS) $(HOST_LIBS)
 	@mkdir -p $(dir $@)
 	$(CAM_LINK) -o $@
 $(BUILD)/test/test_tracker: $(BUILD)/obj/tests/unit/test_tracker.o $(CAMERA_LIBS) $(HOST_LIBS)

@@ -32,7 +32,7 @@ ESP_OBJ  := $(patsubst %.S,$(ESP_DIR)/obj/%.o,$(patsubst %.c,$(ESP_DIR)/obj/%.o,
 .PHONY: esp8266-firmware esp8266-ok
 esp8266-ok:
 	@command -v $(ESP_CC) >/dev/null && test -f $(ESP_SPECS) || { echo "firmware: $(ESP_CC) or picolibc \
-	not found (tools/deps.sh installs gcc-xtensa-lx106 picolibc-xtensa-lx106-elf)" >&2; exit 2; }
+	not found (tools/launch/deps.sh installs gcc-xtensa-lx106 picolibc-xtensa-lx106-elf)" >&2; exit 2; }
 
 esp8266-firmware: $(DEPS_STAMP) esp8266-ok
 	@$(MAKE) --no-print-directory $(ESP_DIR)/robot.elf

@@ -13,18 +13,18 @@ BATCH_SRC := sim/batch/main.c $(filter-out host/cc/main.c,$(wildcard host/cc/*.c
 $(call OBJ,sim/batch/main.c): HOST_CFLAGS += -Ihost/cc -Ihost/robot
 $(BIN)/batch: $(call OBJ,$(BATCH_SRC)) $(HOST_LIBS)
 $(BIN)/scenario-check: $(call OBJ,tools/launch/scenario_check.c tools/launch/scenario_json.c) $(HOST_LIBS)
-$(BIN)/bench-physics: $(call OBJ,tools/bench_physics.c) $(HOST_LIBS)
-$(BIN)/bench-planner: $(call OBJ,tools/bench_planner.c) $(HOST_LIBS)
+$(BIN)/bench-physics: $(call OBJ,tools/bench/bench_physics.c) $(HOST_LIBS)
+$(BIN)/bench-planner: $(call OBJ,tools/bench/bench_planner.c) $(HOST_LIBS)
 $(BIN)/sim002: $(call OBJ,tools/sim002.c) $(HOST_LIBS)
-$(BIN)/bench-kinematic: $(call OBJ,tools/bench_kinematic.c) $(HOST_LIBS)
+$(BIN)/bench-kinematic: $(call OBJ,tools/bench/bench_kinematic.c) $(HOST_LIBS)
 $(BIN)/sim000: $(call OBJ,tools/sim000.c) $(HOST_LIBS)
-$(BIN)/formation-cmd: $(call OBJ,tools/formation_cmd.c) $(HOST_LIBS)
+$(BIN)/formation-cmd: $(call OBJ,tools/launch/formation_cmd.c) $(HOST_LIBS)
 $(BIN)/%:
 	@mkdir -p $(dir $@)
 	$(CC) $(filter %.o,$^) $(HOST_LIBS) $(HOST_LDLIBS) -o $@
 
 # LD_PRELOAD shim that keeps lcm-logger from dropping messages (see the file)
-$(BUILD)/lib/liblogger_unbounded.so: tools/logger_unbounded.c
+$(BUILD)/lib/liblogger_unbounded.so: tools/log/logger_unbounded.c
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC $< -o $@ -ldl -llcm
 

@@ -1,8 +1,8 @@
 # Scale and speed (issue 13): the bare lockstep protocol's benchmark program
-# and make bench-scale (tools/bench_scale.py). Included by Makefile.
-$(BIN)/bench-lockstep: $(call OBJ,tools/bench_lockstep.c) $(HOST_LIBS)
+# and make bench-scale (tools/bench/bench_scale.py). Included by Makefile.
+$(BIN)/bench-lockstep: $(call OBJ,tools/bench/bench_lockstep.c) $(HOST_LIBS)
 HOST_BINS += $(BIN)/bench-lockstep
 
 .PHONY: bench-scale
 bench-scale: build $(VENV)/.ok $(BIN)/bench-physics ## realtime factor against robot count (1..200), both process layouts beside the bare protocol; docs/img/scale.png
-	@nice $(VENV)/bin/python tools/bench_scale.py
+	@nice $(VENV)/bin/python tools/bench/bench_scale.py

@@ -4,7 +4,7 @@
 # 1 % random wheel slip, and paper 000's disturbance: every second an unseen
 # push of up to 5 mm in a random direction and a turn of up to 0.5 deg. The
 # firmware's wheel base and wheel-diameter ratio come from a UMBmark
-# calibration (tools/calibrate.py), which tools/exp_drift.py runs first and
+# calibration (tools/exp/calibrate.py), which tools/exp/exp_drift.py runs first and
 # appends as a calibration section. RFID tags lie on every cell centre,
 # every 30 cm along its way (r = 30 mm); at each read the firmware resets
 # its position estimate (A2, heading kept), placing the reader r before the

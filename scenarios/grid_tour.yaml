@@ -6,8 +6,8 @@
 # see it). Tags at the cell centres re-centre it (A2 at each read; grid moves
 # are aimed from the estimate). Paper 003's own robots know their cell from
 # the overhead camera instead: scenarios/grid_tour_camera.yaml.
-# tools/exp_grid.py runs both over 20 seeds, each with the UMBmark
-# calibration (tools/calibrate.py) appended.
+# tools/exp/exp_grid.py runs both over 20 seeds, each with the UMBmark
+# calibration (tools/exp/calibrate.py) appended.
 name: grid_tour
 seed: 1
 duration_s: 200

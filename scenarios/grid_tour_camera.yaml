@@ -4,8 +4,8 @@
 # -0.5 %, turn error N(0, 3 deg) per turn); the camera (640 x 480, 30 fps,
 # default noise and distortion) runs in master mode: the command center
 # takes the robot's position and heading from CAMERA_POSES and sends it
-# position fixes (POSE_FIX_R01). tools/exp_grid.py runs it over 20 seeds
-# with the UMBmark calibration (tools/calibrate.py) appended.
+# position fixes (POSE_FIX_R01). tools/exp/exp_grid.py runs it over 20 seeds
+# with the UMBmark calibration (tools/exp/calibrate.py) appended.
 name: grid_tour_camera
 seed: 1
 duration_s: 200

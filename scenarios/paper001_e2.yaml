@@ -14,7 +14,7 @@
 # put R2's first detection near the paper's 8.4 s and 26 s; 400 mm high
 # [ours: the paper gives no height; the range rays leave the P3-DX's
 # chassis centre, ~150 mm up, and pass over the arena's default 100 mm].
-# Times and settling: make exp-001 ARENA=1 (tools/exp_001.py --arena).
+# Times and settling: make exp-001 ARENA=1 (tools/exp/exp_001.py --arena).
 name: paper001_e2
 seed: 1
 duration_s: 40

@@ -11,7 +11,7 @@
 # (predict: ours), not as a 5 Hz zero-order hold; the leader's circle comes
 # from its wander behaviour in closed loop on its wheel speed controllers
 # over ODE, not an exact path. Statistics over t in [30, 120] s: make
-# exp-001 ARENA=1 (tools/exp_001.py --arena). Rows 1 and 2 (and 3 and 4) of
+# exp-001 ARENA=1 (tools/exp/exp_001.py --arena). Rows 1 and 2 (and 3 and 4) of
 # the paper are the same set-up; ours differ by the seed.
 name: paper001_t1
 seed: 1

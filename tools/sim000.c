@@ -30,7 +30,7 @@
  * between tag fixes of headfix.h (ours), with the host robot's gains.
  * The CSV has a row per follower per tick: time, true pose, estimate, the
  * target's TRUE pose, the current formation and slot offset, and 1 at a
- * coordination event; tools/exp_000.py computes the paper's metric from
+ * coordination event; tools/exp/exp_000.py computes the paper's metric from
  * it. Stdout: switch times, contacts and the minimum separation. Exit 0, or
  * 2 on bad arguments or a scenario sim000 cannot run.
  */

@@ -25,7 +25,7 @@ static const char USAGE[] =
     "sends POSE_FIX_Rnn from CAMERA_POSES in camera master mode, appends the tasks asked for on\n"
     "TASK_REQUEST (task_request_t, e.g. from the viewer), runs paper 003's Drill (scenario drill:,\n"
     "its plan and phases as 'drill:' lines on stderr); a lockstep participant on\n"
-    "SIM_ACK_CC at the status rate. Started by tools/run.py. Every field from the bus is checked;\n"
+    "SIM_ACK_CC at the status rate. Started by tools/launch/run.py. Every field from the bus is checked;\n"
     "bad messages are counted per channel and listed at the end (stderr).\n"
     "  --scenario FILE   scenario to run (YAML)\n"
     "  --lcm URL         LCM provider URL (default: LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)\n"

@@ -19,7 +19,7 @@
 static const char USAGE[] =
     "usage: robot --scenario FILE --id N[,N...] [--lcm URL] [--quiet]\n"
     "The robots' firmware (firmware/core + robot_loop) on the host, one or several robots per\n"
-    "process, in lockstep with the arena over LCM. Started by tools/run.py.\n"
+    "process, in lockstep with the arena over LCM. Started by tools/launch/run.py.\n"
     "  --scenario FILE   scenario to run (YAML); each robot's robot_model is its flash config\n"
     "  --id N[,N...]     robot id(s) this process hosts\n"
     "  --lcm URL         LCM provider URL (default: LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)\n"

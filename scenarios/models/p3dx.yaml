@@ -1,7 +1,7 @@
 # Robot model: Pioneer 3-DX (MobileRobots / Adept), the robot of paper 001
 # (Kuppan Chetty, Singaperumal & Nagarajan). A scenario names it with
 # `robot_model: p3dx` (common/scenario.c reads models/NAME.yaml next to the
-# scenario file; tools/run.py writes it out into the run's scenario.yaml);
+# scenario file; tools/launch/run.py writes it out into the run's scenario.yaml);
 # the keys are those of a scenario's robot_model section.
 #
 # Sources: Pioneer 3 Operations Manual (MobileRobots Inc., version 5, 2007),

@@ -30,7 +30,7 @@ static const char USAGE[] =
     "usage: arena --scenario FILE [--lcm URL] [--speed max|FACTOR] [--duration S] [--seed N]\n"
     "             [--summary FILE] [--quiet]\n"
     "The ODE arena and the owner of simulated time: publishes SIM_TICK, waits for every\n"
-    "participant's SIM_ACK_*, integrates the physics. Started by tools/run.py.\n"
+    "participant's SIM_ACK_*, integrates the physics. Started by tools/launch/run.py.\n"
     "  --scenario FILE   scenario to run (YAML)\n"
     "  --lcm URL         LCM provider URL (default: LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)\n"
     "  --speed S         max (as fast as the lockstep goes) or a factor of real time (default max)\n"

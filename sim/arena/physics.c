@@ -41,7 +41,7 @@
  *    is unwrapped every substep into a double; ticks = floor(angle / 2pi *
  *    ticks_per_rev + 1/2), reported modulo 2^16.
  *  - Solver: dWorldStep (exact LCP; each robot is its own small island).
- *    tools/bench_physics.c measured it against dWorldQuickStep: at 2 ms it
+ *    tools/bench/bench_physics.c measured it against dWorldQuickStep: at 2 ms it
  *    is as fast as QuickStep with 10 iterations, and QuickStep (10..50
  *    iterations) creeps 0.2..5 mm per 10 s standing still and drifts in
  *    heading (its randomised, unconverged SOR is not left/right symmetric),
@@ -655,7 +655,7 @@ void phys_get_encoders(const phys_world_t *w, int i, uint16_t *left, uint16_t *r
     if (right) *right = ticks_of(rb->angle[1], rb->ticks_per_rev);
 }
 
-/* Not in physics.h: solver knob for tools/bench_physics.c only (declare it
+/* Not in physics.h: solver knob for tools/bench/bench_physics.c only (declare it
  * there). use_dworldstep = 1 selects the exact (Dantzig LCP) dWorldStep;
  * qs_iterations > 0 sets the QuickStep iteration count. */
 double phys_ray_mm(const phys_world_t *w, int i, double angle_rad, double max_mm)

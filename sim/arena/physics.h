@@ -48,7 +48,7 @@ typedef struct {
  * fastest for a few robots); SAP (sweep and prune) tests only geoms whose
  * boxes overlap on the axes, so robots that cannot touch are never tested.
  * AUTO: SIMPLE up to PHYS_SIMPLE_SPACE_MAX robots, SAP above
- * (tools/bench_physics.c --spaces measures where). */
+ * (tools/bench/bench_physics.c --spaces measures where). */
 enum { PHYS_SPACE_AUTO = 0, PHYS_SPACE_SIMPLE = 1, PHYS_SPACE_SAP = 2 };
 #define PHYS_SIMPLE_SPACE_MAX 8
 

@@ -1,5 +1,5 @@
 /* avr-robot: one robot's real AVR image (robot.elf) under libsimavr, as a
- * lockstep participant of a simulated run (tools/run.py starts it for a
+ * lockstep participant of a simulated run (tools/launch/run.py starts it for a
  * scenario robot with `firmware: atmega16` or `atmega328p`).
  *
  * Per SIM_TICK k (tick T, the chip's clock F): the AVR runs exactly F x T
@@ -23,7 +23,7 @@
  * waveforms.
  *
  * With --uart-pty FILE the UART is a cable instead: a pseudo-terminal whose
- * path goes to FILE, for build/bin/serial-bridge (tools/run.py --avr-serial),
+ * path goes to FILE, for build/bin/serial-bridge (tools/launch/run.py --avr-serial),
  * which then carries the frames between the UART and the bus; the frames
  * the bridge writes are taken at the start of each slice (paced as above),
  * the AVR's bytes go to the pty as it sends them. The bridge runs on the
@@ -66,7 +66,7 @@
 static const char USAGE[] =
     "usage: avr-robot --scenario FILE --id N --elf ROBOT.ELF --board BOARD.H [--uart-pty FILE] [--lcm URL] [--quiet]\n"
     "One robot's AVR image under simavr, in lockstep with the arena over LCM (started by\n"
-    "tools/run.py for a scenario robot with firmware: atmega16 | atmega328p).\n"
+    "tools/launch/run.py for a scenario robot with firmware: atmega16 | atmega328p).\n"
     "  --scenario FILE   scenario of the run (YAML)\n"
     "  --id N            the robot this image is (its ROBOT_ID)\n"
     "  --elf FILE        the image, build/avr/<board>/r<nn>/robot.elf\n"

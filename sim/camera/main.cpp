@@ -257,7 +257,7 @@ void publish_due(Camera *c)
  * calibration) left out; split into rendering, detection, output (pose
  * messages, JPEG, saved frames) and the rest (waking for and reading every
  * message on the bus, acks). On stderr unless --quiet; as JSON into the
- * file $FTB_CAMERA_STATS if set (tools/bench.py --camera), with the
+ * file $FTB_CAMERA_STATS if set (tools/bench/bench.py --camera), with the
  * window's CLOCK_MONOTONIC ends so other processes can be measured over
  * the same window. */
 void report_steady(Camera *c, double wall1, double cpu1)
@@ -326,7 +326,7 @@ static const char USAGE[] =
     "usage: camera --scenario FILE [--lcm URL] [--quiet] [--save-frames DIR]\n"
     "The overhead camera of paper 003, emulated (OpenCV), with its marker tracker: a lockstep\n"
     "participant (SIM_ACK_CAMERA) at the scenario's frame rate, publishing CAMERA_POSES and,\n"
-    "if the scenario asks, CAMERA_IMAGE. Started by tools/run.py when the scenario has a camera.\n"
+    "if the scenario asks, CAMERA_IMAGE. Started by tools/launch/run.py when the scenario has a camera.\n"
     "  --scenario FILE   scenario to run (YAML, with a camera: section)\n"
     "  --lcm URL         LCM provider URL (default: LCM_DEFAULT_URL, else udpm://239.255.76.67:7667?ttl=0)\n"
     "  --quiet           no progress output\n"

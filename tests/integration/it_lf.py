@@ -1,5 +1,5 @@
 """Papers 001 and 004 (issue 11) in the arena: paper 001's role switching over the radio (S001-E2, and two
-followers asking at once), read back from each run's log with tools/lf_log.py."""
+followers asking at once), read back from each run's log with tools/log/lf_log.py."""
 from itest import ROOT, HERE, RUNS, check, run, scn  # noqa: F401
 
 import os

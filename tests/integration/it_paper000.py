@@ -78,7 +78,7 @@ def test_paper000_ours():
     rows = exp_000.arena_rows(os.path.join(run_dir, "bus.lcmlog"))
     r2 = exp_000.shares(rows[2])["event"][0]
     import sys
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "exp_000.py"), "arena", "--seeds", "0"],
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "exp", "exp_000.py"), "arena", "--seeds", "0"],
                        capture_output=True, text=True, timeout=60)
     check(p.returncode != 0 and "--seeds must be >= 1" in p.stderr,
           "exp_000 arena --seeds 0: refused, naming --seeds (%d: %s)" % (p.returncode, p.stderr.strip()[:100]))
@@ -95,7 +95,7 @@ def test_paper000_by_hand():
     check(p.returncode == 2 and "--shape" in p.stderr, "an unknown shape: exit 2 naming --shape (%d)" % p.returncode)
     import sys
     runs = os.path.join(RUNS, "by_hand")
-    launcher = subprocess.Popen([sys.executable, os.path.join(ROOT, "tools", "run.py"), TRACK, "--speed", "2",
+    launcher = subprocess.Popen([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), TRACK, "--speed", "2",
                                  "--duration", "30", "--quiet", "--no-plots", "--runs-dir", runs],
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     url, deadline = None, time.monotonic() + 60

@@ -1,6 +1,6 @@
 """Paper 002 in the kinematic arena: every robot's firmware runs the
 initialisation (firmware/core/robot002.h) on what it hears on the radio; the
-run is read back by tools/log002.py (the robots' broadcasts for their events,
+run is read back by tools/log/log002.py (the robots' broadcasts for their events,
 the truth for distances and the formation)."""
 import os
 import re

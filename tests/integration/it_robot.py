@@ -1,7 +1,7 @@
 from itest import ROOT, HERE, RUNS, check, run, scn  # noqa: F401
 # Integration tests of the real robot (issue 12): the AVR image in the loop.
 # R01 of the default square runs its real .hex under simavr (build/bin/avr-robot,
-# started by tools/run.py for `firmware: atmega16`), R02 and R03 the host build.
+# started by tools/launch/run.py for `firmware: atmega16`), R02 and R03 the host build.
 import os
 import re
 import sys
@@ -203,7 +203,7 @@ def test_avr_tools_bad_input():
          "--device /dev/nonexistent-tty: No such file or directory"),
         ([bridge, "--device", "/dev/null", "--baud", "12345", "--id", "1"], 2, "--baud one of 9600 19200 38400 57600 115200"),
         ([bridge, "--udp", "9000", "--device", "/dev/null"], 2, "give --device PATH --baud B --id N, or --udp PORT"),
-        ([sys.executable, os.path.join(ROOT, "tools", "stk500_target.py"), scn("avr_square"), "1e950f"], 2,
+        ([sys.executable, os.path.join(ROOT, "tools", "launch", "stk500_target.py"), scn("avr_square"), "1e950f"], 2,
          "avr_square.yaml:1: not an Intel hex record"),
     ]
     for argv, code, msg in cases:

@@ -85,7 +85,7 @@ def veth_tx_packets(ns, dev):
 
 def test_two_hosts():
     """Two hosts made as network namespaces joined by a veth (udpm ttl=1): arena, command center and logger in one, the robots in the other; the truth hash of one host, in both layouts."""
-    tool = os.path.join(ROOT, "tools", "netns_pair.sh")
+    tool = os.path.join(ROOT, "tools", "launch", "netns_pair.sh")
     name, n = "it%d" % (os.getpid() % 100000), 20 + os.getpid() % 200
     up = subprocess.run([tool, "up", name, str(n)], capture_output=True, text=True)
     if up.returncode:
@@ -99,7 +99,7 @@ def test_two_hosts():
         for per in ("0", "1"):
             before = veth_tx_packets(name + "-robots", "vr" + name)
             p = subprocess.run(["ip", "netns", "exec", name + "-sim", sys.executable,
-                                os.path.join(ROOT, "tools", "run.py"), path, "--speed", "max", "--quiet",
+                                os.path.join(ROOT, "tools", "launch", "run.py"), path, "--speed", "max", "--quiet",
                                 "--no-plots", "--lcm-url", url, "--robots-netns", name + "-robots",
                                 "--robots-per-process", per, "--runs-dir", RUNS],
                                capture_output=True, text=True, timeout=300)
@@ -126,7 +126,7 @@ def test_two_hosts():
 def test_every_subscription_filtered():
     """No program subscribes past bus_subscribe(): a plain lcm_subscribe() beside it would have its channel dropped by the socket filter."""
     skip = {os.path.join("common", "bus_filter.c"),        # the one call
-            os.path.join("tools", "logger_unbounded.c")}   # lcm-logger's shim: wraps lcm_subscribe itself
+            os.path.join("tools", "log", "logger_unbounded.c")}   # lcm-logger's shim: wraps lcm_subscribe itself
     found = []
     for top in ("common", "sim", "host", "firmware", "tools"):
         for folder, _, files in os.walk(os.path.join(ROOT, top)):

@@ -7,8 +7,8 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 HERE = os.path.join(ROOT, "tests", "integration")
 RUNS = os.path.join(ROOT, "build", "test-runs")
-RUN = [sys.executable, os.path.join(ROOT, "tools", "run.py")]
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+RUN = [sys.executable, os.path.join(ROOT, "tools", "launch", "run.py")]
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench", "exp")]
 from runlib import run_scenario  # noqa: E402
 
 failures = []

@@ -57,7 +57,7 @@ def test_log_readable():
                        capture_output=True, text=True, timeout=120)
     check(p.returncode == 0, "lcm-logplayer plays the log (exit %d) %s" % (p.returncode, p.stderr.strip()[-200:]))
     venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
-    p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log_truth.py"), log],
+    p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log", "log_truth.py"), log],
                        capture_output=True, text=True, timeout=120)
     check(p.returncode == 0, "PyPI lcm EventLog reads the log (exit %d) %s" % (p.returncode, p.stderr.strip()[-300:]))
     if p.returncode:
@@ -69,7 +69,7 @@ def test_log_readable():
     cut = os.path.join(RUNS, "truncated.lcmlog")
     with open(log, "rb") as f, open(cut, "wb") as g:
         g.write(f.read()[: os.path.getsize(log) // 2 + 37])
-    p2 = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log_truth.py"), cut], capture_output=True,
+    p2 = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log", "log_truth.py"), cut], capture_output=True,
                         text=True, timeout=120)
     part = json.loads(p2.stdout) if p2.returncode == 0 else {}
     check(p2.returncode == 0 and 0 < part.get("SIM_TICK", 0) < got["SIM_TICK"],
@@ -236,7 +236,7 @@ def test_robot_dies():
           "summary.json records the failure: %s" % (s and s["end_reason"]))
     if run_dir:
         venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
-        p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log_truth.py"), os.path.join(run_dir, "bus.lcmlog")],
+        p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log", "log_truth.py"), os.path.join(run_dir, "bus.lcmlog")],
                            capture_output=True, text=True, timeout=60)
         got = json.loads(p.stdout) if p.returncode == 0 else {}
         check(p.returncode == 0 and got.get("SIM_TICK", 0) >= 100,
@@ -671,7 +671,7 @@ def test_export():
         d = math.hypot(float(last["truth.x_mm [mm]"]) - r["true_end"][0], float(last["truth.y_mm [mm]"]) - r["true_end"][1])
         check(d < 0.01, "R%02d last truth in SIM_TICK.csv is the summary's true end (%.4f mm apart)" % (r["id"], d))
     # The README's three lines: a run as a pandas DataFrame.
-    code = ("import sys; sys.path.insert(0, 'tools'); import lcmlog\nimport pandas as pd\n"
+    code = ("import sys; sys.path.insert(0, 'tools/log'); import lcmlog\nimport pandas as pd\n"
             "df = pd.DataFrame(lcmlog.rows(sys.argv[1], 'STATUS_R01'))\n"
             "print(len(df), round(float(df['x_mm'].iloc[-1]), 3))\n")
     p = subprocess.run([os.path.join(ROOT, "build", "venv", "bin", "python"), "-c", code, log], capture_output=True,
@@ -679,7 +679,7 @@ def test_export():
     got = p.stdout.split()
     check(p.returncode == 0 and int(got[0]) == counts["STATUS_R01"],
           "README's pandas lines: a DataFrame of %s rows (%d statuses) %s" % (got[:1], counts["STATUS_R01"], p.stderr[-200:]))
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "export.py"), os.path.join(HERE, "bad", "nan.yaml")],
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "log", "export.py"), os.path.join(HERE, "bad", "nan.yaml")],
                        capture_output=True, text=True)
     check(p.returncode == 2 and "not an LCM log event" in p.stderr, "export of a file that is no log: exit %d, %s"
           % (p.returncode, p.stderr.strip()[:100]))
@@ -1143,8 +1143,8 @@ def test_push_object():
 
 
 def check_plot(run_dir, want):
-    """tools/plot_run.py draws the run's world: its report names what it drew."""
-    p = subprocess.run([VENV_PY, os.path.join(ROOT, "tools", "plot_run.py"), run_dir], capture_output=True, text=True,
+    """tools/log/plot_run.py draws the run's world: its report names what it drew."""
+    p = subprocess.run([VENV_PY, os.path.join(ROOT, "tools", "log", "plot_run.py"), run_dir], capture_output=True, text=True,
                        timeout=300)
     check(p.returncode == 0 and want in p.stdout and os.path.exists(os.path.join(run_dir, "path.png")),
           "path.png drawn with the world %s: %s" % (want, p.stdout.strip() or p.stderr.strip()[-200:]))
@@ -1501,7 +1501,7 @@ def test_robots64():
 
 
 def test_umbmark_fit():
-    """UMBmark fit (tools/calibrate.py) on worked numbers and on a robot with known errors"""
+    """UMBmark fit (tools/exp/calibrate.py) on worked numbers and on a robot with known errors"""
     from calibrate import umbmark_fit
     # worked: L = 2 m, b = 120 mm, x_cw = -100, x_ccw = -60 mm:
     # alpha = -160 / -8000 = 0.02 rad, beta = -40 / -8000 = 0.005 rad,
@@ -1530,7 +1530,7 @@ def test_umbmark_fit():
                     th += dth
         return x, y
     # a robot with a 1.6 % larger right wheel and a 122 mm wheel base, fitted
-    # round after round as tools/calibrate.py does: the fit must find both
+    # round after round as tools/exp/calibrate.py does: the fit must find both
     ratio, base = 1.0, 120.0
     for _ in range(6):
         f = umbmark_fit([square(-1, 60.0, 60.96, 122.0, ratio, base)], [square(1, 60.0, 60.96, 122.0, ratio, base)],
@@ -1549,7 +1549,7 @@ def test_calibrate_in_arena():
     if os.path.exists(out):
         os.remove(out)
     venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")   # calibrate.py reads logs with PyPI lcm
-    p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "calibrate.py"), "--from", scn("calibrate"),
+    p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "exp", "calibrate.py"), "--from", scn("calibrate"),
                         "--side-mm", "1000", "--runs", "2", "--rounds", "2", "--out", out],
                        capture_output=True, text=True, timeout=600)
     check(p.returncode == 0, "calibrate exits 0 (%d) %s" % (p.returncode, p.stderr.strip()[-300:]))
@@ -1562,7 +1562,7 @@ def test_calibrate_in_arena():
         # effectively 1 % smaller: E_d = 1.01; turns count 0.5 % too far on average
         check(abs(ratio - 1.01) < 0.001, "E_d %.5f within 0.001 of the encoders' 1.01" % ratio)
         check(abs(base - 120 * 1.005) < 1.0, "wheel base %.2f mm within 1 mm of %.1f" % (base, 120 * 1.005))
-    p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "calibrate.py"), "--from", "/nonexistent.yaml"],
+    p = subprocess.run([venv_py, os.path.join(ROOT, "tools", "exp", "calibrate.py"), "--from", "/nonexistent.yaml"],
                        capture_output=True, text=True, timeout=60)
     check(p.returncode == 2 and "/nonexistent.yaml: cannot read the scenario" in p.stderr,
           "a missing scenario exits 2 naming it (%d: %s)" % (p.returncode, p.stderr.strip()))

@@ -135,7 +135,7 @@ def live_checks(drv, runs):
     import ftb
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.support.ui import Select
-    run = subprocess.Popen([sys.executable, os.path.join(ROOT, "tools", "run.py"),
+    run = subprocess.Popen([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"),
                             os.path.join(ROOT, "tests", "integration", "scenarios", "viewer_formation.yaml"),
                             "--speed", "1", "--duration", "60",
                             "--quiet", "--no-plots", "--runs-dir", runs], stdout=subprocess.PIPE,
@@ -282,7 +282,7 @@ def main():
     scenario = os.path.join(tempfile.mkdtemp(prefix="ftb-viewer-scn-"), "default.yaml")
     with open(os.path.join(ROOT, "scenarios", "default.yaml")) as f, open(scenario, "w") as g:
         g.write(f.read() + "\ngoal: duration\n")
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "run.py"), scenario,
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), scenario,
                         "--speed", "max", "--duration", "20", "--quiet", "--no-plots", "--private-bus",
                         "--runs-dir", runs], capture_output=True, text=True)
     run_dir = [os.path.join(runs, d) for d in os.listdir(runs)][0]

@@ -101,7 +101,7 @@ int scenario_write_json(const scenario_t *s, FILE *f)
             SCN_STRAIGHT_MAX_MM, SCN_ROTATE_MAX_DEG, SCN_STOP_MAX_MS, SCN_SPEED_MAX_MM_S);
     fprintf(f, " \"radio\": %s, \"camera\": %s", s->radio.enabled ? "true" : "false",
             s->camera.enabled ? "true" : "false");
-    if (s->init002.enabled) {          /* paper 002: what a reader of the run needs (tools/log002.py) */
+    if (s->init002.enabled) {          /* paper 002: what a reader of the run needs (tools/log/log002.py) */
         const scn_init002_t *c = &s->init002;
         fprintf(f, ",\n \"init002\": {\"leader\": %d, \"head_mm\": %.17g, \"radius_mm\": %.17g, "
                    "\"settle_mm\": %.17g, \"step_s\": %.17g, \"guard\": %s, \"slots\": [",

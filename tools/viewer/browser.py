@@ -1,5 +1,5 @@
 """The viewer's server and a headless Chromium on it, for the viewer's test
-and benchmark (tests/integration/test_viewer.py, tools/bench_viewer.py).
+and benchmark (tests/integration/test_viewer.py, tools/bench/bench_viewer.py).
 Needs Debian's chromium and chromium-driver, and selenium (build/venv)."""
 import os
 import re

@@ -1,6 +1,6 @@
 # Paper 003's grid commands on the real robot path: R01 runs its atmega16
 # image under simavr (built with this grid and its start cell: make GRID=
-# START=, tools/run.py), R02 the host build; both drive F/L/R/S on a 7 x 7
+# START=, tools/launch/run.py), R02 the host build; both drive F/L/R/S on a 7 x 7
 # grid of 170 mm cells 100 mm inside the walls (as paper003_drill.yaml).
 name: avr_grid
 seed: 1

@@ -1,4 +1,4 @@
-# What tools/calibrate.py calibrates under in test_calibrate_in_arena: the
+# What tools/exp/calibrate.py calibrates under in test_calibrate_in_arena: the
 # left encoder counts 1 % too many (E_d = 1.01), nothing random, so UMBmark
 # must find the ratio of the encoder scales.
 name: calibrate

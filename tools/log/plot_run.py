@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plots of one run, written into its folder:
 
-    build/venv/bin/python tools/plot_run.py runs/<run>
+    build/venv/bin/python tools/log/plot_run.py runs/<run>
 
   path.png   true path (from SIM_TICK ground truth) and the firmware's own
              estimate (from STATUS_Rnn) of every robot, with the scenario's
@@ -20,7 +20,7 @@ import struct
 import os
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "build", "lcmtypes", "python"))
 
 import lcm  # noqa: E402
@@ -108,7 +108,7 @@ def error_series(truth, est):
 def main():
     import argparse
     ap = argparse.ArgumentParser(prog="plot_run.py", description=__doc__.split("\n\n")[0],
-                                 epilog="Writes path.png and error.png into RUN_FOLDER (tools/run.py does after each run).")
+                                 epilog="Writes path.png and error.png into RUN_FOLDER (tools/launch/run.py does after each run).")
     ap.add_argument("run", metavar="RUN_FOLDER", help="a run folder, runs/<run>")
     run = ap.parse_args().run
     log = os.path.join(run, "bus.lcmlog")

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """bench-viewer: what the browser viewer costs a run, and whether it keeps up.
 
-    tools/bench_viewer.py [--robots 50] [--rounds 3] [--screenshot PNG]
+    tools/bench/bench_viewer.py [--robots 50] [--rounds 3] [--screenshot PNG]
 
 1. cost: the same N-robot run (robots on a grid, each driving 200 mm
    squares) at SPEED=max, alternately without and with the viewer serving a
@@ -28,7 +28,7 @@ import tempfile
 import threading
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "build", "lcmtypes", "python"))
 sys.path.insert(0, os.path.join(ROOT, "tools", "viewer"))
 from browser import browser, start_viewer  # noqa: E402
@@ -51,12 +51,12 @@ def grid_scenario(path, n):
 ALL_CPUS = sorted(os.sched_getaffinity(0))   # before main() keeps this process to the last one
 
 
-def on_all_cpus():   # a run lays its processes out over every core (tools/run.py)
+def on_all_cpus():   # a run lays its processes out over every core (tools/launch/run.py)
     os.sched_setaffinity(0, ALL_CPUS)
 
 
 def launch(scenario, runs, speed, duration):
-    p = subprocess.Popen([sys.executable, os.path.join(ROOT, "tools", "run.py"), scenario, "--speed", speed,
+    p = subprocess.Popen([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), scenario, "--speed", speed,
                           "--duration", str(duration), "--quiet", "--no-plots", "--runs-dir", runs],
                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, preexec_fn=on_all_cpus)
     t0 = time.time()
@@ -138,7 +138,7 @@ def keep_up(scenario, n, seconds, drv):
 
 def screenshot(png, drv):
     runs = tempfile.mkdtemp(prefix="ftb-bench-viewer-")
-    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "run.py"),
+    r = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"),
                         os.path.join(ROOT, "scenarios", "paper000_track.yaml"), "--speed", "max", "--duration", "40",
                         "--quiet", "--no-plots", "--runs-dir", runs], capture_output=True, text=True,
                        preexec_fn=on_all_cpus)
@@ -182,7 +182,7 @@ def main():
     if not 1 <= a.robots <= 64:
         ap.error("--robots must be in [1, 64]")
     # the page and its server on the last core, beside lcm-logger, where `make sim VIEW=1` puts the
-    # server (tools/run.py keeps the lockstep on the others); chromium and viewer.py inherit it
+    # server (tools/launch/run.py keeps the lockstep on the others); chromium and viewer.py inherit it
     cpus = ALL_CPUS
     if len(cpus) > 1:
         os.sched_setaffinity(0, {cpus[-1]})

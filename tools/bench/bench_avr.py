@@ -17,7 +17,7 @@ import re
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 OUT = os.path.join(ROOT, "build", "bench-avr")
 
 
@@ -47,7 +47,7 @@ def main():
         path = os.path.join(OUT, b + ".yaml")
         with open(path, "w") as f:
             f.write(text)
-        p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "run.py"), path, "--speed", "max",
+        p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), path, "--speed", "max",
                             "--quiet", "--no-plots", "--runs-dir", OUT], capture_output=True, text=True)
         run_dir = re.search(r"(?m)^run folder: (.*)$", p.stdout)
         if p.returncode != 0 or not run_dir:

@@ -5,7 +5,7 @@ bidirectional square, measure where each run really ends, and fit the
 effective wheel base and the wheel-diameter ratio E_d that the firmware
 then uses.
 
-    build/venv/bin/python tools/calibrate.py --from scenarios/drift_tags.yaml
+    build/venv/bin/python tools/exp/calibrate.py --from scenarios/drift_tags.yaml
         [--side-mm 2000] [--runs 5] [--rounds 5] [--seed 101] [--out runs/calibration.yaml] [--verify]
 
 The robots get the robot_model and the faults of the --from scenario (what
@@ -39,8 +39,8 @@ import os
 import re
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 
 
 def umbmark_fit(cw, ccw, side_mm, wheel_base_mm):
@@ -82,7 +82,7 @@ def square_scenario(src_text, side_mm, runs, calibration=""):
     gap = side_mm + 800.0        # an uncalibrated robot may end a side away: room, and no walls
     width = gap + runs * (side_mm + gap)
     height = 2 * side_mm + 3 * gap
-    lines = ["# UMBmark bidirectional square (tools/calibrate.py); generated, do not edit",
+    lines = ["# UMBmark bidirectional square (tools/exp/calibrate.py); generated, do not edit",
              "name: umbmark", "seed: 101", "duration_s: %d" % int(8 * side_mm / 100 + 120),
              "arena: {x_mm: [0, %d], y_mm: [0, %d], walls: false}" % (width, height)]
     out = "\n".join(lines) + "\n" + top_block(src_text, "robot_model") + top_block(src_text, "faults") + calibration
@@ -167,7 +167,7 @@ def main():
         base_now_mm, ratio_now = fit["wheel_base_mm"], ratio_now * fit["E_d"]
         section = "calibration: {wheel_base_mm: %.3f, wheel_diameter_ratio: %.6f}\n" % (base_now_mm, ratio_now)
     with open(a.out, "w") as f:
-        f.write("# UMBmark calibration (tools/calibrate.py): %g mm square, %d CW + %d CCW runs a round,\n"
+        f.write("# UMBmark calibration (tools/exp/calibrate.py): %g mm square, %d CW + %d CCW runs a round,\n"
                 "# faults of %s, nominal wheel base %g mm\n" % (a.side_mm, a.runs, a.runs, os.path.relpath(a.src), base_mm))
         for k, seed, emax, b, r, run_dir in history:
             f.write("# round %d, seed %d, with wheel base %.2f mm, E_d %.5f: E_max,syst %.1f mm (%s)\n"

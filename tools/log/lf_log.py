@@ -1,5 +1,5 @@
 """lf_log: paper 001's role switching read back from a run's LCM log (the
-arena's truth and the robots' own radio messages), for tools/exp_001.py
+arena's truth and the robots' own radio messages), for tools/exp/exp_001.py
 and tests/integration/it_lf.py.
 
     switches(log)        -> [(t_s, kind, from_id, peer_id)] of every LEAD_REQUEST /
@@ -15,7 +15,7 @@ and tests/integration/it_lf.py.
 
 Kinds are radio_msg_t.KIND_* (lcmtypes/radio_msg_t.lcm). Separation: the
 follower's true front point (h ahead of its axle) from the leader's true axle
-centre, as in Table 1 (tools/exp_001.py arena_stats); which robot follows
+centre, as in Table 1 (tools/exp/exp_001.py arena_stats); which robot follows
 which comes from the grants and releases.
 """
 import math
@@ -137,8 +137,8 @@ def settling(log, leader_id, follower_id, ld_mm, h_mm, band=0.02, poses=truth):
 if __name__ == "__main__":
     import sys
     if sys.argv[1:] in (["--help"], ["-h"]):
-        print("usage: import lf_log (a module, for tools/exp_001.py and tests/integration/it_lf.py)\n")
+        print("usage: import lf_log (a module, for tools/exp/exp_001.py and tests/integration/it_lf.py)\n")
         print(__doc__)
         sys.exit(0)
-    print("lf_log: a module to import (tools/lf_log.py --help)", file=sys.stderr)
+    print("lf_log: a module to import (tools/log/lf_log.py --help)", file=sys.stderr)
     sys.exit(2)

@@ -2,12 +2,12 @@
 """Scale benchmark (make bench-scale): the real-time factor against the number
 of robots, in both process layouts, beside the bare lockstep protocol.
 
-    tools/bench_scale.py [--robots 1,3,10,20,50,100,200] [--duration S] [--repeat K]
+    tools/bench/bench_scale.py [--robots 1,3,10,20,50,100,200] [--duration S] [--repeat K]
                          [--one-process-only-above N] [--no-plot]
 
 For each N it makes a scenario of N robots on a 600 mm grid, each driving
 300 mm squares (grid_scenario()), and runs it through the real launcher
-(tools/run.py: real LCM on a private bus, lcm-logger recording, the ODE
+(tools/launch/run.py: real LCM on a private bus, lcm-logger recording, the ODE
 arena) at SPEED=max for --duration simulated seconds, once with all robots
 in one process and once with a process per robot (not above
 --one-process-only-above, default 100), then the bare protocol of the same
@@ -36,9 +36,9 @@ import subprocess
 import sys
 import time
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import bench  # noqa: E402  (tools/bench.py: one run through the launcher, CPU per process)
-import run as launcher  # noqa: E402  (tools/run.py: private bus, CPU placement, child set-up)
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), d) for d in ("launch", "log", "bench")]
+import bench  # noqa: E402  (tools/bench/bench.py: one run through the launcher, CPU per process)
+import run as launcher  # noqa: E402  (tools/launch/run.py: private bus, CPU placement, child set-up)
 
 ROOT = launcher.ROOT
 BIN = launcher.BIN
@@ -58,7 +58,7 @@ def grid_scenario(n, folder=OUT, name=None, duration_s=60, squares=4, seed=1, go
     name = name or "scale%d" % n
     cols = int(math.ceil(math.sqrt(n)))
     rows = int(math.ceil(n / cols))
-    lines = ["# %d robots on a %d mm grid, each driving %d mm squares (tools/bench_scale.py)"
+    lines = ["# %d robots on a %d mm grid, each driving %d mm squares (tools/bench/bench_scale.py)"
              % (n, GRID_MM, SIDE_MM),
              "name: %s" % name, "seed: %d" % seed, "duration_s: %g" % duration_s, "goal: %s" % goal,
              "arena: {x_mm: [0, %d], y_mm: [0, %d], walls: true, substep_ms: %g}"
@@ -82,7 +82,7 @@ def load():
 
 
 def full_run(path, per, duration):
-    """One run through the launcher (tools/bench.py's one_run): summary.json,
+    """One run through the launcher (tools/bench/bench.py's one_run): summary.json,
     with each process's CPU per tick for the one-process layout (sampling a
     hundred processes would load the machine), or None with why."""
     try:

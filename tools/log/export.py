@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Write a run's log as CSV files, one per channel (make export LOG=...).
 
-    python3 tools/export.py runs/<run>/bus.lcmlog [--out DIR]
+    python3 tools/log/export.py runs/<run>/bus.lcmlog [--out DIR]
 
 Into DIR (default: the log's folder/csv):
   <CHANNEL>.csv          one row per message; SIM_TICK and the acks one row
@@ -12,7 +12,7 @@ Into DIR (default: the log's folder/csv):
                          SIM_TICK.radio.csv, SIM_TICK.objects.csv,
                          CAMERA_POSES.poses.csv (only when there are any)
 The header names each column with its unit from lcmtypes/*.lcm, as
-"x_mm [mm]"; flattening is described in tools/lcmlog.py. Messages of no
+"x_mm [mm]"; flattening is described in tools/log/lcmlog.py. Messages of no
 type of ours (LCM_SELF_TEST) are counted and left out. It prints one line
 per file: messages read, rows written.
 Exit status: 0 done, 2 the log cannot be read or is not an LCM log, or the
@@ -80,7 +80,7 @@ def export(log, out_dir):
 
 def main():
     ap = argparse.ArgumentParser(prog="export.py", description=__doc__.split("\n\n")[0],
-                                 epilog="See the module text (head of tools/export.py) for the files and columns.")
+                                 epilog="See the module text (head of tools/log/export.py) for the files and columns.")
     ap.add_argument("log", help="a run's bus.lcmlog")
     ap.add_argument("--out", help="output folder (default: <log folder>/csv)")
     a = ap.parse_args()

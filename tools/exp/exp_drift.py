@@ -3,9 +3,9 @@
 without RFID tags, under paper 000's stated faults, one PNG with both curves
 and a table over seeds.
 
-    build/venv/bin/python tools/exp_drift.py [--seeds 3,1,2] [--calibration FILE] [--out DIR]
+    build/venv/bin/python tools/exp/exp_drift.py [--seeds 3,1,2] [--calibration FILE] [--out DIR]
 
-First calibrates the robot as a user would (tools/calibrate.py: UMBmark
+First calibrates the robot as a user would (tools/exp/calibrate.py: UMBmark
 squares under the same faults, end poses "measured by tape") unless
 --calibration gives a file it wrote; then runs scenarios/drift_no_tags.yaml
 and scenarios/drift_tags.yaml (A2 + fix_at_entry), and the latter again with
@@ -24,8 +24,8 @@ import re
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 import plot_run  # noqa: E402
 from runlib import measured_run  # noqa: E402
 
@@ -42,10 +42,10 @@ def with_calibration(scenario, calibration_text, out):
 
 
 def calibrate(args, out):
-    """Run tools/calibrate.py into out (or read --calibration); the `calibration:` line."""
+    """Run tools/exp/calibrate.py into out (or read --calibration); the `calibration:` line."""
     path = args.calibration or os.path.join(out, "calibration.yaml")
     if not args.calibration:
-        rc = subprocess.call([sys.executable, os.path.join(ROOT, "tools", "calibrate.py"), "--from",
+        rc = subprocess.call([sys.executable, os.path.join(ROOT, "tools", "exp", "calibrate.py"), "--from",
                               os.path.join(ROOT, "scenarios", "drift_tags.yaml"), "--out", path])
         if rc:
             sys.exit("exp_drift: calibration failed (exit %d)" % rc)
@@ -90,7 +90,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--seeds", default="3,1,2,4,5,6,7,8", help="comma list; the first is plotted")
     ap.add_argument("--out", help="output folder (default runs/exp-drift-<time>)")
-    ap.add_argument("--calibration", help="a file tools/calibrate.py wrote (default: calibrate first)")
+    ap.add_argument("--calibration", help="a file tools/exp/calibrate.py wrote (default: calibrate first)")
     a = ap.parse_args()
     seeds = [int(s) for s in a.seeds.split(",")]
     out = a.out or os.path.join(ROOT, "runs", "exp-drift-" + datetime.datetime.now().strftime("%Y%m%d-%H%M%S"))

@@ -4,7 +4,7 @@ an obstacle (S004-1) and the l-psi plus l-l check (S004-2), in the
 distributed and the centralized mode (Chikurtev & Grueva; the laws in the
 form of Desai, Ostrowski & Kumar).
 
-    build/venv/bin/python tools/exp_004.py [--seeds N] [--loss P] [--noise F] [--out DIR]
+    build/venv/bin/python tools/exp/exp_004.py [--seeds N] [--loss P] [--noise F] [--out DIR]
 
 Runs build/bin/sim-lf (the firmware laws in closed loop on kinematic
 unicycles, firmware odometry with noise, 10 Hz radio with a one-sample
@@ -32,7 +32,7 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SIM = os.path.join(ROOT, "build", "bin", "sim-lf")
 CHECK = {"L12_mm": 1000.0, "psi12_deg": 135.0, "L13_mm": 1000.0, "L23_mm": 1200.0}   # S004-2 check values (ours)
 
@@ -104,7 +104,7 @@ def arena_final(log, h_mm=100.0):
 
 def arena_s2(out):
     """S004-2 in the arena, ODE and kinematic engine; the missed bars."""
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     from runlib import measured_run
     src = os.path.join(ROOT, "scenarios", "paper004_s2.yaml")
     kin = os.path.join(out, "paper004_s2_kinematic.yaml")

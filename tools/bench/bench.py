@@ -3,8 +3,8 @@
 where the time per tick goes. Prints figures; asserts nothing (speed is a
 measurement, not a test).
 
-    tools/bench.py [--scenario FILE] [--repeat N] [--duration S]
-    tools/bench.py --camera [--repeat N]
+    tools/bench/bench.py [--scenario FILE] [--repeat N] [--duration S]
+    tools/bench/bench.py --camera [--repeat N]
 
 For each repeat it runs the scenario through the real launcher at
 SPEED=max (real LCM udpm, lcm-logger recording) and reads summary.json:
@@ -38,7 +38,7 @@ import sys
 import threading
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def proc_cpu_s(pid):
@@ -100,7 +100,7 @@ def one_run(scenario, duration, per_process=False, extra=()):
         if os.path.exists(stats_path):
             os.unlink(stats_path)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    args = [sys.executable, os.path.join(ROOT, "tools", "run.py"), scenario, "--speed", "max",
+    args = [sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), scenario, "--speed", "max",
             "--quiet", "--no-plots", "--private-bus", "--runs-dir",
             os.path.join(ROOT, "build", "bench-runs")]
     if duration:

@@ -4,11 +4,11 @@
 # routed over the link, so a run on udpm with ttl=1 crosses it as it would
 # cross a lab's switch (docs/scale.md, "Several machines").
 #
-#   tools/netns_pair.sh up NAME [N]     make them (root); N in 1..254, default 1
-#   tools/netns_pair.sh down NAME       remove them (the veth goes with them)
+#   tools/launch/netns_pair.sh up NAME [N]     make them (root); N in 1..254, default 1
+#   tools/launch/netns_pair.sh down NAME       remove them (the veth goes with them)
 #
 # Then, e.g.:
-#   ip netns exec NAME-sim python3 tools/run.py scenarios/default.yaml \
+#   ip netns exec NAME-sim python3 tools/launch/run.py scenarios/default.yaml \
 #       --lcm-url 'udpm://239.255.42.7:7667?ttl=1' --robots-netns NAME-robots
 # Exit status: 0 done, 1 a command failed (its message on stderr), 2 bad arguments.
 set -u

@@ -1,5 +1,5 @@
 /* bench_lockstep: the bare lockstep protocol, no physics and no control
- * (make bench-scale's baseline, tools/bench_scale.py starts it).
+ * (make bench-scale's baseline, tools/bench/bench_scale.py starts it).
  *
  *   bench-lockstep arena --scenario FILE [--lcm URL] [--duration S]
  *   bench-lockstep echo  --scenario FILE [--lcm URL] --id 1,2,3

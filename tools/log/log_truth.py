@@ -2,10 +2,10 @@
 """Print, as JSON, the number of events per channel of a run's log and each
 robot's last true pose (from SIM_TICK):
 
-    python3 tools/log_truth.py runs/<run>/bus.lcmlog
+    python3 tools/log/log_truth.py runs/<run>/bus.lcmlog
 
 {"SIM_TICK": 4210, ..., "last_truth": {"1": [x_mm, y_mm, theta_deg], ...}}
-It reads the log with tools/lcmlog.py (the one reader) and the generated
+It reads the log with tools/log/lcmlog.py (the one reader) and the generated
 Python types. A truncated log is read up to its last whole event (exit 0);
 a SIM_TICK that does not decode counts as "undecodable"; an unreadable file
 or one that is not an LCM log exits 2 with a message naming it.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # deps.sh: install what the testbed needs on Debian/Ubuntu, only what is missing.
-# Usage: tools/deps.sh            (build + run + test packages)
+# Usage: tools/launch/deps.sh            (build + run + test packages)
 # make runs it before anything else (the deps stamp in the Makefile), so the
 # first `make sim`, `make test` or `make firmware` on a fresh machine installs
 # and then builds. PKGS below is the one list of the Debian packages that

@@ -10,8 +10,8 @@ form, minimum separation, ending in `collisions: N`. With matplotlib, plots
 of the paths and the distances over time go to docs/img/paper002_*.png (and,
 with --arena, into the run folders).
 
-    tools/exp_002.py [--seeds K] [--n 5,10,20,50] [--shape diamond|wedge] [--jobs J] [--no-plots]
-    tools/exp_002.py --arena [--seeds K] [--seeds-large L] [--n ...] [--n-only] [--first-seed S] [--jobs J]
+    tools/exp/exp_002.py [--seeds K] [--n 5,10,20,50] [--shape diamond|wedge] [--jobs J] [--no-plots]
+    tools/exp/exp_002.py --arena [--seeds K] [--seeds-large L] [--n ...] [--n-only] [--first-seed S] [--jobs J]
                              [--no-plots]
 
 --arena also runs S002-1 on the ODE robots at lab scale
@@ -34,8 +34,8 @@ import sys
 import tempfile
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 import log002  # noqa: E402
 import runlib  # noqa: E402
 

@@ -39,7 +39,7 @@ import re
 import struct
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 LCM_DIR = os.path.join(ROOT, "lcmtypes")
 PY_TYPES = os.path.join(ROOT, "build", "lcmtypes", "python")
 
@@ -273,8 +273,8 @@ def rows(path, channel):
 
 if __name__ == "__main__":
     if sys.argv[1:] in (["--help"], ["-h"]):
-        print("usage: python3 -c 'import lcmlog' (a module; tools/export.py is its command line)\n")
+        print("usage: python3 -c 'import lcmlog' (a module; tools/log/export.py is its command line)\n")
         print(__doc__)
         sys.exit(0)
-    print("lcmlog: a module to import (tools/lcmlog.py --help); tools/export.py writes CSVs", file=sys.stderr)
+    print("lcmlog: a module to import (tools/log/lcmlog.py --help); tools/log/export.py writes CSVs", file=sys.stderr)
     sys.exit(2)

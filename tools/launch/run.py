@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Launcher: run one scenario with every process it needs, and record it.
 
-    tools/run.py SCENARIO [--speed max|FACTOR] [--duration S] [--seed N]
+    tools/launch/run.py SCENARIO [--speed max|FACTOR] [--duration S] [--seed N]
                  [--runs-dir DIR] [--quiet] [--lcm-url URL] [--in-process [--no-log]]
 
 It checks its flags and validates the scenario first (exit 2 with a clear
@@ -55,9 +55,10 @@ import tempfile
 import threading
 import time
 
-import lcmlog
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "log"))
+import lcmlog  # noqa: E402  (tools/log/lcmlog.py)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BIN = os.path.join(ROOT, "build", "bin")
 LOGGER_SHIM = os.path.join(ROOT, "build", "lib", "liblogger_unbounded.so")
 # CPU placement. Lockstep is a ping-pong of small UDP messages between the
@@ -72,7 +73,7 @@ LOGGER_SHIM = os.path.join(ROOT, "build", "lib", "liblogger_unbounded.so")
 # renders and tracks the frame afterwards, while the lockstep goes on, so
 # it runs on the logger's CPU, where that work overlaps the lockstep's
 # instead of adding to it. lcm-logger still takes every message: its queue
-# limit is lifted (tools/logger_unbounded.c) and the kernel buffers what
+# limit is lifted (tools/log/logger_unbounded.c) and the kernel buffers what
 # arrives while the camera has the CPU (summary.json log_ticks_recorded
 # shows it: ticks + 3).
 _cpus = sorted(os.sched_getaffinity(0))
@@ -404,7 +405,7 @@ def check_flags(a):
             fail("--robots-per-process: '%s' is not 0 (all robots in one process) or a positive "
                  "number of robots per process" % a.robots_per_process, 2)
     if a.robots_netns is not None and not os.path.exists(os.path.join("/run/netns", a.robots_netns)):
-        fail("--robots-netns: no network namespace '%s' (tools/netns_pair.sh up NAME makes two)"
+        fail("--robots-netns: no network namespace '%s' (tools/launch/netns_pair.sh up NAME makes two)"
              % a.robots_netns, 2)
     if a.run_id is not None:
         try:
@@ -530,7 +531,7 @@ def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, inter
     venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
     if not a.no_plots and log and os.path.exists(log) and not interrupted:
         if os.access(venv_py, os.X_OK):
-            subprocess.run([venv_py, os.path.join(ROOT, "tools", "plot_run.py"), run_dir],
+            subprocess.run([venv_py, os.path.join(ROOT, "tools", "log", "plot_run.py"), run_dir],
                            stdout=subprocess.DEVNULL)
         else:
             print("run: no plots (build/venv is missing: make build/venv/.ok)", file=sys.stderr)
@@ -558,7 +559,7 @@ def main():
                          "1: a process per robot, as on hardware)")
     ap.add_argument("--robots-netns", metavar="NAME",
                     help="start the robot processes in network namespace NAME (another host, made on this "
-                         "one: tools/netns_pair.sh; the bus then needs ttl=1, see docs/scale.md)")
+                         "one: tools/launch/netns_pair.sh; the bus then needs ttl=1, see docs/scale.md)")
     ap.add_argument("--no-robots", action="store_true",
                     help="start no robot process: print the commands that start them on the robots' "
                          "machine (within 10 s), for a run over several machines")
@@ -642,7 +643,7 @@ def main():
     t_start = time.monotonic()
     try:
         # LCM 1.3.1's lcm-logger drops messages whenever its 30-message queue
-        # fills; the preloaded shim lifts that limit (tools/logger_unbounded.c).
+        # fills; the preloaded shim lifts that limit (tools/log/logger_unbounded.c).
         # It dies with us by SIGINT, with which it closes the log cleanly.
         logger_env = dict(env, LD_PRELOAD=LOGGER_SHIM)
         logger_out = open(os.path.join(run_dir, "lcm-logger.txt"), "w")   # its chatter, off the terminal

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Play a run's log back onto LCM at its simulated pace (make replay LOG=...).
 
-    build/venv/bin/python tools/replay.py runs/<run>/bus.lcmlog [--speed 1|FACTOR|max]
+    build/venv/bin/python tools/log/replay.py runs/<run>/bus.lcmlog [--speed 1|FACTOR|max]
                                           [--lcm-url URL] [--quiet]
 
 The pace comes from the run's own simulated clock, not from the log's
@@ -68,7 +68,7 @@ def replay(lc, log, speed, quiet=False):
 
 def main():
     ap = argparse.ArgumentParser(prog="replay.py", description=__doc__.split("\n\n")[0],
-                                 epilog="Pacing: see the head of tools/replay.py.")
+                                 epilog="Pacing: see the head of tools/log/replay.py.")
     ap.add_argument("log", help="a run's bus.lcmlog")
     ap.add_argument("--speed", default="1", help="max, or a factor of simulated time (default 1)")
     ap.add_argument("--lcm-url", help="LCM URL to publish on (default: LCM_DEFAULT_URL, else %s)" % DEFAULT_URL)

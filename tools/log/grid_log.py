@@ -9,7 +9,7 @@
                           per tick: {"R01": [(t_s, x_mm, y_mm, theta_rad), ...],
                           "objects": {1: [...]}}
 
-    python3 tools/grid_log.py RUN_DIR     prints camera_check() as JSON
+    python3 tools/log/grid_log.py RUN_DIR     prints camera_check() as JSON
 
 Truth comes from SIM_TICK (truth[] and objects[], the state at the tick's
 utime); a camera frame's utime is the tick it was rendered at, so each pose
@@ -20,7 +20,7 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path[:0] = [os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), d) for d in ("launch", "log", "bench")]
 import lcmlog  # noqa: E402
 
 SHAPE_RECTANGLE = 3

@@ -10,7 +10,7 @@
  *
  * Build and run:
  *   gcc -std=c99 -Wall -Wextra -Werror -O2 -D_DEFAULT_SOURCE -Isim/arena -Icommon \
- *       tools/bench_physics.c sim/arena/physics.c -lode -lm -o /tmp/bench_physics
+ *       tools/bench/bench_physics.c sim/arena/physics.c -lode -lm -o /tmp/bench_physics
  *   /tmp/bench_physics [sim_seconds, default 20]
  */
 #include "physics.h"

@@ -2,12 +2,12 @@
 # spy.sh: lcm-spy that decodes the testbed's types. Debian's lcm-spy wrapper passes
 # -Xincgc (gone since Java 9) and leaves jchart2d's own dependencies off the
 # class path, so we start lcm.spy.Spy ourselves.
-# usage: tools/spy.sh build/ftb_types.jar [extra lcm-spy options]   (make spy)
+# usage: tools/launch/spy.sh build/ftb_types.jar [extra lcm-spy options]   (make spy)
 # The bus, first found of: LCM_DEFAULT_URL; RUN=runs/<run> (its bus.url);
 # the newest run folder under runs/ whose launcher is still running (every
-# run has a bus of its own, tools/run.py); else LCM's default.
-#   tools/spy.sh --print-url   only print the URL it would watch
-#   tools/spy.sh --help        this text
+# run has a bus of its own, tools/launch/run.py); else LCM's default.
+#   tools/launch/spy.sh --print-url   only print the URL it would watch
+#   tools/launch/spy.sh --help        this text
 set -euo pipefail
 if [ "${1:-}" = --help ] || [ "${1:-}" = -h ]; then   # the comment above is the usage
     sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'
@@ -43,7 +43,7 @@ for dep in jide-oss xmlgraphics-commons; do
 done
 if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then
     echo "spy: no display (DISPLAY is not set); lcm-spy is a window. Run it on a desktop," >&2
-    echo "     or under Xvfb: xvfb-run -a tools/spy.sh $jar" >&2
+    echo "     or under Xvfb: xvfb-run -a tools/launch/spy.sh $jar" >&2
     exit 2
 fi
 echo "spy: watching $url ($from)"

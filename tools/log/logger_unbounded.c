@@ -9,7 +9,7 @@
  * ticks per run. This shim wraps lcm_subscribe() and sets the queue
  * capacity of each subscription to 0, which LCM defines as unlimited; the
  * logger's own writer queue (lcm-logger -m, 100 MB) then bounds the memory.
- * Nothing else of lcm-logger changes. tools/run.py preloads it.
+ * Nothing else of lcm-logger changes. tools/launch/run.py preloads it.
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>

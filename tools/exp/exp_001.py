@@ -2,19 +2,19 @@
 """Paper 001 experiments: Table 1 and the role switch, ours beside
 the paper's (Kuppan Chetty, Singaperumal & Nagarajan).
 
-    build/venv/bin/python tools/exp_001.py [--out DIR]                 (make exp-001)
-    build/venv/bin/python tools/exp_001.py --kinematic [--loss P] [--noise F] [--out DIR]   (make exp-001 KIN=1)
+    build/venv/bin/python tools/exp/exp_001.py [--out DIR]                 (make exp-001)
+    build/venv/bin/python tools/exp/exp_001.py --kinematic [--loss P] [--noise F] [--out DIR]   (make exp-001 KIN=1)
 
 By default in the lockstep ODE arena, each robot running its own firmware
 in the leader-follower mode (P3-DX model): Table 1 from the scenarios
 scenarios/paper001_t1..t7.yaml (the leader's state heard on the arena's
 radio medium at 5 Hz with 5 % loss, 1 % wheel slip per tick), measured from
-the truth in each run's log (SIM_TICK, read with tools/lcmlog.py) over
+the truth in each run's log (SIM_TICK, read with tools/log/lcmlog.py) over
 30-120 s, one line per row beside the paper's, the mean line, rows T1-T4
 again with h = 100 mm, the truth hashes and T1 again (same seed, same
 hash); then the role switch S001-E2 (scenarios/paper001_e2.yaml: request,
 grant, release times beside the paper's, the settling of the separation
-after each switch, tools/lf_log.py) and the same with noise over 5 seeds.
+after each switch, tools/log/lf_log.py) and the same with noise over 5 seeds.
 Plots of E2's paths and separation error into the run folder and docs/img.
 
 --kinematic runs build/bin/sim-lf instead (the firmware laws in closed loop
@@ -34,7 +34,7 @@ import os
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SIM = os.path.join(ROOT, "build", "bin", "sim-lf")
 H_MM = 100.0   # front point (sim-lf, docs/paper001_004.md)
 

@@ -3,7 +3,7 @@
 with the turn error N(0, 3 deg) per turn (the scenario's), camera pixel
 noise raised to sigma 3 gray levels and 10 % of the camera frames dropped:
 
-    build/venv/bin/python tools/exp_003.py [--seeds 1-20] [--planners d1,multi] [--out DIR]
+    build/venv/bin/python tools/exp/exp_003.py [--seeds 1-20] [--planners d1,multi] [--out DIR]
 
 Per planner (d1: paper 003's path tracing, robots placed one after the other;
 multi: the prioritised multi-robot planner, all at once) and seed it runs the
@@ -27,8 +27,8 @@ import os
 import re
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 import grid_log  # noqa: E402
 from runlib import finish, run_scenario  # noqa: E402
 

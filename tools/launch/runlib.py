@@ -16,12 +16,12 @@ import shutil
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def run_scenario(path, *args, runs_dir=None, env=None, timeout=900):
     runs_dir = runs_dir or os.path.join(ROOT, "build", "test-runs")
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "run.py"), path, "--speed", "max", "--quiet",
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), path, "--speed", "max", "--quiet",
                         "--no-plots", "--runs-dir", runs_dir] + list(args),
                        capture_output=True, text=True, timeout=timeout, env=dict(os.environ, **(env or {})))
     m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
@@ -50,10 +50,10 @@ def measured_run(path, *args, runs_dir=None, timeout=900):
 
 if __name__ == "__main__":
     if sys.argv[1:] in (["--help"], ["-h"]):
-        print("usage: from runlib import run_scenario (a module; tools/run.py is the launcher)\n")
+        print("usage: from runlib import run_scenario (a module; tools/launch/run.py is the launcher)\n")
         print(__doc__)
         sys.exit(0)
-    print("runlib: a module to import (tools/runlib.py --help); tools/run.py runs a scenario", file=sys.stderr)
+    print("runlib: a module to import (tools/launch/runlib.py --help); tools/launch/run.py runs a scenario", file=sys.stderr)
     sys.exit(2)
 
 

@@ -10,8 +10,8 @@ minimum separation, and the ablation lines (no tags, no self-assessment,
 no potential field), and our extensions (target prediction, the potential
 field's guard, heading correction between tag fixes).
 
-    tools/exp_000.py arena [--seeds N] [--jobs J]   scenarios/paper000_track.yaml in the arena (make exp-000)
-    tools/exp_000.py kin   [--seeds N] [--out DIR]  the laws on simple unicycles (build/bin/sim000, make exp-000-kin)
+    tools/exp/exp_000.py arena [--seeds N] [--jobs J]   scenarios/paper000_track.yaml in the arena (make exp-000)
+    tools/exp/exp_000.py kin   [--seeds N] [--out DIR]  the laws on simple unicycles (build/bin/sim000, make exp-000-kin)
 
 The arena mode runs each line's scenario (S000-1 as written, or with the
 section switched that the line names: no rfid, formation.self_assessment,
@@ -37,7 +37,7 @@ import statistics
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SIM = os.path.join(ROOT, "build", "bin", "sim000")
 SCENARIO = os.path.join(ROOT, "scenarios", "paper000_track.yaml")
 PAPER = {2: (96.3, 100.0), 3: (88.9, 92.6), 4: (72.7, 83.3), 5: (68.2, 81.8)}   # % within 8 cm, 10 cm
@@ -104,7 +104,7 @@ def arena_rows(log, sample_ms=100):
     the robot's status counts a coordination event (A6) since its previous status
     (statuses come every 100 ms, so an event is sampled up to 100 ms after it)."""
     import struct
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     import lcmlog
     cmds, status, ticks = [], {i: [] for i in FOLLOWERS}, []
     for _, _, ch, data in lcmlog.events(log):
@@ -246,7 +246,7 @@ def arena(a):
     """make exp-000: every line of ARENA_LINES in the arena; the paper's line and our last (best) line over
     --seeds, the others over --side-seeds."""
     import runlib
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     import lcmlog
     lcmlog.types()                        # load the generated types once, before the threads read logs
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")

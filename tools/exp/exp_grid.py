@@ -11,13 +11,13 @@ grid under paper 003's turn error, over many seeds, in two variants:
   camera-no-turn-error  the camera variant without the turn error, for
           reference
 
-    build/venv/bin/python tools/exp_grid.py [--seeds 1-20] [--variants camera,tags]
+    build/venv/bin/python tools/exp/exp_grid.py [--seeds 1-20] [--variants camera,tags]
                                             [--calibration FILE] [--out DIR]
 
 Both run with coarse 360-tick encoders, 1 % slip, unequal wheels and the
 turn error N(0, 3 deg) per turn (docs/algorithms.md, paper 003; applied by the arena,
 unseen by the encoders), and with the firmware calibrated as a user would:
-tools/calibrate.py (UMBmark under the same faults) runs first unless
+tools/exp/calibrate.py (UMBmark under the same faults) runs first unless
 --calibration names a file it wrote. For each seed it checks from the log:
   * after every F the robot's true position is inside the commanded cell (at
     the first status report that counts the F done), and it ends in the
@@ -37,8 +37,8 @@ import re
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 sys.path.insert(0, os.path.join(ROOT, "build", "lcmtypes", "python"))
 import lcm  # noqa: E402
 from ftb import robot_status_t, sim_tick_t  # noqa: E402
@@ -99,10 +99,10 @@ def run_seed(scenario, seed, runs_dir):
 
 
 def calibration_line(args, out):
-    """Run tools/calibrate.py under the tour's faults into out (or read --calibration)."""
+    """Run tools/exp/calibrate.py under the tour's faults into out (or read --calibration)."""
     path = args.calibration or os.path.join(out, "calibration.yaml")
     if not args.calibration:
-        rc = subprocess.call([sys.executable, os.path.join(ROOT, "tools", "calibrate.py"), "--from",
+        rc = subprocess.call([sys.executable, os.path.join(ROOT, "tools", "exp", "calibrate.py"), "--from",
                               os.path.join(ROOT, "scenarios", "grid_tour.yaml"), "--runs", "10", "--out", path])
         if rc:
             sys.exit("exp_grid: calibration failed (exit %d)" % rc)
@@ -144,7 +144,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--seeds", default="1-20")
     ap.add_argument("--variants", default="camera,tags,camera-no-turn-error", help="comma list of " + ", ".join(VARIANTS))
-    ap.add_argument("--calibration", help="a file tools/calibrate.py wrote (default: calibrate first)")
+    ap.add_argument("--calibration", help="a file tools/exp/calibrate.py wrote (default: calibrate first)")
     ap.add_argument("--out")
     a = ap.parse_args()
     lo, _, hi = a.seeds.partition("-")

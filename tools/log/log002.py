@@ -18,7 +18,7 @@ in SIM_TICK:
                  at that tick
     separation   the smallest distance between two axle centres (truth)
 
-    tools/log002.py RUN_FOLDER [--csv FILE]   prints the above; --csv writes the
+    tools/log/log002.py RUN_FOLDER [--csv FILE]   prints the above; --csv writes the
                                              truth every 10 ms (t_s, x/y/th per robot, min_dist_mm)
 """
 import argparse
@@ -29,8 +29,8 @@ import struct
 import subprocess
 import sys
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tools"))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 import lcmlog  # noqa: E402
 try:
     import numpy as np

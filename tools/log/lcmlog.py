@@ -123,6 +123,10 @@ NAME_UNITS = (("_mm_s", "mm/s"), ("_rad_s", "rad/s"), ("_permille", "1/1000"), (
 def _unit(comment, name=""):
     units = []
     for u in re.findall(r"\[([^\]]+)\]", comment):
+        # [range ..], [finite], [one of ..], [max N]: the field checks of
+        # proto/msggen.py, not units
+        if re.match(r"(range|finite|one of|max)\b", u):
+            continue
         if u not in units:
             units.append(u)
     if not units:

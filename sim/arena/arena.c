@@ -19,7 +19,7 @@
  * id, owner, duties, tick) and records what the truth says (validator.h).
  *
  * At the end it publishes SIM_TICK with tick -1 (participants exit) and
- * writes summary.json. Its keys (tools/run.py and the tests read them;
+ * writes summary.json. Its keys (tools/launch/run.py and the tests read them;
  * keep them stable):
  *   result        "ok" | "failed" | "interrupted": the verdict. ok only if
  *                 goal tasks: every robot reports all its tasks done

@@ -38,7 +38,7 @@ static const char USAGE[] =
     "             [--quiet]\n"
     "A whole run in one process: the arena's engine, every robot's firmware and the command\n"
     "center stepped in turn with no bus in between; the same verdict, summary.json and truth hash\n"
-    "as the multi-process run (tools/run.py --in-process starts it).\n"
+    "as the multi-process run (tools/launch/run.py --in-process starts it).\n"
     "  --scenario FILE   scenario to run (YAML)\n"
     "  --duration S      override the scenario's duration_s [s]\n"
     "  --seed N          override the scenario's master seed\n"

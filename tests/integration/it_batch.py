@@ -1,4 +1,4 @@
-"""The in-process batch mode (tools/run.py --in-process, build/bin/batch): the same truth hash,
+"""The in-process batch mode (tools/launch/run.py --in-process, build/bin/batch): the same truth hash,
 verdict and summary as the processes on a real LCM bus, its log read by the log tools, and what it
 cannot run refused before it starts."""
 import csv
@@ -75,7 +75,7 @@ def test_batch_refuses():
              ([os.path.join(ROOT, "scenarios", "default.yaml"), "--in-process", "--speed", "1"], "--speed 1 needs the bus"),
              ([os.path.join(ROOT, "scenarios", "default.yaml"), "--in-process", "--view"], "--view needs the bus")]
     for argv, says in cases:
-        p = subprocess.run(["python3", os.path.join(ROOT, "tools", "run.py")] + argv + ["--runs-dir", runs],
+        p = subprocess.run(["python3", os.path.join(ROOT, "tools", "launch", "run.py")] + argv + ["--runs-dir", runs],
                            capture_output=True, text=True, timeout=120)
         check(p.returncode == 2 and says in p.stderr, "%s: exit 2 naming '%s' (exit %d: %s)"
               % (" ".join(os.path.basename(x) for x in argv), says, p.returncode, p.stderr.strip()[-200:]))

@@ -62,6 +62,7 @@ typedef struct {
 } scn_task_t;
 
 #define SCN_FIRMWARE_LEN 16
+enum { SCN_LINK_DIRECT = 0, SCN_LINK_MQTT = 1 };
 typedef struct {
     int id;                /* 1..SCN_MAX_ROBOT_ID: channel suffix Rnn */
     double x_mm, y_mm, theta_rad;        /* start pose, axle centre, world frame */
@@ -70,6 +71,10 @@ typedef struct {
      * board (boards/<board>.h; "" = the chip's default
      * board, which tools/launch/run.py picks and checks) */
     char firmware[SCN_FIRMWARE_LEN], board[SCN_FIRMWARE_LEN];
+    /* link: how its UART reaches the bus; SCN_LINK_MQTT = through an
+     * ESP8266 relay (build/bin/relay) and the run's Mosquitto broker to
+     * build/bin/mqtt-bridge (docs/mqtt.md); an AVR robot only */
+    int link;
     int n_tasks;
     scn_task_t tasks[SCN_MAX_TASKS];
 } scn_robot_t;

@@ -200,13 +200,15 @@ static int check_grid_tasks(yc_t *L, const scenario_t *s, const scn_robot_t *r, 
     return 0;
 }
 
-/* firmware: atmega16 | atmega328p, board: a name (a-z, 0-9, _) */
+/* firmware: atmega16 | atmega328p, board: a name (a-z, 0-9, _),
+ * link: direct | mqtt (the AVR's UART behind an ESP8266 relay and a broker) */
 static int load_robot_firmware(yc_t *L, const yaml_node_t *rn, const char *path, scn_robot_t *r)
 {
-    static const char *const keys[] = { "firmware", "board" };
-    char *out[] = { r->firmware, r->board };
+    static const char *const keys[] = { "firmware", "board", "link" };
+    char link[SCN_FIRMWARE_LEN];
+    char *out[] = { r->firmware, r->board, link };
     char fp[YC_PATH_LEN];
-    for (int k = 0; k < 2; k++) {
+    for (int k = 0; k < 3; k++) {
         yaml_node_t *n = yc_map_get(L, rn, keys[k]);
         out[k][0] = 0;
         if (!n)
@@ -218,16 +220,22 @@ static int load_robot_firmware(yc_t *L, const yaml_node_t *rn, const char *path,
             return yc_fail(L, n, fp, "expected a name (a-z, 0-9, _; at most %d characters)", SCN_FIRMWARE_LEN - 1);
         if (k == 0 && strcmp(v, "atmega16") != 0 && strcmp(v, "atmega328p") != 0)
             return yc_fail(L, n, fp, "'%s' is not a firmware target (atmega16, atmega328p)", v);
+        if (k == 2 && strcmp(v, "direct") != 0 && strcmp(v, "mqtt") != 0)
+            return yc_fail(L, n, fp, "'%s' is not a link (direct, mqtt)", v);
         memcpy(out[k], v, len + 1);
     }
     if (r->board[0] && !r->firmware[0])
         return yc_fail(L, yc_map_get(L, rn, "board"), path, "board without firmware (atmega16 or atmega328p)");
+    r->link = strcmp(link, "mqtt") == 0 ? SCN_LINK_MQTT : SCN_LINK_DIRECT;
+    if (r->link == SCN_LINK_MQTT && !r->firmware[0])
+        return yc_fail(L, yc_map_get(L, rn, "link"), path,
+                       "link: mqtt without firmware (atmega16 or atmega328p): the relay carries an AVR's UART");
     return 0;
 }
 
 static int load_robot(yc_t *L, const yaml_node_t *rn, const char *path, scenario_t *s, scn_robot_t *r)
 {
-    static const char *const keys[] = { "id", "start", "tasks", "tasks_repeat", "firmware", "board", NULL };
+    static const char *const keys[] = { "id", "start", "tasks", "tasks_repeat", "firmware", "board", "link", NULL };
     static const char *const start_keys[] = { "x_mm", "y_mm", "theta_deg", NULL };
     if (rn->type != YAML_MAPPING_NODE)
         return yc_fail(L, rn, path, "expected a mapping, got %s", yc_node_kind(rn));

@@ -342,3 +342,15 @@ BRIDGE_OBJ := $(call OBJ,host/bridge/main.c) $(BUILD)/obj/avrsim/avr_frame.o
 $(call OBJ,host/bridge/main.c): HOST_CFLAGS += -Ifirmware/port/avr -DAVR_FRAME_MAX_PAYLOAD=255
 $(BIN)/serial-bridge: $(BRIDGE_OBJ) $(HOST_LIBS)
 HOST_BINS += $(BIN)/serial-bridge
+
+# ---- paper 003's Wi-Fi chain: build/bin/mqtt-bridge (host/bridge) and the
+# ESP8266 relay's host build build/bin/relay (firmware/relay + host/relay),
+# both on libmosquitto (docs/mqtt.md) ----
+RELAY_CORE := firmware/relay/relay.c proto/frame_check.c
+MQTT_CFLAGS := -Ifirmware/relay -DAVR_FRAME_MAX_PAYLOAD=255
+$(call OBJ,host/bridge/mqtt_bridge.c host/relay/main.c $(RELAY_CORE)): HOST_CFLAGS += $(MQTT_CFLAGS)
+$(BIN)/mqtt-bridge: HOST_LDLIBS += -lmosquitto
+$(BIN)/mqtt-bridge: $(call OBJ,host/bridge/mqtt_bridge.c proto/frame_check.c) $(BUILD)/obj/avrsim/avr_frame.o $(HOST_LIBS)
+$(BIN)/relay: HOST_LDLIBS += -lmosquitto
+$(BIN)/relay: $(call OBJ,host/relay/main.c $(RELAY_CORE)) $(BUILD)/obj/avrsim/avr_frame.o $(HOST_LIBS)
+HOST_BINS += $(BIN)/mqtt-bridge $(BIN)/relay

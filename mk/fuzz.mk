@@ -31,6 +31,9 @@ $(FUZZ_DIR)/fuzz_cc: tests/fuzz/fuzz_cc.c tests/fuzz/driver.c $(FUZZ_CC_SRC) $(C
                      $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Ihost/cc -Ihost/planner $(filter %.c,$^) $(LCM_C) -w -llcm -lyaml -lm -o $@
+$(FUZZ_DIR)/seeds/relay.bin: tests/fuzz/relay_seed.py $(LCM_STAMP)
+	@mkdir -p $(dir $@)
+	python3 tests/fuzz/relay_seed.py $(BUILD)/lcmtypes/python > $@
 $(FUZZ_DIR)/seeds/cc.bin:
 	@mkdir -p $(dir $@)
 	python3 -c "import sys; sys.stdout.buffer.write(bytes(range(256)) + bytes([0x81, 40] + [0]*40 + [0x80, 8, 1] + [0]*7))" > $@
@@ -42,7 +45,13 @@ $(FUZZ_DIR)/seeds/.ok: tests/fuzz/make_seeds.c proto/avr_frame.c $(LCM_STAMP)
 	$(FUZZ_DIR)/make_seeds $(dir $@)
 	@touch $@
 
-FUZZ_BINS := $(FUZZ_DIR)/fuzz_scenario $(FUZZ_DIR)/fuzz_radio $(FUZZ_DIR)/fuzz_sim_tick \
+# the ESP8266 relay's frame handling (firmware/relay), its checks from the generated decoders
+$(FUZZ_DIR)/fuzz_relay: tests/fuzz/fuzz_relay.c tests/fuzz/driver.c firmware/relay/relay.c proto/frame_check.c \
+                        proto/avr_frame.c proto/msg.c $(LCM_STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(FUZZ_CFLAGS) -Ifirmware/relay -I$(BUILD)/proto -DAVR_FRAME_MAX_PAYLOAD=255 -Wno-type-limits $(filter %.c,$^) -o $@
+
+FUZZ_BINS := $(FUZZ_DIR)/fuzz_relay $(FUZZ_DIR)/fuzz_scenario $(FUZZ_DIR)/fuzz_radio $(FUZZ_DIR)/fuzz_sim_tick \
              $(FUZZ_DIR)/fuzz_avr_frame $(FUZZ_DIR)/fuzz_cc
 
 # the arena's handlers of SIM_ACK_* and RADIO_R* (sim/arena/acks.c, medium.c), on ODE;
@@ -56,12 +65,13 @@ define fuzz_run
 	$(FUZZ_DIR)/fuzz_radio $(1) $(FUZZ_DIR)/seeds/radio.bin
 	$(FUZZ_DIR)/fuzz_sim_tick $(1) $(FUZZ_DIR)/seeds/sim_tick.bin $(FUZZ_DIR)/seeds/task.bin
 	$(FUZZ_DIR)/fuzz_avr_frame $(1) $(FUZZ_DIR)/seeds/frame.bin
+	$(FUZZ_DIR)/fuzz_relay $(1) $(FUZZ_DIR)/seeds/frame.bin $(FUZZ_DIR)/seeds/relay.bin
 	$(FUZZ_DIR)/fuzz_cc $(1) $(FUZZ_DIR)/seeds/cc.bin
 	$(FUZZ_DIR)/fuzz_arena $(1) $(FUZZ_DIR)/seeds/radio.bin tests/integration/scenarios/radio.yaml
 endef
 
 .PHONY: fuzz fuzz-smoke
-fuzz: $(DEPS_STAMP) $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin ## fuzz every parser of outside bytes (ASan+UBSan), FUZZ_RUNS each
+fuzz: $(DEPS_STAMP) $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin $(FUZZ_DIR)/seeds/relay.bin ## fuzz every parser of outside bytes (ASan+UBSan), FUZZ_RUNS each
 	$(call fuzz_run,$(FUZZ_RUNS))
-fuzz-smoke: $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin
+fuzz-smoke: $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin $(FUZZ_DIR)/seeds/relay.bin
 	@$(call fuzz_run,$(FUZZ_SMOKE_RUNS))

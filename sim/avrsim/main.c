@@ -30,6 +30,14 @@
  * wall clock, so such a run works like one on hardware but is not
  * reproducible tick for tick.
  *
+ * With --motor-line FILE (beside --uart-pty) the motor driver's enable has
+ * a second input, the relay's motor-enable line (firmware/relay/relay.h:
+ * an ESP8266 GPIO wired to the L293D's enables beside the AVR's PWM): FILE
+ * is made a FIFO, and the last byte written to it, '1' or '0', is the
+ * line's level; at '0' (and from the start until the first '1') the ack's
+ * duties are 0 whatever the AVR drives, as the cut enables would make
+ * them (the wheels stop).
+ *
  * Exit status: 0 the arena ended the run, 2 bad arguments or files, 3 lost
  * the arena or LCM, 10 the AVR crashed.
  */
@@ -41,6 +49,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -64,7 +73,8 @@
 #define CC_QUEUE 64           /* messages from the command center not yet due */
 
 static const char USAGE[] =
-    "usage: avr-robot --scenario FILE --id N --elf ROBOT.ELF --board BOARD.H [--uart-pty FILE] [--lcm URL] [--quiet]\n"
+    "usage: avr-robot --scenario FILE --id N --elf ROBOT.ELF --board BOARD.H [--uart-pty FILE [--motor-line FIFO]]\n"
+    "                 [--lcm URL] [--quiet]\n"
     "One robot's AVR image under simavr, in lockstep with the arena over LCM (started by\n"
     "tools/launch/run.py for a scenario robot with firmware: atmega16 | atmega328p).\n"
     "  --scenario FILE   scenario of the run (YAML)\n"
@@ -73,6 +83,8 @@ static const char USAGE[] =
     "  --board FILE      its board profile, boards/<board>.h (pins, clock)\n"
     "  --uart-pty FILE   the UART on a pty (its path written to FILE) for serial-bridge,\n"
     "                    instead of the frames to and from the bus in this process\n"
+    "  --motor-line FIFO the relay's motor-enable line: a FIFO made here; the last byte written,\n"
+    "                    '1' or '0', enables or cuts the motor driver (cut until the first '1')\n"
     "  --lcm URL         LCM provider URL (default: LCM_DEFAULT_URL)\n"
     "  --quiet           accepted (the one summary line at the end goes to stderr anyway)\n"
     "Exit status: 0 the arena ended the run, 2 bad arguments or files, 3 lost the arena or LCM,\n"
@@ -192,6 +204,9 @@ static struct {
     long statuses, broadcasts, bad_frames, rx_dropped;
     int pty;                              /* --uart-pty: the master side, else -1 */
     avr_frame_parser_t pty_parser;        /* the bridge's frames */
+    int motor_line;                       /* --motor-line: the FIFO's read end, else -1 */
+    int motor_on;                         /* its level */
+    long motor_cuts;                      /* ticks the line held the wheels */
 } R;
 
 static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -292,6 +307,26 @@ static void take_pty(void)
         for (ssize_t i = 0; i < n; i++)
             if (avr_frame_parse_byte(&R.pty_parser, buf[i]) == 1)
                 rx_frame(R.pty_parser.ch, R.pty_parser.buf, R.pty_parser.len);
+}
+
+/* the relay's motor-enable line: the last level written to the FIFO */
+static void take_motor_line(void)
+{
+    char buf[64];
+    ssize_t n;
+    while ((n = read(R.motor_line, buf, sizeof buf)) > 0)
+        for (ssize_t i = 0; i < n; i++)
+            if (buf[i] == '0' || buf[i] == '1')
+                R.motor_on = buf[i] == '1';
+}
+
+static int open_motor_line(const char *path)
+{
+    unlink(path);
+    int fd = -1;
+    if (mkfifo(path, 0600) != 0 || (fd = open(path, O_RDWR | O_NONBLOCK)) < 0)
+        fprintf(stderr, "%s: --motor-line %s: %s\n", R.name, path, strerror(errno));
+    return fd;   /* O_RDWR: no end-of-file while no relay has it open */
 }
 
 /* a pty for the UART; its path written to path_file (atomically) */
@@ -396,16 +431,16 @@ static int run_slice(avr_cycle_count_t end, const edge_t *e, int n_e)
     return 0;
 }
 
-/* --elf, --board and --uart-pty here, the common options (cli.h) from the rest */
+/* --elf, --board, --uart-pty, --motor-line here, the common options (cli.h) from the rest */
 static void parse_args(cli_t *cli, int argc, char **argv, const char **elf, const char **board,
-                       const char **pty)
+                       const char **pty, const char **line)
 {
     static char *rest[64];
     int n = 0;
     for (int i = 0; i < argc && n < 63; i++) {
         if ((strcmp(argv[i], "--elf") == 0 || strcmp(argv[i], "--board") == 0 ||
-             strcmp(argv[i], "--uart-pty") == 0) && i + 1 < argc) {
-            *(argv[i][2] == 'e' ? elf : argv[i][2] == 'b' ? board : pty) = argv[i + 1];
+             strcmp(argv[i], "--uart-pty") == 0 || strcmp(argv[i], "--motor-line") == 0) && i + 1 < argc) {
+            *(argv[i][2] == 'e' ? elf : argv[i][2] == 'b' ? board : argv[i][2] == 'u' ? pty : line) = argv[i + 1];
             i++;
         } else {
             rest[n++] = argv[i];
@@ -413,6 +448,10 @@ static void parse_args(cli_t *cli, int argc, char **argv, const char **elf, cons
     }
     rest[n] = NULL;
     cli_parse(cli, n, rest, "avr-robot", USAGE);
+    if (*line && !*pty) {
+        fprintf(stderr, "avr-robot: --motor-line needs --uart-pty (the relay is on the cable)\n%s", USAGE);
+        exit(2);
+    }
     if (!*elf || !*board || cli->n_ids != 1) {
         fprintf(stderr, "avr-robot: --elf, --board and one --id are required\n%s", USAGE);
         exit(2);
@@ -423,8 +462,8 @@ int main(int argc, char **argv)
 {
     static scenario_t scn;
     static cli_t cli;
-    const char *elf = NULL, *board_path = NULL, *pty_file = NULL;
-    parse_args(&cli, argc, argv, &elf, &board_path, &pty_file);
+    const char *elf = NULL, *board_path = NULL, *pty_file = NULL, *line_file = NULL;
+    parse_args(&cli, argc, argv, &elf, &board_path, &pty_file, &line_file);
     R.id = cli.ids[0];
     snprintf(R.name, sizeof R.name, "R%02d", R.id);
     cli_load_scenario(&cli, &scn, R.name);
@@ -460,6 +499,13 @@ int main(int argc, char **argv)
     R.pty = -1;
     if (pty_file && (R.pty = open_pty(pty_file)) < 0)
         return 3;
+    R.motor_line = -1;
+    R.motor_on = 1;
+    if (line_file) {
+        if ((R.motor_line = open_motor_line(line_file)) < 0)
+            return 3;
+        R.motor_on = 0;
+    }
     R.lcm = lcm_create(cli.lcm_url);
     if (!R.lcm) {
         fprintf(stderr, "%s: cannot open LCM at %s\n", R.name, cli.lcm_url);
@@ -534,6 +580,13 @@ int main(int argc, char **argv)
         ack_motor[0].utime = t->utime;
         ack_motor[0].duty_left_permille = wheel_duty(R.regs.ocr1a, R.board.lf, R.board.lr);
         ack_motor[0].duty_right_permille = wheel_duty(R.regs.ocr1b, R.board.rf, R.board.rr);
+        if (R.motor_line >= 0) {
+            take_motor_line();
+            if (!R.motor_on) {   /* the driver's enables cut: no drive, whatever the PWM */
+                R.motor_cuts += ack_motor[0].duty_left_permille || ack_motor[0].duty_right_permille;
+                ack_motor[0].duty_left_permille = ack_motor[0].duty_right_permille = 0;
+            }
+        }
         ftb_sim_ack_t ack = { .n_robots = 1, .robot_ids = ack_ids, .motors = ack_motor };
         participant_ack(&part, &ack);
     }
@@ -544,6 +597,9 @@ int main(int argc, char **argv)
     /* the runner's account, one line on stderr even with --quiet (stderr.txt) */
     char cycles[320];
     avrsim_cycles_text(&R.sim, cycles, sizeof cycles);
+    if (R.motor_line >= 0)
+        fprintf(stderr, "%s: the relay's motor line held the wheels in %ld ticks the AVR drove them\n", R.name,
+                R.motor_cuts);
     fprintf(stderr, "%s: AVR %s (%s) %.2f s simulated: %ld statuses, %ld broadcasts, %ld bad frames, "
                 "%ld frames not queued; stack %d of %d B; %s\n", R.name, R.board.mcu, board_path,
                 (double)avr->cycle / R.board.f_hz, R.statuses, R.broadcasts, R.bad_frames, R.rx_dropped,

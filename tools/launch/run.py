@@ -57,6 +57,7 @@ import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "log"))
 import lcmlog  # noqa: E402  (tools/log/lcmlog.py)
+import broker as mqtt_broker  # noqa: E402  (tools/launch/broker.py)
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BIN = os.path.join(ROOT, "build", "bin")
@@ -99,6 +100,7 @@ def scenario_info(path):
     info["robots"] = [int(x) for x in info["robots"].split()]
     # robots on their AVR image: id -> (target, board or "" for the target's default)
     info["avr"] = {int(i): (t, b) for i, t, b in (x.split(":") for x in info.get("firmware", "").split())}
+    info["mqtt"] = [int(x) for x in info.get("mqtt", "").split()]   # behind a relay and the broker
     return info
 
 
@@ -164,6 +166,11 @@ def make_run_dir(runs_dir, name):
             continue
     fail("cannot make a run folder under %s: 10000 of %s-* exist" % (runs_dir, base), 2)
 
+
+# A run whose MQTT broker died goes on this long [s] before it fails, so that
+# its record shows every robot behind a relay stop (the relays cut the wheels
+# after 0.7 s of silence, firmware/relay/relay.h).
+BROKER_GRACE_S = 1.5
 
 LCM_DEFAULT = "udpm://239.255.76.67:7667?ttl=0"
 
@@ -509,6 +516,13 @@ def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, inter
         # Another process failed, or the arena died without saying why: the record says so.
         summary["result"], summary["end_reason"] = "failed", failure
     summary["run_id"], summary["bus_url"] = run_id, url
+    counts = os.path.join(run_dir, "mqtt", "counts.json")
+    if os.path.exists(counts):   # the MQTT bridge's per-topic counts (docs/mqtt.md)
+        try:
+            with open(counts) as f:
+                summary["mqtt"] = json.load(f)
+        except (OSError, ValueError) as e:
+            print("run: warning: %s: %s" % (counts, e), file=sys.stderr)
     summary["layout"] = "in-process" if a.in_process else "processes"
     # Did lcm-logger keep up? Every tick, plus the end-of-run ticks.
     try:
@@ -539,6 +553,61 @@ def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, inter
     sys.exit(code)
 
 
+def check_mqtt(a, info):
+    """The flags and programs of a link: mqtt scenario; exit 2 before any folder. Returns
+    --broker-restart as [T, GAP, state] or None."""
+    restart = None
+    if a.broker_restart is not None:
+        try:
+            t, gap = (float(x) for x in a.broker_restart.split(","))
+            if not (0 < t < 86400 and 0 <= gap < 600):
+                raise ValueError
+        except ValueError:
+            fail("--broker-restart: '%s' is not T,GAP (seconds, T > 0)" % a.broker_restart, 2)
+        restart = [t, gap, "up"]
+    if not info["mqtt"]:
+        if restart:
+            fail("--broker-restart: %s has no robot on link: mqtt (no broker)" % a.scenario, 2)
+        return None
+    if a.speed == "max" or a.in_process:
+        fail("%s: robots on link: mqtt run on the wall clock (the relays, the broker and the bridge are the "
+             "hardware side): give --speed 1 or another factor, not %s"
+             % (a.scenario, "--in-process" if a.in_process else "--speed max"), 2)
+    try:
+        socket.inet_aton(a.mqtt_listen)
+    except OSError:
+        fail("--mqtt-listen: '%s' is not an IPv4 address" % a.mqtt_listen, 2)
+    for prog in ("mosquitto", "mosquitto_passwd"):
+        if not any(os.access(os.path.join(d, prog), os.X_OK) for d in
+                   os.environ.get("PATH", "").split(os.pathsep) + ["/usr/sbin"]):
+            fail("%s is missing: tools/launch/deps.sh installs mosquitto" % prog, 2)
+    for b in ("relay", "mqtt-bridge", "avr-robot"):
+        if not os.path.exists(os.path.join(BIN, b)):
+            fail("%s is missing: run make build" % os.path.join(BIN, b), 2)
+    return restart
+
+
+def broker_restart(procs, broker, restart, t, env):
+    """--broker-restart T,GAP: at T stop the broker (SIGTERM, out of the watched
+    processes, so that it is not the run's failure), at T + GAP start it again."""
+    at, gap, state = restart
+    if state == "up" and t >= at:
+        for i, (name, p) in enumerate(procs.procs):
+            if name == "mqtt-broker" and p.poll() is None:
+                del procs.procs[i]
+                p.terminate()
+                p.wait(5)
+                print("run: --broker-restart: MQTT broker stopped at %.2f s" % t, file=sys.stderr, flush=True)
+                break
+        return [at, gap, "down"]
+    if state == "down" and t >= at + gap:
+        p = procs.start("mqtt-broker", broker.argv(), cpus=LOGGER_CPUS, env=env)
+        broker.wait_ready(p)
+        print("run: --broker-restart: MQTT broker started again at %.2f s" % t, file=sys.stderr, flush=True)
+        return None
+    return restart
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("scenario")
@@ -567,6 +636,12 @@ def main():
     ap.add_argument("--avr-serial", action="store_true",
                     help="each AVR robot's UART on a pty, carried to the bus by build/bin/serial-bridge (the "
                          "cable path of a real robot; runs on the bridge's wall clock, so not reproducible)")
+    ap.add_argument("--mqtt-listen", default="127.0.0.1", metavar="ADDR",
+                    help="the address the MQTT broker of a link: mqtt scenario listens on (default 127.0.0.1, "
+                         "this host only; 0.0.0.0 for robots on a real Wi-Fi network)")
+    ap.add_argument("--broker-restart", metavar="T,GAP",
+                    help="fault test: stop the MQTT broker T s (wall) into the run and start it again GAP s "
+                         "later, on the same port with the same logins")
     ap.add_argument("--in-process", action="store_true",
                     help="the whole run in one process (build/bin/batch): the arena's engine, every robot's "
                          "firmware and the command center with no bus in between; the same truth hash, much faster; "
@@ -587,6 +662,7 @@ def main():
     info = scenario_info(a.scenario)
     if info["avr"] and not os.path.exists(os.path.join(BIN, "avr-robot")):
         fail("%s is missing: run make build" % os.path.join(BIN, "avr-robot"), 2)
+    restart = check_mqtt(a, info)
     avr_images = build_avr_images(info, a.scenario)
     with open(a.scenario, encoding="utf-8", errors="replace") as f:
         as_run = scenario_as_run(f.read(), a.seed, a.duration, os.path.dirname(os.path.abspath(a.scenario)))
@@ -659,14 +735,28 @@ def main():
             procs.start("viewer", [os.path.join(ROOT, "build", "venv", "bin", "python"),
                                    os.path.join(ROOT, "tools", "viewer", "viewer.py"), "--run", run_dir,
                                    "--port", str(a.view_port)], cpus=LOGGER_CPUS, env=env)
+        broker = None
+        if info["mqtt"]:   # paper 003's chain: the broker, the command center's bridge, a relay per robot
+            broker = mqtt_broker.Broker(run_dir, run_id, info["mqtt"], a.mqtt_listen)
+            bp = procs.start("mqtt-broker", broker.argv(), cpus=LOGGER_CPUS, env=env)
+            broker.wait_ready(bp)
+            print("run: MQTT broker on %s:%d, topics %s/... (%s)" % (a.mqtt_listen, broker.port, broker.root,
+                  os.path.relpath(broker.conf, os.getcwd())), flush=True)
+            procs.start("mqtt-bridge", [os.path.join(BIN, "mqtt-bridge"), "--ids", ",".join(map(str, info["mqtt"])),
+                                        "--root", broker.root, "--cred", broker.cred["bridge"], "--host", broker.host,
+                                        "--port", str(broker.port), "--lcm", proc_url,
+                                        "--counts", os.path.join(broker.dir, "counts.json")] + quiet,
+                        cpus=SIM_CPUS, env=env)
         ids = [i for i in info["robots"] if i not in avr_images]   # host-built robots
         per = int(a.robots_per_process or 0) or max(1, len(ids))
         owners = []   # which robot process hosts which robots: the arena takes a robot's command from it only
         for rid, (elf, header) in sorted(avr_images.items()):   # an AVR image under simavr each
             owners.append("R%02d=%d" % (rid, rid))
-            pty = ["--uart-pty", os.path.join(run_dir, "R%02d.pty" % rid)] if a.avr_serial else []
+            on_mqtt = rid in info["mqtt"]
+            pty = ["--uart-pty", os.path.join(run_dir, "R%02d.pty" % rid)] if a.avr_serial or on_mqtt else []
+            line = ["--motor-line", os.path.join(run_dir, "R%02d.motor" % rid)] if on_mqtt else []
             procs.start("R%02d" % rid, [os.path.join(BIN, "avr-robot"), "--id", str(rid), "--elf", elf,
-                                        "--board", header] + pty + common + quiet, cpus=SIM_CPUS, env=env)
+                                        "--board", header] + pty + line + common + quiet, cpus=SIM_CPUS, env=env)
             if pty:   # the cable: serial-bridge on the pty's other side, at the firmware's 38400 baud
                 t0 = time.monotonic()
                 while not os.path.exists(pty[1]) and time.monotonic() - t0 < 10:
@@ -675,9 +765,17 @@ def main():
                     raise RuntimeError("R%02d wrote no %s within 10 s" % (rid, pty[1]))
                 with open(pty[1]) as f:
                     device = f.read().strip()
-                procs.start("bridge-R%02d" % rid, [os.path.join(BIN, "serial-bridge"), "--device", device,
-                                                   "--baud", "38400", "--id", str(rid), "--lcm", proc_url],
-                            cpus=SIM_CPUS, env=env)
+                while line and not os.path.exists(line[1]) and time.monotonic() - t0 < 10:
+                    time.sleep(0.02)
+                if on_mqtt:   # its ESP8266: the relay between the UART and the broker
+                    procs.start("relay-R%02d" % rid, [os.path.join(BIN, "relay"), "--id", str(rid), "--device", device,
+                                                      "--root", broker.root, "--cred", broker.cred["r%02d" % rid],
+                                                      "--host", broker.host, "--port", str(broker.port)]
+                                + line + quiet, cpus=SIM_CPUS, env=env)
+                else:
+                    procs.start("bridge-R%02d" % rid, [os.path.join(BIN, "serial-bridge"), "--device", device,
+                                                       "--baud", "38400", "--id", str(rid), "--lcm", proc_url],
+                                cpus=SIM_CPUS, env=env)
         for group in (ids[i:i + per] for i in range(0, len(ids), per)):
             name = "R%02d" % group[0] if len(group) == 1 else "R%02d-R%02d" % (group[0], group[-1])
             owners.append("%s=%s" % (name, ",".join(map(str, group))))
@@ -695,7 +793,14 @@ def main():
         arena = procs.start("arena", [os.path.join(BIN, "arena"), "--speed", a.speed,
                                       "--summary", os.path.join(run_dir, "summary.json")]
                             + common + quiet, cpus=SIM_CPUS, env=dict(env, FTB_ACK_OWNERS=";".join(owners)))
+        t_arena = time.monotonic()
+        broker_gone = None   # (wall time, what): the broker died; the run goes on BROKER_GRACE_S, then fails
         while failure is None:
+            if broker_gone and time.monotonic() - broker_gone[0] >= BROKER_GRACE_S:
+                failure = broker_gone[1]
+                break
+            if restart and broker:   # --broker-restart: the broker away for GAP s, then back
+                restart = broker_restart(procs, broker, restart, time.monotonic() - t_arena, env)
             if interrupted:
                 procs.signal_all(signal.SIGINT, ["arena"])
                 try:
@@ -710,10 +815,21 @@ def main():
                     continue
                 what = ("was killed by signal %d (%s)" % (-rc, signal.Signals(-rc).name)
                         if rc < 0 else "exited with status %d" % rc)
+                if name == "mqtt-broker":
+                    if not broker_gone:   # the relays stop their robots within 1 s: let the record show it
+                        broker_gone = (time.monotonic(), "%s (pid %d) %s: the MQTT broker is gone, the robots behind "
+                                       "it are cut off" % (name, p.pid, what))
+                        print("run: %s; the run goes on %.1f s to record the robots stopping, then fails"
+                              % (broker_gone[1], BROKER_GRACE_S), file=sys.stderr, flush=True)
+                    continue
                 if name == "arena" or rc != 0:
                     failure = "%s (pid %d) %s" % (name, p.pid, what)
+                    if broker_gone:
+                        failure = "%s; then %s" % (broker_gone[1], failure)
                     break
             if arena.poll() == 0:
+                if broker_gone:
+                    failure = broker_gone[1]
                 break
             time.sleep(0.05)
         if failure is None:

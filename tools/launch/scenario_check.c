@@ -21,7 +21,7 @@ int main(int argc, char **argv)
                "Validate a scenario file as the launcher does before anything starts.\n"
                "  FILE          exit 0 and print \"ok: FILE\" if it is valid\n"
                "  --info FILE   print name=, seed=, duration_s=, tick_ms=, robots=, camera=, status_period_ms=,\n"
-               "                radio_period_ms=, firmware= (id:target:board of each AVR robot) lines\n"
+               "                radio_period_ms=, firmware= (id:target:board of each AVR robot), mqtt= (ids) lines\n"
                "  --json FILE   print the world as loaded (arena, grid, tags, robots, camera) as JSON\n"
                "An invalid file prints \"file:line: field: what is wrong\" and exits 2.\n");
         return 0;
@@ -52,6 +52,12 @@ int main(int argc, char **argv)
     for (int i = 0, first = 1; i < s.n_robots; i++)   /* id:target:board of each AVR robot */
         if (s.robots[i].firmware[0]) {
             printf("%s%d:%s:%s", first ? "" : " ", s.robots[i].id, s.robots[i].firmware, s.robots[i].board);
+            first = 0;
+        }
+    printf("\nmqtt=");   /* the robots behind a relay and the broker (link: mqtt) */
+    for (int i = 0, first = 1; i < s.n_robots; i++)
+        if (s.robots[i].link == SCN_LINK_MQTT) {
+            printf("%s%d", first ? "" : " ", s.robots[i].id);
             first = 0;
         }
     /* what an AVR image is built with (make GRID= START=, mk/avr.mk): the grid, each robot's start */

@@ -1,0 +1,422 @@
+/* mqtt-bridge: the command center's side of paper 003's Wi-Fi chain. The
+ * robots' LCM channels <-> the run's MQTT broker (Mosquitto), where each
+ * robot's ESP8266 relay (firmware/relay/relay.h, host build build/bin/relay)
+ * carries them to and from its AVR's UART. Topic layout and QoS:
+ * docs/mqtt.md.
+ *
+ * Down (LCM -> MQTT), for each robot N of --ids, one whole AVR frame
+ * (avr_frame.h) per message:
+ *   TASK_Rnn -> <root>/Rnn/task, POSE_FIX_Rnn -> <root>/Rnn/pose_fix,
+ *   FORMATION_CMD -> <root>/Rnn/formation, and every other robot's
+ *   RADIO_Rmm -> <root>/Rnn/peers (the radio between the robots);
+ *   <root>/cc/heartbeat every 200 ms (8 bytes: the bridge's clock [ms]).
+ * Up (MQTT -> LCM): <root>/Rnn/status -> STATUS_Rnn, <root>/Rnn/radio ->
+ * RADIO_Rnn; <root>/Rnn/heartbeat is the relay's own (counted, and a relay
+ * silent for 1.5 s is reported).
+ * Every payload, both ways, is checked as the robot's frames are
+ * everywhere (proto/frame_check.h): one whole frame, the topic's channel,
+ * the message's length, fingerprint and field checks, and the robot's own
+ * id in a status or a broadcast. A bad one is counted per topic and
+ * dropped; nothing reaches LCM as robot N but robot N's own frames on
+ * robot N's topics (and the broker lets only robot N's login publish
+ * there: the ACL).
+ *
+ * Broker lost: it reconnects every 200 ms and says on stderr when it lost
+ * the broker and how long the gap was. At exit (SIGINT / SIGTERM) it writes
+ * the per-topic counts as JSON to --counts FILE (the launcher puts them in
+ * summary.json, "mqtt").
+ *
+ * Exit status: 0 on SIGINT / SIGTERM, 2 bad arguments, 3 LCM error or the
+ * broker refused the login.
+ */
+#include <errno.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <lcm/lcm.h>
+#include <mosquitto.h>
+
+#include "avr_frame.h"
+#include "bus.h"
+#include "bus_filter.h"
+#include "frame_check.h"
+#include "hal.h"   /* hal_channel_t: the frame channel numbers */
+
+#define MAX_ID 99
+#define BEAT_MS 200
+#define RELAY_LOST_S 1.5
+
+static const char USAGE[] =
+    "usage: mqtt-bridge --ids N[,N...] --root ftb/<run> --cred FILE [--host H] [--port P]\n"
+    "                   [--counts FILE] [--lcm URL] [--quiet]\n"
+    "The robots' LCM channels <-> the MQTT broker, for the robots behind ESP8266 relays:\n"
+    "TASK_Rnn, POSE_FIX_Rnn, FORMATION_CMD and the other robots' RADIO_Rmm down as frames on\n"
+    "<root>/Rnn/task, /pose_fix, /formation, /peers; <root>/Rnn/status and /radio up to\n"
+    "STATUS_Rnn and RADIO_Rnn. Every payload checked (proto/frame_check.h); docs/mqtt.md.\n"
+    "  --ids LIST      the robots behind relays (1..99, comma-separated)\n"
+    "  --root R        the run's topic root, ftb/<run id in hex>\n"
+    "  --cred FILE     user name (line 1) and password (line 2) for the broker\n"
+    "  --host H        the broker (default 127.0.0.1)\n"
+    "  --port P        its port (default 1883)\n"
+    "  --counts FILE   at exit, the per-topic counts as JSON\n"
+    "  --lcm URL       LCM provider URL (default: LCM_DEFAULT_URL)\n"
+    "  --quiet         no line per connection\n"
+    "Exit status: 0 on SIGINT/SIGTERM, 2 bad arguments, 3 LCM error or a refused login.\n";
+
+/* the per-topic kinds of one robot */
+enum { T_TASK, T_POSE_FIX, T_FORMATION, T_PEERS, T_STATUS, T_RADIO, T_HEARTBEAT, T_COUNT };
+static const char *const KIND[T_COUNT] = { "task", "pose_fix", "formation", "peers", "status", "radio", "heartbeat" };
+
+typedef struct {
+    int on;                          /* behind a relay */
+    long msgs[T_COUNT], bad[T_COUNT];
+    double beat_s;                   /* its relay's last heartbeat (wall) */
+    int beat_lost;
+} link_t;
+
+static struct {
+    lcm_t *lcm;
+    struct mosquitto *m;
+    char root[64];
+    int root_len, quiet, refused, connected;
+    double lost_s, start_s;
+    link_t r[MAX_ID + 1];
+    long beats, bad_topic, publish_failed, gaps;
+    double gap_total_s, gap_worst_s;
+} B;
+
+static volatile sig_atomic_t stop;
+static void on_signal(int sig) { (void)sig; stop = 1; }
+
+static double wall_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return t.tv_sec + t.tv_nsec * 1e-9;
+}
+
+static void mqtt_send(int id, int kind, uint8_t ch, const uint8_t *data, int len)
+{
+    link_t *r = &B.r[id];
+    uint8_t frame[AVR_FRAME_MAX_PAYLOAD + AVR_FRAME_OVERHEAD];
+    if (len > AVR_FRAME_MAX_PAYLOAD || frame_check(ch, data, (uint8_t)len, (uint8_t)id, FRAME_DOWN) != 0) {
+        r->bad[kind]++;   /* the bus said something no robot takes: not sent */
+        return;
+    }
+    if (!B.connected)
+        return;           /* nothing queued across a gap: the command center resends what a status asks */
+    char topic[96];
+    snprintf(topic, sizeof topic, "%s/R%02d/%s", B.root, id, KIND[kind]);
+    uint16_t n = avr_frame_encode(ch, data, (uint8_t)len, frame);
+    if (mosquitto_publish(B.m, NULL, topic, n, frame, 0, false) == MOSQ_ERR_SUCCESS)
+        r->msgs[kind]++;
+    else
+        B.publish_failed++;
+}
+
+/* from the bus: TASK_Rnn / POSE_FIX_Rnn for robot nn, FORMATION_CMD for all,
+ * RADIO_Rmm for every robot behind a relay but mm */
+static void on_lcm(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    (void)user;
+    int len = (int)rb->data_size, n = -1;
+    const char *num = NULL;
+    int kind = -1;
+    uint8_t ch = 0;
+    if (strncmp(channel, "TASK_R", 6) == 0)
+        kind = T_TASK, ch = HAL_CH_TASK, num = channel + 6;
+    else if (strncmp(channel, "POSE_FIX_R", 10) == 0)
+        kind = T_POSE_FIX, ch = HAL_CH_POSE_FIX, num = channel + 10;
+    else if (strncmp(channel, "RADIO_R", 7) == 0)
+        kind = T_PEERS, ch = HAL_CH_PEER, num = channel + 7;
+    else if (strcmp(channel, "FORMATION_CMD") == 0)
+        kind = T_FORMATION, ch = HAL_CH_FORMATION;
+    if (kind < 0)
+        return;
+    if (num) {
+        if (strlen(num) != 2 || num[0] < '0' || num[0] > '9' || num[1] < '0' || num[1] > '9')
+            return;
+        n = atoi(num);
+    }
+    if (kind == T_TASK || kind == T_POSE_FIX) {
+        if (n >= 1 && n <= MAX_ID && B.r[n].on)
+            mqtt_send(n, kind, ch, rb->data, len);
+        return;
+    }
+    for (int k = 1; k <= MAX_ID; k++)
+        if (B.r[k].on && k != n)
+            mqtt_send(k, kind, ch, rb->data, len);
+}
+
+/* from the broker: <root>/Rnn/<kind> */
+static void on_message(struct mosquitto *m, void *u, const struct mosquitto_message *msg)
+{
+    (void)m; (void)u;
+    const char *t = msg->topic;
+    int id = -1, kind = -1;
+    if (strncmp(t, B.root, (size_t)B.root_len) == 0 && strcmp(t + B.root_len, "/cc/heartbeat") == 0)
+        return;   /* our own (root/+/heartbeat matches it) */
+    if (strncmp(t, B.root, (size_t)B.root_len) == 0 && t[B.root_len] == '/' && t[B.root_len + 1] == 'R' &&
+        t[B.root_len + 2] >= '0' && t[B.root_len + 2] <= '9' && t[B.root_len + 3] >= '0' &&
+        t[B.root_len + 3] <= '9' && t[B.root_len + 4] == '/') {
+        id = (t[B.root_len + 2] - '0') * 10 + t[B.root_len + 3] - '0';
+        for (int k = T_STATUS; k < T_COUNT; k++)
+            if (strcmp(t + B.root_len + 5, KIND[k]) == 0)
+                kind = k;
+    }
+    if (id < 1 || kind < 0 || !B.r[id].on) {
+        B.bad_topic++;
+        return;
+    }
+    link_t *r = &B.r[id];
+    if (kind == T_HEARTBEAT) {
+        r->msgs[kind]++;
+        if (r->beat_lost && !B.quiet)
+            fprintf(stderr, "mqtt-bridge: R%02d's relay heard again after %.2f s\n", id, wall_s() - r->beat_s);
+        r->beat_s = wall_s();
+        r->beat_lost = 0;
+        return;
+    }
+    /* exactly one whole frame, on the topic's channel, that checks as robot id's */
+    const uint8_t *d = msg->payload;
+    int len = msg->payloadlen, got = 0, i;
+    avr_frame_parser_t p;
+    if (len < (int)AVR_FRAME_OVERHEAD || len > AVR_FRAME_MAX_PAYLOAD + (int)AVR_FRAME_OVERHEAD || d[0] != AVR_FRAME_SYNC) {
+        r->bad[kind]++;
+        return;
+    }
+    avr_frame_parser_init(&p);
+    for (i = 0; i < len && got == 0; i++)
+        got = avr_frame_parse_byte(&p, d[i]);
+    if (got != 1 || i != len || p.ch != (kind == T_STATUS ? HAL_CH_STATUS : HAL_CH_PEER) ||
+        frame_check(p.ch, p.buf, p.len, (uint8_t)id, FRAME_UP) != 0) {
+        r->bad[kind]++;
+        return;
+    }
+    char name[24];
+    snprintf(name, sizeof name, "%s%02d", kind == T_STATUS ? "STATUS_R" : "RADIO_R", id);
+    lcm_publish(B.lcm, name, p.buf, p.len);
+    r->msgs[kind]++;
+}
+
+static void on_connect(struct mosquitto *m, void *u, int rc)
+{
+    (void)u;
+    if (rc != 0) {
+        fprintf(stderr, "mqtt-bridge: the broker refused the login: %s\n", mosquitto_connack_string(rc));
+        B.refused = 1;
+        return;
+    }
+    char topic[96];
+    for (int k = T_STATUS; k < T_COUNT; k++) {
+        snprintf(topic, sizeof topic, "%s/+/%s", B.root, KIND[k]);
+        mosquitto_subscribe(m, NULL, topic, 0);
+    }
+    if (B.lost_s > 0)   /* the gap is said even with --quiet: the run's record shows it */
+        fprintf(stderr, "mqtt-bridge: reconnected to the broker after a gap of %.2f s\n", wall_s() - B.lost_s);
+    else if (!B.quiet)
+        fprintf(stderr, "mqtt-bridge: connected to the broker\n");
+    if (B.lost_s > 0) {
+        double g = wall_s() - B.lost_s;
+        B.gaps++;
+        B.gap_total_s += g;
+        B.gap_worst_s = g > B.gap_worst_s ? g : B.gap_worst_s;
+    }
+    B.lost_s = 0;
+    B.connected = 1;
+}
+
+static void lost(int rc)
+{
+    B.connected = 0;
+    if (!stop && B.lost_s == 0) {
+        B.lost_s = wall_s();
+        fprintf(stderr, "mqtt-bridge: lost the broker at %.2f s (%s); reconnecting every 200 ms\n",
+                B.lost_s - B.start_s, mosquitto_strerror(rc));
+    }
+}
+static void on_disconnect(struct mosquitto *m, void *u, int rc) { (void)m; (void)u; lost(rc); }
+
+static void write_counts(const char *path)
+{
+    FILE *f = fopen(path, "w");
+    if (!f) {
+        fprintf(stderr, "mqtt-bridge: --counts %s: %s\n", path, strerror(errno));
+        return;
+    }
+    fprintf(f, "{\"root\": \"%s\", \"qos\": 0, \"bridge_heartbeats\": %ld, \"bad_topic\": %ld, "
+               "\"publish_failed\": %ld, \"broker_gaps\": %ld, \"broker_gap_total_s\": %.3f, "
+               "\"broker_gap_worst_s\": %.3f, \"topics\": {", B.root, B.beats, B.bad_topic, B.publish_failed,
+            B.gaps, B.gap_total_s, B.gap_worst_s);
+    int first = 1;
+    for (int id = 1; id <= MAX_ID; id++)
+        for (int k = 0; B.r[id].on && k < T_COUNT; k++) {
+            fprintf(f, "%s\n  \"R%02d/%s\": {\"messages\": %ld, \"bad\": %ld}", first ? "" : ",", id, KIND[k],
+                    B.r[id].msgs[k], B.r[id].bad[k]);
+            first = 0;
+        }
+    fprintf(f, "}}\n");
+    fclose(f);
+}
+
+static int read_cred(const char *path, char *user, char *pass, size_t cap)
+{
+    FILE *f = fopen(path, "r");
+    int ok = f && fgets(user, (int)cap, f) && fgets(pass, (int)cap, f);
+    if (f)
+        fclose(f);
+    if (!ok)
+        return -1;
+    user[strcspn(user, "\r\n")] = 0;
+    pass[strcspn(pass, "\r\n")] = 0;
+    return user[0] ? 0 : -1;
+}
+
+static int bad_usage(const char *what)
+{
+    fprintf(stderr, "mqtt-bridge: %s\n%.*s(mqtt-bridge --help for more)\n", what,
+            (int)(strchr(USAGE, '\n') - USAGE + 1), USAGE);
+    return 2;
+}
+
+int main(int argc, char **argv)
+{
+    const char *root = NULL, *cred = NULL, *host = "127.0.0.1", *ids = NULL, *counts = NULL;
+    const char *url = getenv("LCM_DEFAULT_URL");
+    int port = 1883;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            fputs(USAGE, stdout);
+            return 0;
+        } else if (strcmp(a, "--quiet") == 0) {
+            B.quiet = 1;
+        } else if (!v) {
+            return bad_usage("an option without its value, or an unknown option");
+        } else if (strcmp(a, "--ids") == 0) {
+            ids = v, i++;
+        } else if (strcmp(a, "--root") == 0) {
+            root = v, i++;
+        } else if (strcmp(a, "--cred") == 0) {
+            cred = v, i++;
+        } else if (strcmp(a, "--host") == 0) {
+            host = v, i++;
+        } else if (strcmp(a, "--port") == 0) {
+            port = atoi(v), i++;
+        } else if (strcmp(a, "--counts") == 0) {
+            counts = v, i++;
+        } else if (strcmp(a, "--lcm") == 0) {
+            url = v, i++;
+        } else {
+            return bad_usage("unknown option");
+        }
+    }
+    if (!ids || !root || !cred)
+        return bad_usage("--ids, --root and --cred are required");
+    if (strlen(root) == 0 || strlen(root) > 48 || strpbrk(root, "+#"))
+        return bad_usage("--root: 1..48 characters, no MQTT wildcards");
+    if (port < 1 || port > 65535)
+        return bad_usage("--port 1..65535");
+    for (const char *p = ids; *p;) {
+        char *end;
+        long n = strtol(p, &end, 10);
+        if (end == p || n < 1 || n > MAX_ID || (*end && *end != ','))
+            return bad_usage("--ids: robot numbers 1..99, comma-separated");
+        B.r[n].on = 1;
+        p = *end ? end + 1 : end;
+    }
+    snprintf(B.root, sizeof B.root, "%s", root);
+    B.root_len = (int)strlen(B.root);
+    char user[128], pass[128];
+    if (read_cred(cred, user, pass, sizeof user)) {
+        fprintf(stderr, "mqtt-bridge: --cred %s: cannot read a user name and a password\n", cred);
+        return 2;
+    }
+    B.lcm = lcm_create(url);
+    if (!B.lcm) {
+        fprintf(stderr, "mqtt-bridge: cannot open LCM at %s\n", url ? url : "(default)");
+        return 3;
+    }
+    bus_subscribe(B.lcm, "TASK_R.*", on_lcm, NULL);
+    bus_subscribe(B.lcm, "POSE_FIX_R.*", on_lcm, NULL);
+    bus_subscribe(B.lcm, "RADIO_R.*", on_lcm, NULL);
+    bus_subscribe(B.lcm, "FORMATION_CMD", on_lcm, NULL);
+    mosquitto_lib_init();
+    B.m = mosquitto_new("cc-bridge", true, NULL);
+    if (!B.m) {
+        fprintf(stderr, "mqtt-bridge: mosquitto_new: %s\n", strerror(errno));
+        return 3;
+    }
+    mosquitto_username_pw_set(B.m, user, pass);
+    mosquitto_connect_callback_set(B.m, on_connect);
+    mosquitto_disconnect_callback_set(B.m, on_disconnect);
+    mosquitto_message_callback_set(B.m, on_message);
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
+    signal(SIGPIPE, SIG_IGN);
+    B.start_s = wall_s();
+    int connected = mosquitto_connect(B.m, host, port, 5) == MOSQ_ERR_SUCCESS;
+    if (!connected)
+        lost(MOSQ_ERR_NO_CONN);
+    double retry_s = 0, beat_s = 0;
+    for (int id = 1; id <= MAX_ID; id++)
+        B.r[id].beat_s = B.start_s;
+    while (!stop && !B.refused) {
+        struct pollfd p = { lcm_get_fileno(B.lcm), POLLIN, 0 };
+        if (poll(&p, 1, 2) < 0 && errno != EINTR)
+            break;
+        if ((p.revents & POLLIN) && lcm_handle(B.lcm) != 0) {
+            fprintf(stderr, "mqtt-bridge: LCM receive failed\n");
+            break;
+        }
+        double now = wall_s();
+        if (connected) {
+            int lr = mosquitto_loop(B.m, 0, 1);
+            if (lr != MOSQ_ERR_SUCCESS) {
+                connected = 0;
+                lost(lr);
+            }
+        } else if (now >= retry_s) {
+            retry_s = now + 0.2;
+            connected = mosquitto_reconnect(B.m) == MOSQ_ERR_SUCCESS;
+        }
+        if (B.connected && now >= beat_s) {
+            uint8_t beat[8];
+            uint64_t ms = (uint64_t)((now - B.start_s) * 1000.0);
+            for (int i = 0; i < 8; i++)
+                beat[i] = (uint8_t)(ms >> (56 - 8 * i));
+            char topic[96];
+            snprintf(topic, sizeof topic, "%s/cc/heartbeat", B.root);
+            if (mosquitto_publish(B.m, NULL, topic, sizeof beat, beat, 0, false) == MOSQ_ERR_SUCCESS)
+                B.beats++;
+            beat_s = now + BEAT_MS * 1e-3;
+        }
+        for (int id = 1; id <= MAX_ID; id++)
+            if (B.r[id].on && !B.r[id].beat_lost && now - B.r[id].beat_s > RELAY_LOST_S) {
+                B.r[id].beat_lost = 1;
+                if (!B.quiet)
+                    fprintf(stderr, "mqtt-bridge: R%02d's relay silent for %.1f s (no heartbeat)\n", id,
+                            now - B.r[id].beat_s);
+            }
+    }
+    int rc = B.refused ? 3 : 0;
+    if (counts)
+        write_counts(counts);
+    if (!B.quiet)
+        for (int id = 1; id <= MAX_ID; id++)
+            if (B.r[id].on)
+                fprintf(stderr, "mqtt-bridge: R%02d: %ld statuses and %ld broadcasts up (%ld + %ld bad), %ld tasks, "
+                        "%ld pose fixes, %ld peers' broadcasts down; %ld relay heartbeats\n", id,
+                        B.r[id].msgs[T_STATUS], B.r[id].msgs[T_RADIO], B.r[id].bad[T_STATUS], B.r[id].bad[T_RADIO],
+                        B.r[id].msgs[T_TASK], B.r[id].msgs[T_POSE_FIX], B.r[id].msgs[T_PEERS],
+                        B.r[id].msgs[T_HEARTBEAT]);
+    mosquitto_disconnect(B.m);
+    mosquitto_destroy(B.m);
+    mosquitto_lib_cleanup();
+    lcm_destroy(B.lcm);
+    return rc;
+}

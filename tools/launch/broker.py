@@ -1,0 +1,117 @@
+"""The run's MQTT broker (Mosquitto) for robots on `link: mqtt` (docs/mqtt.md).
+
+    b = Broker(run_dir, run_id, ids, listen="127.0.0.1")   # writes mqtt/ in the run folder
+    b.argv()            # mosquitto -c <run>/mqtt/mosquitto.conf
+    b.wait_ready(proc)  # until it takes connections (or it died: RuntimeError naming it)
+
+Everything the broker reads is written into the run folder's mqtt/:
+mosquitto.conf (one listener on `listen` only, no anonymous login, no
+persistence, its log in broker.log), passwd (mosquitto_passwd's hashes;
+the plain passwords only in each user's <user>.cred, mode 0600, read by
+the relay or the bridge it belongs to), and acl:
+
+    user rNN    write <root>/RNN/status, /radio, /heartbeat
+                read  <root>/RNN/task, /pose_fix, /peers, /formation, <root>/cc/heartbeat
+    user bridge readwrite <root>/#
+
+so a robot's login can publish only its own topics and read only its own
+commands and its radio. <root> is ftb/<run id, 16 hex digits>.
+"""
+import getpass
+import os
+import secrets
+import shutil
+import socket
+import subprocess
+import time
+
+USERS_ROBOT_UP = ("status", "radio", "heartbeat")
+USERS_ROBOT_DOWN = ("task", "pose_fix", "peers", "formation")
+
+
+def topic_root(run_id):
+    return "ftb/%016x" % (run_id & 0xFFFFFFFFFFFFFFFF)
+
+
+def free_port(host):
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.bind((host, 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+class Broker:
+    def __init__(self, run_dir, run_id, ids, listen="127.0.0.1"):
+        self.dir = os.path.join(run_dir, "mqtt")
+        os.makedirs(self.dir, exist_ok=True)
+        self.root = topic_root(run_id)
+        self.listen = listen
+        self.host = "127.0.0.1" if listen in ("0.0.0.0", "127.0.0.1") else listen
+        self.port = free_port(listen)
+        self.ids = list(ids)
+        self.conf = os.path.join(self.dir, "mosquitto.conf")
+        self.log = os.path.join(self.dir, "broker.log")
+        users = ["bridge"] + ["r%02d" % i for i in self.ids]
+        self.cred = {}
+        plain = os.path.join(self.dir, "passwd")
+        with open(os.open(plain, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600), "w") as f:
+            for u in users:
+                pw = secrets.token_hex(16)
+                f.write("%s:%s\n" % (u, pw))
+                path = os.path.join(self.dir, u + ".cred")
+                with open(os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600), "w") as c:
+                    c.write("%s\n%s\n" % (u, pw))
+                self.cred[u] = path
+        p = subprocess.run(["mosquitto_passwd", "-U", plain], capture_output=True, text=True)
+        if p.returncode != 0:
+            raise RuntimeError("mosquitto_passwd -U %s failed: %s" % (plain, (p.stderr or p.stdout).strip()))
+        self.acl = os.path.join(self.dir, "acl")
+        with open(self.acl, "w") as f:
+            f.write("# written by tools/launch/broker.py: each robot's own topics (docs/mqtt.md)\n")
+            f.write("user bridge\ntopic readwrite %s/#\n" % self.root)
+            for i in self.ids:
+                f.write("\nuser r%02d\n" % i)
+                for k in USERS_ROBOT_UP:
+                    f.write("topic write %s/R%02d/%s\n" % (self.root, i, k))
+                for k in USERS_ROBOT_DOWN:
+                    f.write("topic read %s/R%02d/%s\n" % (self.root, i, k))
+                f.write("topic read %s/cc/heartbeat\n" % self.root)
+        with open(self.conf, "w") as f:
+            f.write("# written by tools/launch/broker.py for this run (docs/mqtt.md)\n"
+                    "user %s\n"   # as root, mosquitto would change to its own user, which cannot read these
+                    "per_listener_settings false\n"
+                    "allow_anonymous false\n"
+                    "password_file %s\n"
+                    "acl_file %s\n"
+                    "persistence false\n"
+                    "log_dest file %s\n"
+                    "log_type error\nlog_type warning\nlog_type notice\nlog_type information\n"
+                    "connection_messages true\n"
+                    "log_timestamp_format %%Y-%%m-%%dT%%H:%%M:%%S\n"
+                    "max_packet_size 8192\n"
+                    "listener %d %s\n" % (getpass.getuser(), plain, self.acl, self.log, self.port, listen))
+
+    def argv(self):
+        exe = shutil.which("mosquitto", path=os.environ.get("PATH", "") + os.pathsep + "/usr/sbin") or "mosquitto"
+        return [exe, "-c", self.conf]
+
+    def wait_ready(self, proc, timeout=10.0):
+        """Until a TCP connect to the listener succeeds; RuntimeError if the
+        broker exits first or does not listen within timeout."""
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < timeout:
+            if proc.poll() is not None:
+                tail = ""
+                if os.path.exists(self.log):
+                    with open(self.log, errors="replace") as f:
+                        tail = f.read().strip().splitlines()[-3:]
+                raise RuntimeError("the MQTT broker (mosquitto) exited with status %s before it listened on "
+                                   "%s:%d: %s" % (proc.returncode, self.listen, self.port, " | ".join(tail)))
+            try:
+                socket.create_connection((self.host, self.port), 0.2).close()
+                return time.monotonic() - t0
+            except OSError:
+                time.sleep(0.02)
+        raise RuntimeError("the MQTT broker (mosquitto) did not listen on %s:%d within %.0f s"
+                           % (self.listen, self.port, timeout))

@@ -42,8 +42,8 @@
 
 /* silence that cuts the wheels [ms]: under the 1 s the wheels must stop
  * within, less the time the motor driver takes to act; the bridge beats
- * every 200 ms, so three lost beats in a row */
-#define RELAY_SILENCE_MS 700u
+ * every 200 ms: two lost beats and a half */
+#define RELAY_SILENCE_MS 500u
 #define RELAY_HEARTBEAT_MS 500u
 #define RELAY_QUEUE 8u                 /* frames waiting for the UART */
 #define RELAY_UART_BAUD 38400u

@@ -36,7 +36,7 @@ static const char USAGE[] =
     "The ESP8266 relay's host build: robot N's UART (PATH, 38400 8N1 raw) <-> the MQTT broker.\n"
     "Up: its STATUS and broadcast frames on <root>/Rnn/status and /radio, a heartbeat on\n"
     "/heartbeat every 500 ms; down: <root>/Rnn/task, /pose_fix, /peers, /formation, one frame\n"
-    "each, to the UART with 10 ms of quiet after each. 0.7 s without a message from the command\n"
+    "each, to the UART with 10 ms of quiet after each. 0.5 s without a message from the command\n"
     "side cuts the motor-enable line (the wheels stop within 1 s of the last one).\n"
     "  --id N            the robot (1..99)\n"
     "  --device PATH     its UART (a pty of avr-robot --uart-pty, /dev/ttyUSB0)\n"
@@ -91,7 +91,7 @@ static void hal_motor_enable(void *ctx, uint8_t on)
         fprintf(stderr, "relay %s: motor line: %s\n", H.name, strerror(errno));
     if (H.start_s > 0 && (on || H.relay.heard))   /* even with --quiet: the safety rule acted */
         fprintf(stderr, "relay %s: motor line %s at %.2f s%s\n", H.name, on ? "up" : "cut", wall_s() - H.start_s,
-                on ? "" : " (nothing from the command side for 0.7 s)");
+                on ? "" : " (nothing from the command side for 0.5 s)");
 }
 
 /* ---- libmosquitto's callbacks ---- */

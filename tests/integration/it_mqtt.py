@@ -104,7 +104,7 @@ def stop(p):
 
 
 def test_mqtt_security():
-    """Without the launcher, a broker as it writes it: no password or a wrong one refused; robot 2's login publishing on robot 1's status topic refused by the ACL and nothing on STATUS_R01; garbage, oversized, wrong-robot and broken frames counted and dropped by the bridge and by the relay, which go on carrying good frames byte for byte; the relay cuts its motor line about 1 s after the bridge falls silent; the broker listens on 127.0.0.1 only."""
+    """Without the launcher, a broker as it writes it: no password or a wrong one refused; robot 2's login publishing on robot 1's status topic refused by the ACL and nothing on STATUS_R01; garbage, oversized, wrong-robot and broken frames counted and dropped by the bridge and by the relay, which go on carrying good frames byte for byte; the relay cuts its motor line within 1 s of the bridge falling silent; the broker listens on 127.0.0.1 only."""
     c = Chain("mqtt-security", [1, 2])
     procs = []
     try:
@@ -177,8 +177,8 @@ def test_mqtt_security():
                 cut_after = time.monotonic() - t_cut
                 break
             time.sleep(0.01)
-        check(level.endswith(b"1") and cut_after is not None and 0.5 <= cut_after <= 1.0,
-              "motor line up while the bridge beats (%r), cut %s s after the bridge stopped (want 0.7 s, at most 1)"
+        check(level.endswith(b"1") and cut_after is not None and 0.25 <= cut_after <= 1.0,
+              "motor line up while the bridge beats (%r), cut %s s after the bridge stopped (want 0.5 s, at most 1)"
               % (level, "%.2f" % cut_after if cut_after is not None else "never"))
         err_relay = stop(relay)
         m = re.search(r"(\d+) frames up, (\d+) down, (\d+) bad from the UART, (\d+) bad from the broker", err_relay)
@@ -275,7 +275,7 @@ def robot_moves(run_dir, rid):
 
 
 def test_mqtt_broker_killed():
-    """The broker SIGKILLed 4 s into mqtt_square: both AVR robots stop (the relays cut the wheels after 0.7 s of silence) within 1 s of the chain going dark; the run fails naming the broker, exit 1; no process of the run is left."""
+    """The broker SIGKILLed 4 s into mqtt_square: both AVR robots stop (the relays cut the wheels after 0.5 s of silence) within 1 s of the chain going dark; the run fails naming the broker, exit 1; no process of the run is left."""
     killed = {}
 
     def kill_broker(run_dir, t):

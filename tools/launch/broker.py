@@ -115,3 +115,13 @@ class Broker:
                 time.sleep(0.02)
         raise RuntimeError("the MQTT broker (mosquitto) did not listen on %s:%d within %.0f s"
                            % (self.listen, self.port, timeout))
+
+
+if __name__ == "__main__":
+    import sys
+    if sys.argv[1:] in (["--help"], ["-h"]):
+        print("usage: broker.py --help\n" + __doc__.strip() + "\n\nA module of tools/launch/run.py (a scenario with "
+              "robots on link: mqtt); not a program of its own.")
+        sys.exit(0)
+    print("broker.py: a module of tools/launch/run.py; broker.py --help says what it writes", file=sys.stderr)
+    sys.exit(2)

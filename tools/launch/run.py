@@ -169,7 +169,7 @@ def make_run_dir(runs_dir, name):
 
 # A run whose MQTT broker died goes on this long [s] before it fails, so that
 # its record shows every robot behind a relay stop (the relays cut the wheels
-# after 0.7 s of silence, firmware/relay/relay.h).
+# after 0.5 s of silence, firmware/relay/relay.h).
 BROKER_GRACE_S = 1.5
 
 LCM_DEFAULT = "udpm://239.255.76.67:7667?ttl=0"

@@ -106,7 +106,7 @@ HOST_LIBS := $(BUILD)/lib/libplanner.a $(BUILD)/lib/libcommon.a $(BUILD)/lib/lib
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
 # ---- top-level targets ----
-.PHONY: help deps build sim test unit integration spy replay bench bench-planner calibrate exp-drift exp-grid exp-003 exp-002-kin exp-002 exp-001 exp-004 view viewer-test clean
+.PHONY: help deps build sim test unit integration spy replay bench bench-planner calibrate exp-drift exp-grid exp-003 exp-002-kin exp-002 exp-001 exp-004 report docs-img view viewer-test clean
 help: ## list every target and variable
 	@echo "formation testbed: make TARGET [VARIABLE=value ...]"
 	@echo
@@ -127,6 +127,7 @@ help: ## list every target and variable
 	    "ROBOT_ID=1" "robot number of the firmware image (build/avr/<board>/r<n>/)" \
 	    "LF=1" "make firmware: the ATmega328P image with the leader-follower mode instead of paper 000's" \
 	    "KIN=1" "make exp-001 / exp-004: sim-lf (kinematic) instead of the ODE arena" \
+	    "QUICK=1" "make report: the same tables on fewer seeds" \
 	    "BUILD=$(BUILD)" "output folder"
 
 deps: $(DEPS_STAMP) ## install missing Debian packages (apt-get; asks for sudo if needed)
@@ -214,6 +215,12 @@ exp-000-kin: build $(VENV)/.ok ## paper 000 laws on simple unicycles: S000-1 sha
 
 exp-001: build $(VENV)/.ok ## paper 001 in the ODE arena: Table 1, role-switch times and settling beside the paper's, PNG; KIN=1: sim-lf (kinematic)
 	@$(VENV)/bin/python tools/exp/exp_001.py $(if $(KIN),--kinematic)
+
+report: build $(VENV)/.ok ## every paper's experiment and one report: runs/report-<time>/index.html and index.md (QUICK=1: fewer seeds)
+	@$(VENV)/bin/python tools/exp/report.py $(if $(QUICK),--quick)
+
+docs-img: build $(VENV)/.ok ## the full report, and its figures copied into the tracked docs/img (the only target that rewrites them)
+	@DOCS_IMG=1 $(VENV)/bin/python tools/exp/report.py
 
 exp-004: build $(VENV)/.ok ## paper 004 in the ODE arena: wedge/column (S004-1) and l-psi/l-l (S004-2), both modes, PNG; KIN=1: sim-lf (kinematic)
 	@$(VENV)/bin/python tools/exp/exp_004.py $(if $(KIN),--kinematic)

@@ -1,8 +1,9 @@
 # S001-T5 (paper 001, Table 1 row 5: l^d 1000 mm, phi^d 202 deg) in the
 # ODE arena with the robots' own firmware: R1 leads by SafeWander (160 mm/s,
 # 4 deg/s: a 2292 mm circle about (0, 2292)), R2 follows with eq 3 (k1 = k2 =
-# 0.5515 1/s [paper], h = 50 mm [ours: fitted to the paper's theta_e of
-# rows 1-4, docs/paper001_004.md]) on R1's state heard on the radio
+# 0.5515 1/s [paper], h = 114 mm [ours, by the robot's geometry,
+# not fitted: the front edge of the body; the P3-DX model's axle sits a
+# quarter body length ahead of its centre, 455/2 - 455/4 = 114 mm]) on R1's state heard on the radio
 # every 200 ms (5 Hz [paper]), 5 % of them lost [ours], and its own odometry
 # with 1 % slip per wheel and tick [ours]. R2 starts at its reference point
 # shifted by (-200, +150) mm with a heading offset of 0.2 rad (11.46 deg)
@@ -10,8 +11,10 @@
 # 10 ms control tick on the last heard state brought up to now by its age
 # (predict: ours), not as a 5 Hz zero-order hold; the leader's circle comes
 # from its wander behaviour in closed loop on its wheel speed controllers
-# over ODE, not an exact path. Statistics over t in [30, 120] s: make
-# exp-001 ARENA=1 (tools/exp/exp_001.py --arena). Rows 1 and 2 (and 3 and 4) of
+# over ODE, not an exact path. No obstacles and no role switch [ours:
+# the paper's table is "before and after switching of roles" and does not say
+# what made its robots switch]. Statistics over t in [30, 120] s: make
+# exp-001 (tools/exp/exp_001.py). Rows 1 and 2 (and 3 and 4) of
 # the paper are the same set-up; ours differ by the seed.
 name: paper001_t5
 seed: 5
@@ -32,5 +35,5 @@ leader_follower:
   leader: 1
   followers: [{id: 2, l_mm: 1000, phi_deg: 202}]
   k_per_s: 0.5515
-  h_mm: 50
+  h_mm: 114
   predict: true

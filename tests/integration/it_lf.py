@@ -160,7 +160,28 @@ def test_lf_wedge():
     check(r["collisions"] == 0, "no contact (%d), min separation %.0f mm" % (r["collisions"], r["min_sep"]))
 
 
-TESTS = [test_lf_role_switch, test_lf_e1, test_lf_two_requests, test_lf_centralized, test_lf_wedge]
+def test_lf_table_theta():
+    """Table 1's theta_e, re-derived so one definition serves every row: on a collateral row (S001-T6,
+    1000 mm at 135 deg, in-process) the paper's theta_L - theta_F is geometric (over 15 deg for a follower that
+    keeps its slot) while the re-derived one (the reference point's direction of motion less the front point's)
+    stays within 5 deg; the follower keeps l within 30 mm."""
+    path = scenario("paper001_t6")
+    rc, out, err, run_dir, s = run(path, "--in-process")
+    check(rc == 0 and s is not None, "paper001_t6 in-process exits 0 (%d) %s" % (rc, err.strip()[-300:]))
+    if not s:
+        return
+    log = os.path.join(run_dir, "bus.lcmlog")
+    h = lf_log.scenario_h_mm(path)
+    check(h == 114.0, "T6's h_mm is 114 (the robot's geometry): %s" % h)
+    dl, dphi, the_lf, n = lf_log.follow_errors(log, 1, 2, 1000, 135, h, 30.0)
+    the, m = lf_log.track_heading_error(log, 1, 2, 1000, 135, h, 30.0)
+    check(n > 8000 and dl < 30 and dphi < 2.0, "T6 over 30-120 s (%d ticks): mean |dl| %.1f mm < 30, |dphi| %.2f"
+          " deg < 2" % (n, dl, dphi))
+    check(the_lf > 15.0, "theta_L - theta_F on the 2.3 m circle at 135 deg is geometric: %.1f deg > 15" % the_lf)
+    check(m > 400 and the < 5.0, "re-derived theta_e (%d samples of 0.2 s): %.2f deg < 5" % (m, the))
+
+
+TESTS = [test_lf_table_theta, test_lf_role_switch, test_lf_e1, test_lf_two_requests, test_lf_centralized, test_lf_wedge]
 
 if __name__ == "__main__":
     print("usage: it_lf is a module of tests/integration/run_all.py: run_all.py " +

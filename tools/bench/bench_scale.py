@@ -25,7 +25,9 @@ kernel, /proc schedstat: less sensitive to the machine's load than wall
 time; the lockstep processes share one core, lcm-logger has the other). With
 --repeat K each figure is the best of K runs. Wall times depend on what
 else the machine runs: the load average (uptime) is printed before and
-after. Writes docs/img/scale.png (log axes) with build/venv's matplotlib.
+after. Writes scale.png (log axes) with build/venv's matplotlib into
+runs/<time>-bench-scale/ (--png elsewhere; DOCS_IMG=1, make docs-img: into
+the tracked docs/img/scale.png).
 """
 import argparse
 import json
@@ -169,8 +171,9 @@ def main():
     ap.add_argument("--one-process-only-above", type=int, default=100, metavar="N",
                     help="above N robots only the one-process layout (default 100)")
     ap.add_argument("--substep-ms", type=float, default=5, help="the scenarios' ODE substep (default 5)")
-    ap.add_argument("--no-plot", action="store_true", help="do not write docs/img/scale.png")
-    ap.add_argument("--png", default=os.path.join(ROOT, "docs", "img", "scale.png"))
+    ap.add_argument("--no-plot", action="store_true", help="do not write scale.png")
+    ap.add_argument("--png", default=None,
+                    help="figure path (default runs/<time>-bench-scale/scale.png; docs/img/scale.png with DOCS_IMG=1)")
     a = ap.parse_args()
     try:
         ns = [int(x) for x in a.robots.split(",")]
@@ -223,6 +226,12 @@ def main():
     with open(os.path.join(OUT, "scale.json"), "w") as f:
         json.dump(rows, f, indent=1)
     if not a.no_plot:
+        if a.png is None:
+            import datetime
+            a.png = (os.path.join(ROOT, "docs", "img", "scale.png") if os.environ.get("DOCS_IMG") == "1" else
+                     os.path.join(ROOT, "runs", datetime.datetime.now().strftime("%Y%m%d-%H%M%S") + "-bench-scale",
+                                  "scale.png"))
+        os.makedirs(os.path.dirname(os.path.abspath(a.png)), exist_ok=True)
         plot(rows, a.png, a.substep_ms)
         print("bench-scale: wrote %s" % os.path.relpath(a.png, ROOT))
 

@@ -5,17 +5,23 @@ the paper's (Kuppan Chetty, Singaperumal & Nagarajan).
     build/venv/bin/python tools/exp/exp_001.py [--out DIR]                 (make exp-001)
     build/venv/bin/python tools/exp/exp_001.py --kinematic [--loss P] [--noise F] [--out DIR]   (make exp-001 KIN=1)
 
-By default in the lockstep ODE arena, each robot running its own firmware
-in the leader-follower mode (P3-DX model): Table 1 from the scenarios
-scenarios/paper001_t1..t7.yaml (the leader's state heard on the arena's
-radio medium at 5 Hz with 5 % loss, 1 % wheel slip per tick), measured from
+By default in the lockstep ODE arena (in-process, tools/launch/run.py
+--in-process), each robot running its own firmware in the leader-follower
+mode (P3-DX model): Table 1 from the scenarios scenarios/paper001_t1..t7.yaml
+(the leader's state heard on the arena's radio medium at 5 Hz with 5 % loss,
+1 % wheel slip per tick, h = 114 mm by the robot's geometry), measured from
 the truth in each run's log (SIM_TICK, read with tools/log/lcmlog.py) over
-30-120 s, one line per row beside the paper's, the mean line, rows T1-T4
-again with h = 100 mm, the truth hashes and T1 again (same seed, same
-hash); then the role switch S001-E2 (scenarios/paper001_e2.yaml: request,
-grant, release times beside the paper's, the settling of the separation
-after each switch, tools/log/lf_log.py) and the same with noise over 5 seeds.
-Plots of E2's paths and separation error into the run folder and docs/img.
+30-120 s, one line per row beside the paper's, the mean over all seven rows
+(theta_e re-derived so one definition serves every row: lf_log.
+track_heading_error; the paper's theta_L - theta_F printed beside it), rows
+T5-T7 again with h = 50 mm (the value once fitted on T1-T4, so those rows are
+left out), the truth hashes and T1 again (same seed, same hash); then the
+role switch S001-E2 (scenarios/paper001_e2.yaml: request, grant, release
+times beside the paper's, the settling of the separation after each switch,
+tools/log/lf_log.py) and the same with noise over 5 seeds (--quick: 2).
+The comparison as data in the run folder's results.json (tools/exp/
+results.py, read by make report); plots of E2 into the run folder (into
+docs/img too with DOCS_IMG=1).
 
 --kinematic runs build/bin/sim-lf instead (the firmware laws in closed loop
 on kinematic unicycles, firmware odometry with noise, 5 Hz radio with a
@@ -35,6 +41,8 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+import results  # noqa: E402  (tools/exp, beside this file)
 SIM = os.path.join(ROOT, "build", "bin", "sim-lf")
 H_MM = 100.0   # front point (sim-lf, docs/paper001_004.md)
 
@@ -105,8 +113,7 @@ def print_table(title, rows):
         sums[0] += pl
         sums[1] += pp
     n = len(PAPER)
-    theta_rows = rows[:4]
-    mean_t = sum(pct(r["theta_e_deg"], 360.0) for r in theta_rows) / 4.0
+    mean_t = sum(pct(r["theta_e_deg"], 360.0) for r in rows[:n]) / n   # all seven rows, as the paper's mean line
     means = (sums[0] / n, sums[1] / n, mean_t)
     print("  mean: l %.2f %% (paper %.2f %%)  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%)"
           % (means[0], PAPER_MEAN[0], means[1], PAPER_MEAN[1], means[2], PAPER_MEAN[2]))
@@ -181,55 +188,90 @@ def variant(out, name, **subs):
     return dst
 
 
-def arena_rows(out, scenarios):
-    """Table 1 rows run in the arena: [(paper row, (%l, %phi, %theta), (|dl|, |dphi|, theta_e), hash, run)]."""
+def arena_rows(out, scenarios, paper_rows=PAPER):
+    """Table 1 rows run in the arena (in-process): [(paper row, (%l, %phi, %theta), (|dl|, |dphi|, theta_e),
+    hash, run, theta_L - theta_F)], theta_e re-derived (lf_log.track_heading_error), %theta = 100 theta_e / 360."""
     import lf_log
     from runlib import measured_run
     rows = []
-    for p, path in zip(PAPER, scenarios):
-        run_dir, summary = measured_run(path, runs_dir=out)
-        dl, dphi, the = arena_stats(os.path.join(run_dir, "bus.lcmlog"), p[2], p[3], lf_log.scenario_h_mm(path))
+    for p, path in zip(paper_rows, scenarios):
+        run_dir, summary = measured_run(path, "--in-process", runs_dir=out)
+        log = os.path.join(run_dir, "bus.lcmlog")
+        h = lf_log.scenario_h_mm(path)
+        dl, dphi, the_lf = arena_stats(log, p[2], p[3], h)
+        the, _ = lf_log.track_heading_error(log, 1, 2, p[2], p[3], h, 30.0)
         rows.append((p, (pct(dl, p[2]), pct(dphi, p[3]), pct(the, 360.0)), (dl, dphi, the),
-                     summary.get("truth_hash"), run_dir))
+                     summary.get("truth_hash"), run_dir, the_lf))
     return rows
 
 
 def means(rows):
-    """Table 1 means: %l and %phi over T1-T7, %theta over T1-T4 (T5-T7's theta_e is geometric)."""
+    """Table 1 means over every row given (the paper's mean line is over all seven)."""
     n = len(rows)
-    return (sum(r[1][0] for r in rows) / n, sum(r[1][1] for r in rows) / n, sum(r[1][2] for r in rows[:4]) / 4.0)
+    return tuple(sum(r[1][i] for r in rows) / n for i in range(3))
 
 
-def arena_table(out):
-    """Table 1 in the ODE arena beside the paper's, the mean line, the same with h = 100 mm; the missed bars."""
-    print("paper 001, Table 1 (S001-T1..T7) in the lockstep ODE arena: scenarios/paper001_t<row>.yaml, P3-DX,")
-    print("each robot's own firmware (leader: SafeWander 160 mm/s, 4 deg/s; follower: eq 3, k = 0.5515 1/s, h = 50 mm,")
-    print("on the leader's radio state, 5 Hz, 5 % lost, brought up to now by its age; own odometry, 1 % wheel slip")
-    print("per tick); 120 s, statistics over 30-120 s from the truth in the log; seed = row number. All ours but the")
-    print("paper columns. %l = 100 |dl| / l^d, %phi = 100 |dphi| / phi^d, %theta = 100 theta_e / 360 (ours).")
-    print("* theta_e is geometric on this circle for phi^d != 270 (atan(h / R_F)); T5-T7 stay out of the theta mean\n")
+TABLE_CONDITIONS = ("leader R1: SafeWander 160 mm/s, 4 deg/s (ICC 2.3 m) [paper]; follower R2: eq 3, k1 = k2 = 0.5515 "
+                    "[paper], front point h = 114 mm (ours, by the robot's geometry, not fitted: the body's front edge, a quarter of the P3-DX's 455 mm ahead of its axle); the leader's "
+                    "state on the radio at 5 Hz [paper], 5 % lost, brought up to now by its age (ours); own odometry "
+                    "with 1 % wheel slip per tick (ours); P3-DX on ODE; 120 s, statistics over 30-120 s of the truth "
+                    "(ours); no obstacles and no role switch (ours: the paper's table is 'before and after switching "
+                    "of roles' and does not say what triggered its switches)")
+THETA_NOTE = ("theta_e re-derived (ours): the angle between the direction the reference point moves (eq 1) and the "
+              "direction the follower's front point moves, so one definition serves every row; the paper's own "
+              "theta_r = theta_L makes theta_L - theta_F geometric on a circle (20-30 deg for phi^d 135/157/202 in any "
+              "rigid formation, against the paper's 1-2 deg), printed as 'thL-thF'; %theta = 100 theta_e / 360 "
+              "(assumed: the paper does not give its formula)")
+
+
+def arena_table(out, res):
+    """Table 1 in the ODE arena beside the paper's, the seven-row mean line; the missed bars."""
+    print("paper 001, Table 1 (S001-T1..T7) in the ODE arena (in-process), scenarios/paper001_t<row>.yaml, seed = row.")
+    print("conditions: " + TABLE_CONDITIONS)
+    print("* " + THETA_NOTE + "\n")
     rows = arena_rows(out, [scenario_path("paper001_%s" % p[0].lower()) for p in PAPER])
-    print("  row  l^d phi^d |  |dl| mm    | |dphi| deg  |     %l      |    %phi     |   %theta")
-    print("                 | ours paper  | ours paper  | ours paper  | ours paper  | ours  paper")
-    for p, a, raw, _, _ in rows:
-        mark = " " if p[0] in ("T1", "T2", "T3", "T4") else "*"
-        print("  %-4s %4d %4d  | %5.1f %4.0f  | %5.2f %4.2f  | %5.2f %4.2f  | %5.2f %4.2f  | %5.2f%s %4.2f"
-              % (p[0], p[2], p[3], raw[0], p[5], raw[1], p[6], a[0], p[7], a[1], p[8], a[2], mark, p[9]))
+    t = res.table("Table 1: formation errors (S001-T1..T7)", TABLE_CONDITIONS)
+    print("  row  l^d phi^d |  |dl| mm    | |dphi| deg  | theta_e deg |     %l      |    %phi     |   %theta    | thL-thF")
+    print("                 | ours paper  | ours paper  | ours paper  | ours paper  | ours paper  | ours paper  | ours")
+    for p, a, raw, _, _, the_lf in rows:
+        print("  %-4s %4d %4d  | %5.1f %4.0f  | %5.2f %4.2f  | %5.2f %4.1f  | %5.2f %4.2f  | %5.2f %4.2f  | %5.2f %4.2f  | %5.1f"
+              % (p[0], p[2], p[3], raw[0], p[5], raw[1], p[6], raw[2], p[4], a[0], p[7], a[1], p[8], a[2], p[9],
+                 the_lf))
+        cond = "l^d %d mm, phi^d %d deg (%s)" % (p[2], p[3], p[1])
+        for name, i, j, unit in (("|dl| mm", 0, 5, ""), ("|dphi| deg", 1, 6, "")):
+            t.row("%s %s" % (p[0], name), p[j], round(raw[i], 2), cond, "", results.at_most(raw[i], p[j]))
+        t.row("%s theta_e deg" % p[0], p[4], round(raw[2], 2), cond, "theta_e re-derived (ours)",
+              results.at_most(raw[2], p[4]))
+        t.row("%s theta_L - theta_F deg" % p[0], None, round(the_lf, 2), cond,
+              "the paper's own definition (theta_r = theta_L); geometric on a circle", "not judged")
     m = means(rows)
-    print("mean: l %.2f %% (paper %.2f %%)  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%)"
-          % (m[0], PAPER_MEAN[0], m[1], PAPER_MEAN[1], m[2], PAPER_MEAN[2]))
+    print("mean over T1-T7: l %.2f %% (paper %.2f %%)  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%;"
+          " theta_e re-derived, ours)" % (m[0], PAPER_MEAN[0], m[1], PAPER_MEAN[1], m[2], PAPER_MEAN[2]))
+    for name, i in (("%l", 0), ("%phi", 1), ("%theta", 2)):
+        t.row("mean %s over T1-T7" % name, PAPER_MEAN[i], round(m[i], 2), "all seven rows, as the paper's mean line",
+              "theta_e re-derived (ours); %theta = 100 theta_e / 360 (assumed)" if i == 2 else "",
+              results.at_most(m[i], PAPER_MEAN[i]))
     missed = ["Table 1 mean %%%s %.2f >= paper %.2f" % (name, ours, paper)
               for name, ours, paper in zip(("l", "phi", "theta"), m, PAPER_MEAN) if not ours < paper]
-    # the same rows T1-T4 with h = 100 mm (the value fitted to rows 1-2 alone): theta_e grows as atan(h / R_F)
-    h100 = arena_rows(out, [variant(out, "paper001_%s" % p[0].lower(), tag="h100", replace=[
-        ("h_mm: 50", "h_mm: 100")]) for p in PAPER[:4]])
-    print("      h = 100 mm instead (rows T1-T4, ours): theta %.2f %%  (T1 %.2f, T2 %.2f, T3 %.2f, T4 %.2f %%)"
-          % ((sum(r[1][2] for r in h100) / 4.0,) + tuple(r[1][2] for r in h100)))
+    # h = 50 mm was once fitted to the paper's theta_e of rows T1-T4: those rows are left out of this line
+    h50 = arena_rows(out, [variant(out, "paper001_%s" % p[0].lower(), tag="h50", replace=[
+        ("h_mm: 114", "h_mm: 50")]) for p in PAPER[4:]], PAPER[4:])
+    m50 = means(h50)
+    pm = tuple(sum(p[k] for p in PAPER[4:]) / 3.0 for k in (7, 8, 9))
+    print("      h = 50 mm instead (fitted on T1-T4, so only T5-T7 here): l %.2f %% (paper %.2f %%)  phi %.2f %%"
+          " (paper %.2f %%)  theta %.2f %% (paper %.2f %%)" % (m50[0], pm[0], m50[1], pm[1], m50[2], pm[2]))
+    for name, i in (("%l", 0), ("%phi", 1), ("%theta", 2)):
+        t.row("mean %s over T5-T7, h = 50 mm" % name, round(pm[i], 2), round(m50[i], 2),
+              "as above but h = 50 mm", "h fitted on T1-T4 (those rows left out)", results.at_most(m50[i], pm[i]))
     print("truth hashes: " + "  ".join("%s %s" % (r[0][0], r[3]) for r in rows))
+    for r in rows:
+        res.hash("paper001_%s" % r[0][0].lower(), r[3])
     from runlib import measured_run
-    _, again = measured_run(scenario_path("paper001_t1"), runs_dir=out)
+    _, again = measured_run(scenario_path("paper001_t1"), "--in-process", runs_dir=out)
     same = again.get("truth_hash") == rows[0][3]
     print("T1 again: truth hash %s (%s)" % (again.get("truth_hash"), "the same" if same else "DIFFERENT"))
+    t.row("T1 run twice: truth hash", None, again.get("truth_hash"), "same seed", "",
+          "same hash" if same else "DIFFERENT hash")
     if not same:
         missed.append("T1 twice: truth hashes %s and %s" % (rows[0][3], again.get("truth_hash")))
     return missed
@@ -251,42 +293,66 @@ def fmt(ts):
     return "/".join("%.1f" % t for t in ts) or "none"
 
 
-def arena_switch(out):
+E2_CONDITIONS = ("l^d 900 mm, phi^d 270 deg, start l 1019 mm, phi 258 deg [paper]; obstacles of the paper's sizes "
+                 "placed (ours) so R2 meets them near 8.4 s and 26 s; h = 50 mm (ours); T_clear 2 s (ours); "
+                 "ideal odometry, no radio loss (ours)")
+
+
+def arena_switch(out, res, seeds):
     """S001-E2 in the arena: switch times beside the paper's, settling, then the noisy runs; missed bars."""
     import lf_log
     from runlib import measured_run
     missed = []
     print("\nrole switch (S001-E2) in the arena: scenarios/paper001_e2.yaml, l^d 900 mm, phi^d 270 deg, ideal")
-    print("odometry, no radio loss; obstacles placed (ours) so R2 meets them near 8.4 s and 26 s; run for %d s"
-          % E2_DURATION_S)
-    print("(the scenario's 40 s and 5 s more, so the last release has its 9 s to settle)")
+    print("odometry, no radio loss; run for %d s (the scenario's 40 s and 5 s more, so the last release has its"
+          " 9 s to settle)" % E2_DURATION_S)
+    print("the obstacles are placed (ours) so that R2 meets them near 8.4 s and 26 s: the request times match by")
+    print("construction; left to compare: the release times (T_clear 2 s, ours), the settling (paper 9 s) and no")
+    print("deadlock (one leader at a time, the team never without one)")
+    t = res.table("Experiment 2: role switch (S001-E2)", E2_CONDITIONS)
     h_mm = lf_log.scenario_h_mm(scenario_path("paper001_e2"))
-    run_dir, summary = measured_run(scenario_path("paper001_e2"), "--duration", str(E2_DURATION_S), runs_dir=out)
+    run_dir, summary = measured_run(scenario_path("paper001_e2"), "--duration", str(E2_DURATION_S), "--in-process",
+                                    runs_dir=out)
     log = os.path.join(run_dir, "bus.lcmlog")
     req, grant, rel = switch_times(log)
-    print("request %s s  grant %s s (paper %s)  release %s s (paper %s)"
+    print("request %s s  grant %s s (paper %s, obstacles placed for it)  release %s s (paper %s)"
           % (fmt(req), fmt(grant), fmt(PAPER_SWITCH[0]), fmt(rel), fmt(PAPER_SWITCH[1])))
+    t.row("request / grant times s", fmt(PAPER_SWITCH[0]), "%s / %s" % (fmt(req), fmt(grant)), "ideal run",
+          "obstacles placed (ours) for these times: equal by construction", "not judged (placed)")
+    t.row("release times s", fmt(PAPER_SWITCH[1]), fmt(rel), "ideal run", "T_clear 2 s (ours)",
+          "2 releases" if len(rel) == 2 else "%d releases (paper 2)" % len(rel))
     segs = lf_log.settling(log, 1, 2, 900, h_mm)
     settle = [x for _, _, x in segs]
     worst = None if None in settle else max(settle)
     print("settling: %s s (paper %.0f s)  [to 2 %% of l^d, after the start and each switch: %s s]"
           % ("never" if worst is None else "%.1f" % worst, PAPER_SETTLING_S,
              ", ".join("-" if x is None else "%.1f" % x for x in settle)))
+    t.row("settling s (worst segment)", PAPER_SETTLING_S, None if worst is None else round(worst, 1),
+          "ideal run", "to 2 % of l^d (assumed band)",
+          "missed (never settles)" if worst is None else results.at_most(worst, PAPER_SETTLING_S))
     v = summary["validator"]
     most, none_s = lf_log.leaders(log)
-    print("contacts %d; at most %d leader at once; truth hash %s"
-          % (v["robot_robot_contacts"] + v["robot_obstacle_contacts"] + v["robot_wall_contacts"], most,
-             summary.get("truth_hash")))
+    contacts = v["robot_robot_contacts"] + v["robot_obstacle_contacts"] + v["robot_wall_contacts"]
+    print("contacts %d; at most %d leader at once, longest time without one %.1f s; truth hash %s"
+          % (contacts, most, none_s, summary.get("truth_hash")))
+    t.row("no deadlock: most leaders at once", "1 (no deadlock)", most, "ideal run", "",
+          "met" if most == 1 else "missed")
+    t.row("contacts", 0, contacts, "ideal run", "", "met" if contacts == 0 else "missed")
+    res.hash("paper001_e2 (%d s)" % E2_DURATION_S, summary.get("truth_hash"))
     if worst is None or worst > PAPER_SETTLING_S:
         missed.append("E2 settling %s > 9 s" % settle)
     if len(grant) != 2 or len(rel) != 2:
         missed.append("E2: %d grants, %d releases (paper: 2 switches)" % (len(grant), len(rel)))
     plot_e2(log, os.path.join(out, "e2_path.png"), os.path.join(out, "e2_error.png"), segs, h_mm)
-    print("the same with 1 % wheel slip per tick and 5 % radio loss (ours), seeds 1-5:")
+    res.figure("e2_path.png", "S001-E2 in the arena: paths (truth); obstacles placed (ours)")
+    res.figure("e2_error.png", "S001-E2: separation error l - l^d, switches dashed, 2 % band dotted")
+    print("the same with 1 %% wheel slip per tick and 5 %% radio loss (ours), seeds 1-%d:" % seeds)
     noisy = variant(out, "paper001_e2", tag="noisy", replace=[
         ("loss_probability: 0,", "loss_probability: 0.05,"), ("robot_model: p3dx\n", "robot_model: p3dx\nfaults: {slip_std: 0.01}\n")])
-    for seed in range(1, 6):
-        run_dir, summary = measured_run(noisy, "--seed", str(seed), "--duration", str(E2_DURATION_S), runs_dir=out)
+    settled = 0
+    for seed in range(1, seeds + 1):
+        run_dir, summary = measured_run(noisy, "--seed", str(seed), "--duration", str(E2_DURATION_S), "--in-process",
+                                        runs_dir=out)
         log = os.path.join(run_dir, "bus.lcmlog")
         req, grant, rel = switch_times(log)
         settle = [x for _, _, x in lf_log.settling(log, 1, 2, 900, h_mm)]
@@ -295,10 +361,14 @@ def arena_switch(out):
         seen = [x for _, _, x in lf_log.settling(log, 1, 2, 900, h_mm, poses=lf_log.estimates)]
         print("  seed %d: request %s  grant %s  release %s s; settling %s s (in the robots' own estimates: %s s);"
               " contacts %d" % (seed, fmt(req), fmt(grant), fmt(rel), dashes(settle), dashes(seen), contacts))
-        if None in settle or max(settle) > PAPER_SETTLING_S:
+        ok = None not in settle and max(settle) <= PAPER_SETTLING_S
+        settled += ok
+        if not ok:
             missed.append("E2 noisy seed %d: settling %s (- = still outside 2 %% at the segment's end)" % (seed, settle))
         if len(grant) != len(rel) or not grant or contacts:
             missed.append("E2 noisy seed %d: grants %s, releases %s, contacts %d" % (seed, grant, rel, contacts))
+    t.row("settling <= 9 s, noisy seeds", "9 s", "%d of %d seeds" % (settled, seeds), "1 % slip, 5 % loss (ours)",
+          "noise (ours)", "met" if settled == seeds else "missed in %d seeds" % (seeds - settled))
     return missed
 
 
@@ -346,14 +416,19 @@ def plot_e2(log, png_path, png_err, segs, h_mm):
     plt.close(fig)
 
 
-def arena_e1(out):
+def arena_e1(out, res):
     """S001-E1 in the arena: the follower's errors while it follows, the switches, contacts; missed bars."""
     import lf_log
     from runlib import measured_run
     path = scenario_path("paper001_e1")
-    run_dir, summary = measured_run(path, runs_dir=out)
+    run_dir, summary = measured_run(path, "--in-process", runs_dir=out)
     log = os.path.join(run_dir, "bus.lcmlog")
     dl, dphi, the, n = lf_log.follow_errors(log, 1, 2, 1000, 270, lf_log.scenario_h_mm(path))
+    t = res.table("Experiment 1: wander among obstacles (S001-E1)", "1000 mm, 270 deg [paper], role switching, 90 s, "
+                  "ideal odometry (ours); obstacle places (ours)")
+    t.row("mean |dl| mm while R2 follows", None, round(dl, 1), "after 10 s", "paper: qualitative (Figs. 6-7)")
+    t.row("theta_L - theta_F deg", None, round(the, 2), "after 10 s", "paper: qualitative")
+    res.hash("paper001_e1", summary.get("truth_hash"))
     req, grant, rel = switch_times(log)
     v = summary["validator"]
     contacts = v["robot_robot_contacts"] + v["robot_obstacle_contacts"] + v["robot_wall_contacts"]
@@ -362,13 +437,19 @@ def arena_e1(out):
     print("while R2 follows R1, after 10 s: mean |dl| %.1f mm, |dphi| %.2f deg, theta_e %.2f deg; R2 asked at %s s,"
           " granted %s, released %s; contacts %d; truth hash %s"
           % (dl, dphi, the, fmt(req), fmt(grant), fmt(rel), contacts, summary.get("truth_hash")))
+    t.row("contacts", 0, contacts, "", "", "met" if contacts == 0 else "missed")
     return ["E1: %d contacts" % contacts] if contacts else []
 
 
-def arena(out):
-    missed = arena_table(out)
-    missed += arena_switch(out)
-    missed += arena_e1(out)
+def arena(out, quick):
+    res = results.Results("001", "Kuppan Chetty, Singaperumal & Nagarajan: leader-follower formation with role "
+                          "switching (P3-DX)")
+    res.note("Every robot runs its own firmware in the lockstep ODE arena, in-process (tools/launch/run.py "
+             "--in-process); measured from the truth in each run's log.")
+    missed = arena_table(out, res)
+    missed += arena_switch(out, res, 2 if quick else 5)
+    missed += arena_e1(out, res)
+    res.write(out)
     from runlib import finish
     return finish(out, missed, "001", [("e2_path.png", "paper001_arena_e2_path.png"),
                                        ("e2_error.png", "paper001_arena_e2_error.png")])
@@ -380,6 +461,7 @@ def main():
     ap.add_argument("--loss", type=float, default=0.05, help="radio loss per receiver, default 0.05")
     ap.add_argument("--out", default=None, help="run folder (default runs/<time>-exp-001)")
     ap.add_argument("--arena", action="store_true", help="the default: the lockstep ODE arena")
+    ap.add_argument("--quick", action="store_true", help="fewer seeds (E2 with noise: 2 instead of 5)")
     ap.add_argument("--kinematic", action="store_true",
                     help="sim-lf instead (kinematic unicycles): Table 1 in both modes, E1, E2")
     a = ap.parse_args()
@@ -389,15 +471,16 @@ def main():
     os.makedirs(out, exist_ok=True)
     missed = []
     if not a.kinematic:
-        return arena(out)
+        return arena(out, a.quick)
 
     print("paper 001, Table 1 (S001-T1..T7): leader on its 2292 mm circle, 120 s, statistics over 30-120 s")
     print("ours: sim-lf, kinematic unicycles, firmware odometry (noise %g), 5 Hz radio, one-sample delay,"
           " loss %g; seed = row number" % (a.noise, a.loss))
     print("%l = 100 |dl| / l^d, %phi = 100 |dphi| / phi^d (the table's convention); %theta = 100 theta_e / 360"
           " (ours: the paper's formula is not recoverable)")
-    print("* theta_e is geometric on this circle for phi^d != 270 (atan(h/R) = 4.4 deg at 90; 20-29 deg"
-          " collateral): rows T5-T7 stay out of the theta mean\n")
+    print("* theta_e here is theta_L - theta_F, geometric on this circle for phi^d != 270 (atan(h/R) = 4.4 deg at 90;"
+          " 20-29 deg collateral), so the theta mean over all seven rows is no like-for-like comparison (the arena's"
+          " table re-derives theta_e)\n")
     main_rows = table("distributed", True, a.noise, a.loss)
     m = print_table("distributed, with state prediction (ours; the main line):", main_rows)
     for name, ours, paper in zip(("l", "phi", "theta"), m, PAPER_MEAN):

@@ -33,6 +33,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 SIM = os.path.join(ROOT, "build", "bin", "sim-lf")
 CHECK = {"L12_mm": 1000.0, "psi12_deg": 135.0, "L13_mm": 1000.0, "L23_mm": 1200.0}   # S004-2 check values (ours)
 
@@ -104,7 +105,6 @@ def arena_final(log, h_mm=100.0):
 
 def arena_s2(out):
     """S004-2 in the arena, ODE and kinematic engine; the missed bars."""
-    sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     from runlib import measured_run
     src = os.path.join(ROOT, "scenarios", "paper004_s2.yaml")
     kin = os.path.join(out, "paper004_s2_kinematic.yaml")

@@ -315,11 +315,18 @@ def print_summary(summary, out):
     """The summary as a few lines; any field may be missing or null (a
     summary written by the launcher, or a damaged one)."""
     s = summary
+    robots = s.get("robots") or []
+    reason = s.get("end_reason")
+    if isinstance(reason, str) and reason.startswith("duration reached"):
+        # a run cut by its duration names how much of its task lists was done, e.g. "duration reached, 2/8 tasks"
+        done = [r.get("tasks_done") for r in robots]
+        total = [r.get("tasks_total") for r in robots]
+        if robots and all(isinstance(x, int) for x in done + total) and sum(total) > 0:
+            reason = reason.replace("duration reached", "duration reached, %d/%d tasks" % (sum(done), sum(total)), 1)
     print("run %s: %s (%s): %s s simulated in %s s wall, %sx real time, seed %s, truth hash %s" % (
-        s.get("scenario"), s.get("result"), s.get("end_reason"), num(s.get("sim_time_s"), "%.2f"),
+        s.get("scenario"), s.get("result"), reason, num(s.get("sim_time_s"), "%.2f"),
         num(s.get("wall_time_s"), "%.2f"), num(s.get("realtime_factor"), "%.0f"), s.get("seed"),
         s.get("truth_hash")), file=out)
-    robots = s.get("robots") or []
     if robots:
         print("  robot  tasks    end error (mm, deg)   odometry error (mm, deg)", file=out)
     for r in robots:

@@ -58,13 +58,16 @@ if __name__ == "__main__":
 
 
 def finish(out, missed, paper, figures=()):
-    """End an experiment: copy its figures [(name in out, name in docs/img)] into
-    docs/img, print the run folder and every bar missed; returns the exit status
-    (1 if a bar was missed)."""
-    img = os.path.join(ROOT, "docs", "img")
-    os.makedirs(img, exist_ok=True)
-    for src_name, dst_name in figures:
-        shutil.copyfile(os.path.join(out, src_name), os.path.join(img, dst_name))
+    """End an experiment: print the run folder and every bar missed; returns the exit
+    status (1 if a bar was missed). Its figures stay in the run folder; only with
+    DOCS_IMG=1 in the environment (make docs-img) are they copied into the tracked
+    docs/img [(name in out, name in docs/img)]."""
+    if os.environ.get("DOCS_IMG") == "1":
+        img = os.path.join(ROOT, "docs", "img")
+        os.makedirs(img, exist_ok=True)
+        for src_name, dst_name in figures:
+            shutil.copyfile(os.path.join(out, src_name), os.path.join(img, dst_name))
+            print("docs/img/%s <- %s" % (dst_name, src_name))
     print("\nrun folder: %s" % out)
     if missed:
         print("bars missed:")

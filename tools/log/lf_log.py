@@ -11,6 +11,8 @@ and tests/integration/it_lf.py.
                             each grant and release (two robots, S001-E2), in the truth or in
                             the robots' own estimates (estimates(log))
     follow_errors(log, ...) -> mean |dl|, |dphi|, theta_e while one robot follows the other
+    track_heading_error(log, ...) -> mean |theta_e| re-derived for every row: the direction of
+                            the reference point's motion (eq 1) less that of the follower's front point
     scenario_h_mm(path)  -> the leader_follower section's h_mm (the followers' front point)
 
 Kinds are radio_msg_t.KIND_* (lcmtypes/radio_msg_t.lcm). Separation: the
@@ -96,6 +98,44 @@ def follow_errors(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s=10.0)
         sp += abs(math.degrees(math.remainder(math.atan2(fy, fx) - L.theta_rad - math.radians(phid_deg), 2 * math.pi)))
         st += abs(math.degrees(math.remainder(L.theta_rad - F.theta_rad, 2 * math.pi)))
     return (sl / n, sp / n, st / n, n) if n else (float("nan"),) * 3 + (0,)
+
+
+def track_heading_error(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s=10.0, window_s=0.2):
+    """Mean |theta_e| [deg] with one definition for every row of Table 1: the angle between the
+    direction in which the reference point moves (eq 1: P_r = P_L + l^d (cos, sin)(phi^d + theta_L),
+    differenced over window_s) and the direction in which the follower's front point moves (eq 2,
+    differenced the same way), in the truth, while follower_id follows leader_id, after t0_s.
+    Paper 001 defines theta_r = theta_L ("the orientation of the reference robot ... is same as the
+    orientation of the leader"), so theta_L - theta_F (follow_errors) is the paper's theta_e; on a
+    circle it cannot be small for a follower off the leader's radius line (for phi^d 135, 157 or 202
+    deg on a 2.3 m ICC it is 20-30 deg in any rigid formation), while this one is zero for a follower
+    that keeps its slot on any path. Returns (mean deg, samples)."""
+    events = [(t, k, f, p) for t, k, f, p in switches(log) if k in (GRANT, RELEASE)]
+    pair, prev, n, s = (leader_id, follower_id), None, 0, 0.0
+    phid = math.radians(phid_deg)
+    for t, tr in truth(log):
+        while events and t >= events[0][0]:
+            pair = (events[0][3], events[0][2])
+            events.pop(0)
+        if pair != (leader_id, follower_id):
+            prev = None
+            continue
+        L, F = tr[leader_id], tr[follower_id]
+        ref = (L.x_mm + ld_mm * math.cos(phid + L.theta_rad), L.y_mm + ld_mm * math.sin(phid + L.theta_rad))
+        front = (F.x_mm + h_mm * math.cos(F.theta_rad), F.y_mm + h_mm * math.sin(F.theta_rad))
+        if prev is None:
+            prev = (t, ref, front)
+            continue
+        if t - prev[0] < window_s:
+            continue
+        _, r0, f0 = prev
+        prev = (t, ref, front)
+        dr, df = (ref[0] - r0[0], ref[1] - r0[1]), (front[0] - f0[0], front[1] - f0[1])
+        if t < t0_s or math.hypot(*dr) < 1e-3 or math.hypot(*df) < 1e-3:
+            continue
+        n += 1
+        s += abs(math.degrees(math.remainder(math.atan2(dr[1], dr[0]) - math.atan2(df[1], df[0]), 2 * math.pi)))
+    return (s / n if n else float("nan")), n
 
 
 def separation_error(leader, follower, ld_mm, h_mm):

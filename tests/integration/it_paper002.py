@@ -46,6 +46,25 @@ def test_paper002_wedge():
           % (s["truth_hash"], s2 and s2["truth_hash"]))
 
 
+def test_paper002_wedge_ab():
+    """S002-1 with the paper's head points only (A and B, no C; paper002_wedge_ab.yaml) in the arena: robot 3's
+    potential collisions at the paper's first four instants within 0.05 s, A -> B where A is singular near
+    3.19 s and back to A, no switch near the paper's 9.46 s; formed with no contact."""
+    a, s = arena_run(os.path.join(ROOT, "scenarios", "paper002_wedge_ab.yaml"), "--in-process")
+    if not a:
+        return
+    ev = [e for e in a["events"] if e[1] == 3]
+    check(len(ev) >= 4 and all(abs(e[0] - p) <= 0.05 for e, p in zip(ev, PAPER_51)),
+          "robot 3's potential collisions at %s s, the paper's %s (within 0.05 s)"
+          % ([round(e[0], 3) for e in ev], PAPER_51))
+    sw = [(round(t, 3), p, q) for t, i, p, q in a["switches"] if i == 3]
+    check(any(abs(t - 3.19) <= 0.05 and (p, q) == ("A", "B") for t, p, q in sw),
+          "robot 3 leaves A for B near 3.19 s: %s" % sw)
+    check(not any(abs(t - 9.46) <= 0.5 for t, p, q in sw), "no switch near the paper's 9.46 s: %s" % sw)
+    check(a["formed_s"] is not None and a["contacts"] == 0, "formed at %s s, contacts %d"
+          % (a["formed_s"], a["contacts"]))
+
+
 def test_paper002_diamond():
     """S002-2 (diamond of 5) in the arena with our guard: robots 2 and 3 start at once,
     4 and 5 after the 30 s step; robot 5 reacts near robot 2 and robot 4 near robot 3 within
@@ -110,7 +129,7 @@ def test_paper002_random():
           % (bad.returncode, bad.stderr.strip()))
 
 
-TESTS = [test_paper002_wedge, test_paper002_diamond, test_paper002_random]
+TESTS = [test_paper002_wedge, test_paper002_wedge_ab, test_paper002_diamond, test_paper002_random]
 
 if __name__ == "__main__":
     print("usage: it_paper002 is a module of tests/integration/run_all.py: "

@@ -187,6 +187,20 @@ def paper_cases(a, out_dir, scn, plots, missed):
     if w["contacts"] or w["formed_s"] is None or w["min_sep_mm"] < w["d_safe_mm"] - 5:
         missed.append("S002-1: formed, 0 contacts, min separation >= d_safe - 5 mm")
 
+    print("S002-1 with the paper's head points only (scenarios/paper002_wedge_ab.yaml: A and B, no C; the line"
+          " above adds our point C)")
+    w = arena_case(os.path.join(scn, "paper002_wedge_ab.yaml"), out_dir, "arena_wedge_ab", plots,
+                   "S002-1 wedge, points A and B")
+    ev = [e[0] for e in w["events"] if e[1] == 3]
+    print("  robot 3's potential collisions at %s s (paper %s)" % (", ".join("%.3f" % t for t in ev),
+                                                                  ", ".join(map(str, PAPER_51))))
+    for t, i, p, q in w["switches"]:
+        print("  switch %s -> %s at %.3f s (robot %d); paper: A -> B at 9.46 s" % (p, q, t, i))
+    print("  " + result_line(w))
+    for i, (t, p) in enumerate(zip(ev, PAPER_51)):
+        if abs(t - p) > 0.2:
+            missed.append("S002-1 (A, B) event %d: paper %.2f s, ours %.3f s" % (i + 1, p, t))
+
     print("S002-2 diamond (paper 5.2) in the kinematic arena")
     guarded = os.path.join(out_dir, "paper002_diamond_guard.yaml")
     with open(os.path.join(scn, "paper002_diamond.yaml")) as f, open(guarded, "w") as g:

@@ -216,7 +216,7 @@ exp-000-kin: build $(VENV)/.ok ## paper 000 laws on simple unicycles: S000-1 sha
 exp-001: build $(VENV)/.ok ## paper 001 in the ODE arena: Table 1, role-switch times and settling beside the paper's, PNG; KIN=1: sim-lf (kinematic)
 	@$(VENV)/bin/python tools/exp/exp_001.py $(if $(KIN),--kinematic)
 
-report: build $(VENV)/.ok ## every paper's experiment and one report: runs/report-<time>/index.html and index.md (QUICK=1: fewer seeds)
+report: build $(VENV)/.ok ## every paper's experiment and one report: runs/report-<time>/index.html, Markdown beside it (QUICK=1: fewer seeds)
 	@$(VENV)/bin/python tools/exp/report.py $(if $(QUICK),--quick)
 
 docs-img: build $(VENV)/.ok ## the full report, and its figures copied into the tracked docs/img (the only target that rewrites them)

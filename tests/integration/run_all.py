@@ -635,7 +635,8 @@ def test_help():
 
 
 def test_export():
-    """make export: one CSV per channel, a header with units, rows = messages (per robot for SIM_TICK)."""
+    """make export: one CSV per channel, its header the column names of lcmlog.rows() (units in units.csv), rows =
+    messages (per robot for SIM_TICK)."""
     run_dir = getattr(test_square, "run_dir", None)
     if not run_dir:
         return check(False, "needs the square run")
@@ -661,14 +662,20 @@ def test_export():
         check(len(rows) - 1 == n * per, "%s.csv: %d rows for %d messages x %d" % (ch, len(rows) - 1, n, per))
     with open(os.path.join(csv_dir, "STATUS_R01.csv"), newline="") as f:
         head = next(csv.reader(f))
-    check(head[:3] == ["utime [us]", "robot_id", "x_mm [mm]"] and "duty_left_permille [1/1000]" in head,
-          "STATUS_R01.csv header names units: %s" % ", ".join(head[:4]))
+    check(head[:3] == ["utime", "robot_id", "x_mm"] and "duty_left_permille" in head,
+          "STATUS_R01.csv header: one name per column, as lcmlog.rows(): %s" % ", ".join(head[:4]))
+    with open(os.path.join(csv_dir, "units.csv")) as f:
+        units = {(r["file"], r["column"]): r["unit"] for r in csv.DictReader(f)}
+    check(units.get(("STATUS_R01.csv", "utime")) == "us" and units.get(("STATUS_R01.csv", "x_mm")) == "mm" and
+          units.get(("STATUS_R01.csv", "duty_left_permille")) == "1/1000" and
+          units.get(("SIM_TICK.csv", "truth.x_mm")) == "mm",
+          "units.csv: utime us, x_mm mm, duty_left_permille 1/1000, SIM_TICK truth.x_mm mm (%d columns)" % len(units))
     # The last tick's truth in the CSV is the summary's true end.
     with open(os.path.join(csv_dir, "SIM_TICK.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
     for r in test_square.summary["robots"]:
         last = [x for x in rows if x["truth.robot_id"] == str(r["id"])][-1]
-        d = math.hypot(float(last["truth.x_mm [mm]"]) - r["true_end"][0], float(last["truth.y_mm [mm]"]) - r["true_end"][1])
+        d = math.hypot(float(last["truth.x_mm"]) - r["true_end"][0], float(last["truth.y_mm"]) - r["true_end"][1])
         check(d < 0.01, "R%02d last truth in SIM_TICK.csv is the summary's true end (%.4f mm apart)" % (r["id"], d))
     # The README's three lines: a run as a pandas DataFrame.
     code = ("import sys; sys.path.insert(0, 'tools/log'); import lcmlog\nimport pandas as pd\n"

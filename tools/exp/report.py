@@ -8,8 +8,8 @@ Runs each paper's experiment (tools/exp/exp_<paper>.py, as its make exp-<paper>
 target does; --quick: fewer seeds, the same tables) with its run folder inside
 runs/report-<time>/<paper>/ and its console output in <paper>/console.txt,
 then writes runs/report-<time>/index.html (figures embedded, one file to
-open or send) and index.md beside it (figures referenced as files under the
-folder). Per paper: its table(s) with the columns paper / ours / conditions /
+open or send) and runs/report-<time>/index.markdown beside it (figures referenced
+as files under the folder). Per paper: its table(s) with the columns paper / ours / conditions /
 deviations / verdict (from the experiment's results.json, tools/exp/results.py),
 or, for an experiment that writes none yet, the bars it states (missed / held)
 and its console output; its figures; the truth hash of every run it made (from
@@ -35,6 +35,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EXP = os.path.join(ROOT, "tools", "exp")
+VENV_PY = os.path.join(ROOT, "build", "venv", "bin", "python")
+PY = VENV_PY if os.access(VENV_PY, os.X_OK) else sys.executable   # the experiments plot with the venv's matplotlib
 
 # paper: (title, argv for the full run, argv for --quick, whether --out DIR is taken)
 EXPERIMENTS = {
@@ -66,7 +68,7 @@ def run_experiment(paper, quick, out):
     os.makedirs(folder, exist_ok=True)
     if takes_out:
         argv += ["--out", folder]
-    cmd = [sys.executable, os.path.join(EXP, argv[0])] + argv[1:]
+    cmd = [PY, os.path.join(EXP, argv[0])] + argv[1:]
     print("report: paper %s: %s" % (paper, " ".join([os.path.relpath(cmd[1], ROOT)] + cmd[2:])), flush=True)
     t0 = time.monotonic()
     lines = []
@@ -219,13 +221,13 @@ def write_report(out, exps, quick, total_s):
     h.append("</body></html>")
     with open(os.path.join(out, "index.html"), "w") as f:
         f.write("\n".join(h))
-    with open(os.path.join(out, "index.md"), "w") as f:
+    with open(os.path.join(out, "index.markdown"), "w") as f:
         f.write("\n".join(md) + "\n")
 
 
 def main():
     ap = argparse.ArgumentParser(prog="report", description=__doc__.split("\n")[0],
-                                 epilog="Writes runs/report-<time>/index.html and index.md.")
+                                 epilog="Writes runs/report-<time>/index.html and runs/report-<time>/index.markdown.")
     ap.add_argument("--quick", action="store_true", help="fewer seeds, the same tables (make report QUICK=1)")
     ap.add_argument("--papers", default=",".join(EXPERIMENTS), help="which papers, e.g. 001,004 (default all)")
     ap.add_argument("--out", default=None, help="report folder (default runs/report-<time>)")
@@ -246,7 +248,7 @@ def main():
     print("report: %d paper(s) in %.0f s; %s" % (len(exps), time.monotonic() - t0,
                                                 ("crashed: " + ", ".join(crashed)) if crashed else "every experiment ran"))
     print("report: %s" % os.path.join(out, "index.html"))
-    print("report: %s" % os.path.join(out, "index.md"))
+    print("report: %s" % os.path.join(out, "index.markdown"))
     return 1 if crashed else 0
 
 

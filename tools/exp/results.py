@@ -60,3 +60,13 @@ class Results:
         with open(os.path.join(out, "results.json"), "w") as f:
             json.dump(doc, f, indent=1)
         return os.path.join(out, "results.json")
+
+
+if __name__ == "__main__":
+    import sys
+    if sys.argv[1:] in (["--help"], ["-h"]):
+        print("usage: import results (a module of tools/exp: experiments write results.json for report.py)\n")
+        print(__doc__)
+        sys.exit(0)
+    print("results: a module to import (tools/exp/results.py --help)", file=sys.stderr)
+    sys.exit(2)

@@ -11,8 +11,11 @@ Into DIR (default: the log's folder/csv):
                          in <CHANNEL>.csv's messages, from 0) and utime:
                          SIM_TICK.radio.csv, SIM_TICK.objects.csv,
                          CAMERA_POSES.poses.csv (only when there are any)
-The header names each column with its unit from lcmtypes/*.lcm, as
-"x_mm [mm]"; flattening is described in tools/log/lcmlog.py. Messages of no
+  units.csv              file, column, unit: every column's unit from the
+                         field comments of lcmtypes/*.lcm ("" if none)
+The header names each column exactly as lcmlog.rows() does ("x_mm",
+"truth.x_mm": one name per column, its unit in units.csv); flattening is
+described in tools/log/lcmlog.py. Messages of no
 type of ours (LCM_SELF_TEST) are counted and left out. It prints one line
 per file: messages read, rows written.
 Exit status: 0 done, 2 the log cannot be read or is not an LCM log, or the
@@ -27,15 +30,8 @@ import sys
 import lcmlog
 
 
-def header(tname, columns):
-    out = []
-    for c in columns:
-        u = lcmlog.unit_of(tname, c)
-        out.append("%s [%s]" % (c, u) if u else c)
-    return out
-
-
 def write_csv(path, tname, rows):
+    """One CSV of rows, its header the columns' names; returns [(column, unit)]."""
     columns = []
     seen = set()
     for r in rows:                       # union of the columns, in order of first appearance
@@ -45,9 +41,10 @@ def write_csv(path, tname, rows):
                 columns.append(k)
     with open(path, "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(header(tname, columns))
+        w.writerow(columns)
         for r in rows:
             w.writerow([r.get(c, "") for c in columns])
+    return [(c, lcmlog.unit_of(tname, c)) for c in columns]
 
 
 def export(log, out_dir):
@@ -71,10 +68,16 @@ def export(log, out_dir):
         index[m.channel] += 1
     os.makedirs(out_dir, exist_ok=True)
     written = collections.OrderedDict()
+    units = []
     for name, (tname, n, rows) in tables.items():
         if rows:
-            write_csv(os.path.join(out_dir, name), tname, rows)
+            units += [(name, c, u) for c, u in write_csv(os.path.join(out_dir, name), tname, rows)]
             written[name] = (n, len(rows))
+    with open(os.path.join(out_dir, "units.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["file", "column", "unit"])
+        w.writerows(units)
+    written["units.csv"] = (0, len(units))
     return written, skipped
 
 

@@ -3,12 +3,15 @@
 
     build/venv/bin/python tools/log/plot_run.py runs/<run>
 
-  path.png   true path (from SIM_TICK ground truth) and the firmware's own
-             estimate (from STATUS_Rnn) of every robot, with the scenario's
+  path.png   true path (from SIM_TICK ground truth; wide and pale, a circle
+             at its start, a square at its end, arrows along it for the
+             direction) and the firmware's own estimate (from STATUS_Rnn;
+             thin, dark, dashed, on top) of every robot, with the scenario's
              obstacles (gray) and each pushable object at its start (dashed)
              and end (solid; true poses from SIM_TICK.objects[])
   error.png  each robot's position error |estimate - truth| over time, at
-             the times of its status reports; tag reads marked
+             the times of its status reports; tag reads marked (and named in
+             the title) when the scenario has tags
 
 The estimate a robot reports at time t was computed from the sensors of
 the tick starting at t, whose SIM_TICK carries the truth at that same t, so
@@ -126,11 +129,27 @@ def main():
     drawn = draw_world(ax, world, objects_end) if world else (0, 0)
     for rid in sorted(truth):
         tr = [truth[rid][u] for u in sorted(truth[rid])]
-        line, = ax.plot([p[0] for p in tr], [p[1] for p in tr], lw=1.5, label="R%02d true" % rid)
+        line, = ax.plot([p[0] for p in tr], [p[1] for p in tr], lw=2.5, alpha=0.45, label="R%02d true" % rid)
+        c = line.get_color()
         e = est.get(rid, [])
-        ax.plot([p[1] for p in e], [p[2] for p in e], "--", lw=1, color=line.get_color(),
-                label="R%02d estimate" % rid)
-        ax.plot(tr[0][0], tr[0][1], "o", color=line.get_color())
+        # the estimate drawn on top, thin, dark and dashed, so it shows where it lies on the truth
+        ax.plot([p[1] for p in e], [p[2] for p in e], ls=(0, (4, 2)), lw=1.0, color="black", alpha=0.8, zorder=4,
+                label="estimate (each robot's own)" if rid == min(truth) else None)
+        ax.plot(tr[0][0], tr[0][1], "o", color=c, ms=7, zorder=5, label="start" if rid == min(truth) else None)
+        ax.plot(tr[-1][0], tr[-1][1], "s", color=c, ms=7, mec="black", zorder=5,
+                label="end" if rid == min(truth) else None)
+        # the direction of travel: an arrow at 1/8, 3/8, 5/8 and 7/8 of the path's length
+        along = [0.0]
+        for p0, p1 in zip(tr, tr[1:]):
+            along.append(along[-1] + math.hypot(p1[0] - p0[0], p1[1] - p0[1]))
+        for frac in (0.125, 0.375, 0.625, 0.875):
+            if along[-1] < 1.0:
+                break
+            k = next(i for i, a_ in enumerate(along) if a_ >= frac * along[-1])
+            j = next((i for i in range(k, len(tr)) if along[i] - along[k] >= 20.0), None)
+            if j is not None:
+                ax.annotate("", xy=(tr[j][0], tr[j][1]), xytext=(tr[k][0], tr[k][1]), zorder=5,
+                            arrowprops=dict(arrowstyle="-|>", color=c, lw=1.5, mutation_scale=16))
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
@@ -149,7 +168,8 @@ def main():
             ax.axvline(utime * 1e-6, color=line.get_color(), alpha=0.15, lw=0.8)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("position error [mm]")
-    ax.set_title("odometric position error (faint lines: RFID reads)")
+    has_tags = bool(world and (world.get("rfid") or {}).get("tags"))
+    ax.set_title("odometric position error" + (" (faint lines: RFID reads)" if has_tags else ""))
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()

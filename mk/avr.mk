@@ -182,6 +182,7 @@ firmware-check: ## build the firmware for every board and the ESP8266; check cor
 	@$(MAKE) --no-print-directory avr-sim-check
 	@$(MAKE) --no-print-directory flash-check
 	@$(MAKE) --no-print-directory firmware TARGET=esp8266
+	@$(MAKE) --no-print-directory relay-esp8266
 
 # The images in simavr (tests/avr/avr_sim_check.c): radio frames in and
 # out, a status and a broadcast every 200 ms, the stack's depth.

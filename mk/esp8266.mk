@@ -58,3 +58,36 @@ $(ESP_DIR)/obj/%.o: %.S
 	$(ESP_CC) -c $< -o $@
 
 -include $(shell find $(ESP_DIR) -name '*.d' 2>/dev/null)
+
+# ---- the ESP8266 relay (paper 003's Wi-Fi link, docs/mqtt.md) ----
+#   make relay-esp8266 [ROBOT_ID=n]   build/esp8266/relay/relay.o
+# The relay's core (firmware/relay/relay.c) and its ESP8266 main
+# (firmware/relay/esp8266/relay_esp8266.c) compiled for the lx106 and linked
+# into one relocatable object; the vendor SDK is not packaged, so its calls
+# (firmware/relay/esp8266/relay_sdk.h: sdk_*) stay undefined, and the
+# target fails if anything else is (libc's memcpy / memset and libgcc's
+# division helpers aside). docs/hardware.md says which SDK call goes where.
+RELAY_ESP_DIR := $(ESP_DIR)/relay
+RELAY_ESP_SRC := firmware/relay/relay.c firmware/relay/esp8266/relay_esp8266.c proto/frame_check.c \
+                 proto/avr_frame.c proto/msg.c
+RELAY_ESP_OBJ := $(patsubst %.c,$(RELAY_ESP_DIR)/obj/%.o,$(RELAY_ESP_SRC))
+RELAY_ESP_CFLAGS = --specs=$(ESP_SPECS) -mlongcalls -Os -std=c99 -ffunction-sections -fdata-sections \
+                   -DRELAY_ID=$(ROBOT_ID) -DAVR_FRAME_MAX_PAYLOAD=255 -Wno-type-limits \
+                   -Ifirmware/core -Ifirmware/hal -Iproto -Ifirmware/relay -Ifirmware/relay/esp8266 -I$(BUILD)/proto \
+                   -Wall -Wextra -Werror
+$(RELAY_ESP_DIR)/obj/%.o: %.c $(LCM_STAMP)
+	@mkdir -p $(dir $@)
+	$(ESP_CC) $(RELAY_ESP_CFLAGS) -MMD -MP -c $< -o $@
+$(RELAY_ESP_DIR)/relay.o: $(RELAY_ESP_OBJ)
+	xtensa-lx106-elf-ld -r $^ -o $@
+
+.PHONY: relay-esp8266
+relay-esp8266: $(DEPS_STAMP) esp8266-ok ## the ESP8266 relay (firmware/relay) for the lx106, the SDK's calls left undefined
+	@$(MAKE) --no-print-directory $(RELAY_ESP_DIR)/relay.o
+	@undef=$$($(ESP_NM) -u $(RELAY_ESP_DIR)/relay.o | awk '{print $$NF}'); \
+	 other=$$(echo "$$undef" | grep -v -E '^(sdk_[a-z_]+|memcpy|memset|__u?(div|mod)si3)$$' || true); \
+	 if [ -n "$$other" ]; then echo "relay-esp8266: undefined beyond the SDK's calls: $$other" >&2; exit 1; fi; \
+	 $(ESP_SIZE) -A $(RELAY_ESP_DIR)/relay.o | awk '$$1 ~ /^\.(text|literal|rodata|data|bss)/ {s[substr($$1,2,index(substr($$1,2)".",".")-1)] += $$2} \
+	   END {printf "relay-esp8266 R%02d (lx106): code %d B, read-only data %d B, RAM %d B (data %d + bss %d); ", \
+	        $(ROBOT_ID), s["text"] + s["literal"], s["rodata"], s["data"] + s["bss"], s["data"], s["bss"]}'; \
+	 echo "left to the SDK: $$(echo "$$undef" | grep '^sdk_' | tr '\n' ' ')"

@@ -26,7 +26,6 @@
  * device, socket or LCM error.
  */
 #include <errno.h>
-#include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <signal.h>
@@ -34,7 +33,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/socket.h>
-#include <termios.h>
 #include <unistd.h>
 
 #include <lcm/lcm.h>
@@ -45,6 +43,7 @@
 #include "ftb_radio_msg_t.h"
 #include "ftb_robot_status_t.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "serial_line.h"
 
 #define MAX_ID 99
 #define QUEUE 16              /* frames waiting per robot */
@@ -191,37 +190,6 @@ static void send_due(double t)
     }
 }
 
-static speed_t baud_code(int baud)
-{
-    switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    default: return 0;
-    }
-}
-
-static int open_device(const char *path)
-{
-    struct termios tio;
-    int fd = open(path, O_RDWR | O_NOCTTY | O_NONBLOCK);
-    if (fd < 0 || tcgetattr(fd, &tio) != 0) {
-        fprintf(stderr, "serial-bridge: --device %s: %s\n", path, strerror(errno));
-        return -1;
-    }
-    cfmakeraw(&tio);
-    tio.c_cflag |= CLOCAL | CREAD;
-    cfsetispeed(&tio, baud_code(B.baud));
-    cfsetospeed(&tio, baud_code(B.baud));
-    if (tcsetattr(fd, TCSANOW, &tio) != 0) {
-        fprintf(stderr, "serial-bridge: --device %s: cannot set %d baud 8N1 raw: %s\n", path, B.baud, strerror(errno));
-        return -1;
-    }
-    return fd;
-}
-
 static int open_udp(int port)
 {
     struct sockaddr_in a = { .sin_family = AF_INET, .sin_port = htons((uint16_t)port),
@@ -273,9 +241,9 @@ int main(int argc, char **argv)
         return bad_usage("give --device PATH --baud B --id N, or --udp PORT");
     if (B.udp && (port < 1 || port > 65535))
         return bad_usage("--udp: a port 1..65535");
-    if (!B.udp && (!baud_code(B.baud) || B.id < 1 || B.id > MAX_ID))
+    if (!B.udp && (!serial_line_baud_ok(B.baud) || B.id < 1 || B.id > MAX_ID))
         return bad_usage("--baud one of 9600 19200 38400 57600 115200, --id 1..99");
-    B.fd = B.udp ? open_udp(port) : open_device(device);
+    B.fd = B.udp ? open_udp(port) : serial_line_open("serial-bridge", device, B.baud);
     if (B.fd < 0)
         return 3;
     B.lcm = lcm_create(url);

@@ -38,13 +38,13 @@
 #include <time.h>
 
 #include <lcm/lcm.h>
-#include <mosquitto.h>
 
 #include "avr_frame.h"
 #include "bus.h"
 #include "bus_filter.h"
 #include "frame_check.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "mqtt_link.h"
 
 #define MAX_ID 99
 #define BEAT_MS 200
@@ -59,9 +59,7 @@ static const char USAGE[] =
     "STATUS_Rnn and RADIO_Rnn. Every payload checked (proto/frame_check.h); docs/mqtt.md.\n"
     "  --ids LIST      the robots behind relays (1..99, comma-separated)\n"
     "  --root R        the run's topic root, ftb/<run id in hex>\n"
-    "  --cred FILE     user name (line 1) and password (line 2) for the broker\n"
-    "  --host H        the broker (default 127.0.0.1)\n"
-    "  --port P        its port (default 1883)\n"
+    MQTT_OPTS_USAGE
     "  --counts FILE   at exit, the per-topic counts as JSON\n"
     "  --lcm URL       LCM provider URL (default: LCM_DEFAULT_URL)\n"
     "  --quiet         no line per connection\n"
@@ -80,24 +78,15 @@ typedef struct {
 
 static struct {
     lcm_t *lcm;
-    struct mosquitto *m;
+    mqtt_link_t link;
     char root[64];
-    int root_len, quiet, refused, connected;
-    double lost_s, start_s;
+    int root_len, quiet;
     link_t r[MAX_ID + 1];
-    long beats, bad_topic, publish_failed, gaps;
-    double gap_total_s, gap_worst_s;
+    long beats, bad_topic, publish_failed;
 } B;
 
 static volatile sig_atomic_t stop;
 static void on_signal(int sig) { (void)sig; stop = 1; }
-
-static double wall_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + t.tv_nsec * 1e-9;
-}
 
 static void mqtt_send(int id, int kind, uint8_t ch, const uint8_t *data, int len)
 {
@@ -107,12 +96,12 @@ static void mqtt_send(int id, int kind, uint8_t ch, const uint8_t *data, int len
         r->bad[kind]++;   /* the bus said something no robot takes: not sent */
         return;
     }
-    if (!B.connected)
+    if (B.link.up != 1)
         return;           /* nothing queued across a gap: the command center resends what a status asks */
     char topic[96];
     snprintf(topic, sizeof topic, "%s/R%02d/%s", B.root, id, KIND[kind]);
     uint16_t n = avr_frame_encode(ch, data, (uint8_t)len, frame);
-    if (mosquitto_publish(B.m, NULL, topic, n, frame, 0, false) == MOSQ_ERR_SUCCESS)
+    if (mqtt_link_publish(&B.link, topic, frame, n) == 0)
         r->msgs[kind]++;
     else
         B.publish_failed++;
@@ -176,8 +165,8 @@ static void on_message(struct mosquitto *m, void *u, const struct mosquitto_mess
     if (kind == T_HEARTBEAT) {
         r->msgs[kind]++;
         if (r->beat_lost && !B.quiet)
-            fprintf(stderr, "mqtt-bridge: R%02d's relay heard again after %.2f s\n", id, wall_s() - r->beat_s);
-        r->beat_s = wall_s();
+            fprintf(stderr, "mqtt-bridge: R%02d's relay heard again after %.2f s\n", id, mqtt_wall_s() - r->beat_s);
+        r->beat_s = mqtt_wall_s();
         r->beat_lost = 0;
         return;
     }
@@ -203,43 +192,15 @@ static void on_message(struct mosquitto *m, void *u, const struct mosquitto_mess
     r->msgs[kind]++;
 }
 
-static void on_connect(struct mosquitto *m, void *u, int rc)
+static void on_up(void *u)
 {
-    (void)u;
-    if (rc != 0) {
-        fprintf(stderr, "mqtt-bridge: the broker refused the login: %s\n", mosquitto_connack_string(rc));
-        B.refused = 1;
-        return;
-    }
     char topic[96];
+    (void)u;
     for (int k = T_STATUS; k < T_COUNT; k++) {
         snprintf(topic, sizeof topic, "%s/+/%s", B.root, KIND[k]);
-        mosquitto_subscribe(m, NULL, topic, 0);
-    }
-    if (B.lost_s > 0)   /* the gap is said even with --quiet: the run's record shows it */
-        fprintf(stderr, "mqtt-bridge: reconnected to the broker after a gap of %.2f s\n", wall_s() - B.lost_s);
-    else if (!B.quiet)
-        fprintf(stderr, "mqtt-bridge: connected to the broker\n");
-    if (B.lost_s > 0) {
-        double g = wall_s() - B.lost_s;
-        B.gaps++;
-        B.gap_total_s += g;
-        B.gap_worst_s = g > B.gap_worst_s ? g : B.gap_worst_s;
-    }
-    B.lost_s = 0;
-    B.connected = 1;
-}
-
-static void lost(int rc)
-{
-    B.connected = 0;
-    if (!stop && B.lost_s == 0) {
-        B.lost_s = wall_s();
-        fprintf(stderr, "mqtt-bridge: lost the broker at %.2f s (%s); reconnecting every 200 ms\n",
-                B.lost_s - B.start_s, mosquitto_strerror(rc));
+        mosquitto_subscribe(B.link.m, NULL, topic, 0);
     }
 }
-static void on_disconnect(struct mosquitto *m, void *u, int rc) { (void)m; (void)u; lost(rc); }
 
 static void write_counts(const char *path)
 {
@@ -251,7 +212,7 @@ static void write_counts(const char *path)
     fprintf(f, "{\"root\": \"%s\", \"qos\": 0, \"bridge_heartbeats\": %ld, \"bad_topic\": %ld, "
                "\"publish_failed\": %ld, \"broker_gaps\": %ld, \"broker_gap_total_s\": %.3f, "
                "\"broker_gap_worst_s\": %.3f, \"topics\": {", B.root, B.beats, B.bad_topic, B.publish_failed,
-            B.gaps, B.gap_total_s, B.gap_worst_s);
+            B.link.gaps, B.link.gap_total_s, B.link.gap_worst_s);
     int first = 1;
     for (int id = 1; id <= MAX_ID; id++)
         for (int k = 0; B.r[id].on && k < T_COUNT; k++) {
@@ -263,19 +224,6 @@ static void write_counts(const char *path)
     fclose(f);
 }
 
-static int read_cred(const char *path, char *user, char *pass, size_t cap)
-{
-    FILE *f = fopen(path, "r");
-    int ok = f && fgets(user, (int)cap, f) && fgets(pass, (int)cap, f);
-    if (f)
-        fclose(f);
-    if (!ok)
-        return -1;
-    user[strcspn(user, "\r\n")] = 0;
-    pass[strcspn(pass, "\r\n")] = 0;
-    return user[0] ? 0 : -1;
-}
-
 static int bad_usage(const char *what)
 {
     fprintf(stderr, "mqtt-bridge: %s\n%.*s(mqtt-bridge --help for more)\n", what,
@@ -285,9 +233,9 @@ static int bad_usage(const char *what)
 
 int main(int argc, char **argv)
 {
-    const char *root = NULL, *cred = NULL, *host = "127.0.0.1", *ids = NULL, *counts = NULL;
+    const char *root = NULL, *ids = NULL, *counts = NULL;
     const char *url = getenv("LCM_DEFAULT_URL");
-    int port = 1883;
+    mqtt_opts_t mo = MQTT_OPTS_DEFAULT;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
@@ -297,16 +245,12 @@ int main(int argc, char **argv)
             B.quiet = 1;
         } else if (!v) {
             return bad_usage("an option without its value, or an unknown option");
+        } else if (mqtt_opt(&mo, a, v)) {
+            i++;
         } else if (strcmp(a, "--ids") == 0) {
             ids = v, i++;
         } else if (strcmp(a, "--root") == 0) {
             root = v, i++;
-        } else if (strcmp(a, "--cred") == 0) {
-            cred = v, i++;
-        } else if (strcmp(a, "--host") == 0) {
-            host = v, i++;
-        } else if (strcmp(a, "--port") == 0) {
-            port = atoi(v), i++;
         } else if (strcmp(a, "--counts") == 0) {
             counts = v, i++;
         } else if (strcmp(a, "--lcm") == 0) {
@@ -315,11 +259,11 @@ int main(int argc, char **argv)
             return bad_usage("unknown option");
         }
     }
-    if (!ids || !root || !cred)
+    if (!ids || !root || !mo.cred)
         return bad_usage("--ids, --root and --cred are required");
     if (strlen(root) == 0 || strlen(root) > 48 || strpbrk(root, "+#"))
         return bad_usage("--root: 1..48 characters, no MQTT wildcards");
-    if (port < 1 || port > 65535)
+    if (mo.port < 1 || mo.port > 65535)
         return bad_usage("--port 1..65535");
     for (const char *p = ids; *p;) {
         char *end;
@@ -331,11 +275,6 @@ int main(int argc, char **argv)
     }
     snprintf(B.root, sizeof B.root, "%s", root);
     B.root_len = (int)strlen(B.root);
-    char user[128], pass[128];
-    if (read_cred(cred, user, pass, sizeof user)) {
-        fprintf(stderr, "mqtt-bridge: --cred %s: cannot read a user name and a password\n", cred);
-        return 2;
-    }
     B.lcm = lcm_create(url);
     if (!B.lcm) {
         fprintf(stderr, "mqtt-bridge: cannot open LCM at %s\n", url ? url : "(default)");
@@ -345,27 +284,17 @@ int main(int argc, char **argv)
     bus_subscribe(B.lcm, "POSE_FIX_R.*", on_lcm, NULL);
     bus_subscribe(B.lcm, "RADIO_R.*", on_lcm, NULL);
     bus_subscribe(B.lcm, "FORMATION_CMD", on_lcm, NULL);
-    mosquitto_lib_init();
-    B.m = mosquitto_new("cc-bridge", true, NULL);
-    if (!B.m) {
-        fprintf(stderr, "mqtt-bridge: mosquitto_new: %s\n", strerror(errno));
-        return 3;
-    }
-    mosquitto_username_pw_set(B.m, user, pass);
-    mosquitto_connect_callback_set(B.m, on_connect);
-    mosquitto_disconnect_callback_set(B.m, on_disconnect);
-    mosquitto_message_callback_set(B.m, on_message);
     signal(SIGINT, on_signal);
     signal(SIGTERM, on_signal);
     signal(SIGPIPE, SIG_IGN);
-    B.start_s = wall_s();
-    int connected = mosquitto_connect(B.m, host, port, 5) == MOSQ_ERR_SUCCESS;
-    if (!connected)
-        lost(MOSQ_ERR_NO_CONN);
-    double retry_s = 0, beat_s = 0;
+    int rc = mqtt_link_open(&B.link, "mqtt-bridge", "cc-bridge", &mo, B.quiet, on_message, on_up, NULL, NULL);
+    if (rc)
+        return rc;
+    double beat_s = 0;
+    const double start_s = B.link.start_s;
     for (int id = 1; id <= MAX_ID; id++)
-        B.r[id].beat_s = B.start_s;
-    while (!stop && !B.refused) {
+        B.r[id].beat_s = start_s;
+    while (!stop && !B.link.refused) {
         struct pollfd p = { lcm_get_fileno(B.lcm), POLLIN, 0 };
         if (poll(&p, 1, 2) < 0 && errno != EINTR)
             break;
@@ -373,25 +302,16 @@ int main(int argc, char **argv)
             fprintf(stderr, "mqtt-bridge: LCM receive failed\n");
             break;
         }
-        double now = wall_s();
-        if (connected) {
-            int lr = mosquitto_loop(B.m, 0, 1);
-            if (lr != MOSQ_ERR_SUCCESS) {
-                connected = 0;
-                lost(lr);
-            }
-        } else if (now >= retry_s) {
-            retry_s = now + 0.2;
-            connected = mosquitto_reconnect(B.m) == MOSQ_ERR_SUCCESS;
-        }
-        if (B.connected && now >= beat_s) {
+        double now = mqtt_wall_s();
+        mqtt_link_step(&B.link);
+        if (B.link.up == 1 && now >= beat_s) {
             uint8_t beat[8];
-            uint64_t ms = (uint64_t)((now - B.start_s) * 1000.0);
+            uint64_t ms = (uint64_t)((now - start_s) * 1000.0);
             for (int i = 0; i < 8; i++)
                 beat[i] = (uint8_t)(ms >> (56 - 8 * i));
             char topic[96];
             snprintf(topic, sizeof topic, "%s/cc/heartbeat", B.root);
-            if (mosquitto_publish(B.m, NULL, topic, sizeof beat, beat, 0, false) == MOSQ_ERR_SUCCESS)
+            if (mqtt_link_publish(&B.link, topic, beat, sizeof beat) == 0)
                 B.beats++;
             beat_s = now + BEAT_MS * 1e-3;
         }
@@ -403,7 +323,7 @@ int main(int argc, char **argv)
                             now - B.r[id].beat_s);
             }
     }
-    int rc = B.refused ? 3 : 0;
+    rc = B.link.refused ? 3 : 0;
     if (counts)
         write_counts(counts);
     if (!B.quiet)
@@ -414,9 +334,7 @@ int main(int argc, char **argv)
                         B.r[id].msgs[T_STATUS], B.r[id].msgs[T_RADIO], B.r[id].bad[T_STATUS], B.r[id].bad[T_RADIO],
                         B.r[id].msgs[T_TASK], B.r[id].msgs[T_POSE_FIX], B.r[id].msgs[T_PEERS],
                         B.r[id].msgs[T_HEARTBEAT]);
-    mosquitto_disconnect(B.m);
-    mosquitto_destroy(B.m);
-    mosquitto_lib_cleanup();
+    mqtt_link_close(&B.link);
     lcm_destroy(B.lcm);
     return rc;
 }

@@ -2,9 +2,12 @@
 """test_viewer: the browser viewer (tools/viewer) in a real headless Chromium.
 
 Records a short run of the default scenario, then:
-  replay  the page drawn from the log puts every robot where the log's truth
+  replay  the clock starts when the page opens (not with the server); the
+          scale bar is as long as it says and the mm axes are labelled; the
+          page drawn from the log puts every robot where the log's truth
           says at the tick the page shows (within 3 px), follows a seek on the
-          timeline, and refuses a bad speed with a message (nothing sent);
+          timeline with R01's path drawn from the log's start to the tick
+          shown, and refuses a bad speed with a message (nothing sent);
   live    attached to a running lockstep at speed 1 (a target and two
           followers, tests/integration/scenarios/viewer_formation.yaml):
           pause stops the ticks (counted by an independent LCM listener) and
@@ -88,9 +91,14 @@ def replay_checks(drv, log, screenshot):
     truth = truth_by_tick(log)
     p, url = start_viewer(["--log", log])
     try:
+        time.sleep(3.0)   # the server waits: the replay's clock must start with the page, not with the server
         drv.get(url)
         check(wait_for(lambda: drv.execute_script("return document.body.dataset.tick")) is not None,
               "replay: the page draws ticks")
+        first = int(drv.execute_script("return document.body.dataset.tick"))
+        check(first <= 250, "replay: the clock starts when the page opens (first tick drawn %d, 3 s after the "
+              "server started: <= 250; a clock started with the server would show 300 or more)" % first)
+        axes_checks(drv)
         post(url, {"action": "pause"})   # first: a seek while playing runs on under load
         st, _ = post(url, {"action": "seek", "t_s": 12.5})
         time.sleep(0.5)
@@ -103,6 +111,14 @@ def replay_checks(drv, log, screenshot):
             check(err <= 3.0, "replay: R%02d drawn at (%.1f, %.1f) px, truth of tick %d maps to (%.1f, %.1f): "
                   "%.2f px <= 3" % (rid, cx, cy, tick, ex, ey, err))
         check(1240 <= tick <= 1260, "replay: after a seek to 12.5 s the page shows tick %d (1250 +- 10)" % tick)
+        x0, y0 = truth[min(k for k in truth if k >= 0)][1]   # the log's first tick (negative: the end-of-run ticks)
+        pts = drv.execute_script("return document.querySelector('#paths polyline').getAttribute('points')").split()
+        fx, fy = map(float, pts[0].split(",")) if pts else (float("nan"), float("nan"))
+        xe, ye = truth[tick][1]
+        lx, ly = map(float, pts[-1].split(",")) if pts else (float("nan"), float("nan"))
+        check(len(pts) > 50 and math.hypot(fx - x0, fy - y0) <= 6 and math.hypot(lx - xe, ly - ye) <= 10,
+              "replay: R01's path after the seek runs from the log's start (%.0f, %.0f; truth %.0f, %.0f) to the "
+              "tick shown (%.0f, %.0f; truth %.0f, %.0f), %d points" % (fx, fy, x0, y0, lx, ly, xe, ye, len(pts)))
         drv.find_element("id", "speed").clear()
         drv.find_element("id", "speed").send_keys("fast")
         drv.find_element("id", "set-speed").click()
@@ -116,6 +132,30 @@ def replay_checks(drv, log, screenshot):
             print("  screenshot: %s" % screenshot)
     finally:
         p.kill()
+
+
+SCALE_JS = """
+const bar = document.getElementById('scale-bar');
+if (!bar) return null;
+const line = bar.querySelector('line').getBoundingClientRect();
+const world = document.getElementById('world').getScreenCTM();
+return [Number(bar.dataset.lengthMm), line.width, world.a,
+        document.querySelectorAll('#axes text').length,
+        Array.from(document.querySelectorAll('#axes text')).map(t => t.textContent)];
+"""
+
+
+def axes_checks(drv):
+    """The scale bar is as long on the page as its label says at the map's scale; mm axes are labelled."""
+    got = drv.execute_script(SCALE_JS)
+    if got is None:
+        return check(False, "replay: a scale bar is drawn")
+    length_mm, width_px, px_per_mm, n_labels, labels = got
+    check(length_mm > 0 and abs(width_px - length_mm * px_per_mm) <= 3,
+          "replay: the scale bar of %g mm is %.1f px on the page, %.1f px at the map's scale" %
+          (length_mm, width_px, length_mm * px_per_mm))
+    check(n_labels >= 6 and "x [mm]" in labels and "y [mm]" in labels and "0" in labels,
+          "replay: mm axes labelled (%d labels: %s)" % (n_labels, ", ".join(labels[:8])))
 
 
 # the page pixel of world point (x, y) [mm], as an offset from the map's centre (selenium clicks there)

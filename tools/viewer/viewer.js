@@ -5,7 +5,7 @@
 "use strict";
 
 const SVG = "http://www.w3.org/2000/svg";
-const PATH_POINTS = 400;        // recent true positions kept per robot
+const PATH_POINTS = 20000;      // true positions kept per robot (the server's trail keeps one each 5 mm)
 const TAG_LIT_US = 1000000;     // a read tag stays lit for 1 s of simulated time
 const KIND = { 0: "idle", 1: "straight", 2: "rotate", 3: "stop", 4: "grid" };
 const ROLE = { 0: "", 1: "leader", 2: "follower", 3: "target" };   // radio_msg_t.ROLE_*
@@ -28,7 +28,7 @@ function rid(id) { return "R" + String(id).padStart(2, "0"); }
 function message(text) { document.getElementById("message").textContent = text || ""; }
 
 function drawWorld(w) {
-  const a = w.arena, m = 50;
+  const a = w.arena, m = Math.max(50, Math.max(a.x_max_mm - a.x_min_mm, a.y_max_mm - a.y_min_mm) / 60 * 4);
   const map = document.getElementById("map");
   map.setAttribute("viewBox", [a.x_min_mm - m, a.y_min_mm - m,
     a.x_max_mm - a.x_min_mm + 2 * m, a.y_max_mm - a.y_min_mm + 2 * m].join(" "));
@@ -40,6 +40,7 @@ function drawWorld(w) {
   el("rect", { x: a.x_min_mm, y: a.y_min_mm, width: a.x_max_mm - a.x_min_mm,
     height: a.y_max_mm - a.y_min_mm, fill: "none", stroke: w.arena.walls ? "#555" : "#bbb",
     "stroke-width": w.arena.walls ? 12 : 2 }, walls);
+  drawAxes(a);
   if (w.grid) {
     const g = w.grid, grid = document.getElementById("grid");
     for (let c = 0; c < g.cols; c++)
@@ -76,6 +77,56 @@ function drawWorld(w) {
     robots[r.id] = { g, est, path, label, points: [], tasks: r.tasks };
   }
   buildTable(w);
+}
+
+// A "nice" step (1, 2 or 5 x 10^k mm) that gives about n ticks over span.
+function niceStep(span, n) {
+  const raw = span / n, p = Math.pow(10, Math.floor(Math.log10(raw)));
+  return [1, 2, 5, 10].map(k => k * p).find(k => k >= raw);
+}
+
+// mm axes along the arena's bottom and left edges, and a scale bar in the bottom-left corner.
+function drawAxes(a) {
+  const g = document.getElementById("axes");
+  const w = a.x_max_mm - a.x_min_mm, h = a.y_max_mm - a.y_min_mm, fs = Math.max(w, h) / 60;
+  const step = niceStep(Math.max(w, h), 8), tick = fs * 0.6;
+  const label = (text, x, y, anchor) => {   // upright text (the world group flips y)
+    const t = el("text", { class: "axis-label", "font-size": fs, "text-anchor": anchor,
+      transform: "translate(" + x + "," + y + ") scale(1,-1)" }, g);
+    t.textContent = text;
+  };
+  for (let x = Math.ceil(a.x_min_mm / step) * step; x <= a.x_max_mm; x += step) {
+    el("line", { class: "axis", x1: x, y1: a.y_min_mm, x2: x, y2: a.y_min_mm - tick, "stroke-width": fs / 8 }, g);
+    label(String(x), x, a.y_min_mm - tick - fs, "middle");
+  }
+  for (let y = Math.ceil(a.y_min_mm / step) * step; y <= a.y_max_mm; y += step) {
+    el("line", { class: "axis", x1: a.x_min_mm, y1: y, x2: a.x_min_mm - tick, y2: y, "stroke-width": fs / 8 }, g);
+    label(String(y), a.x_min_mm - tick - fs * 0.2, y - fs * 0.35, "end");
+  }
+  label("x [mm]", a.x_max_mm, a.y_min_mm - tick - 2.2 * fs, "end");
+  label("y [mm]", a.x_min_mm - tick - fs * 0.2, a.y_max_mm + fs * 0.5, "end");
+  // the scale bar: a round length near a fifth of the arena's width, inside its bottom-left corner
+  const bar = niceStep(w, 5), x0 = a.x_min_mm + fs, y0 = a.y_min_mm + 1.5 * fs;
+  const sb = el("g", { id: "scale-bar", "data-length-mm": bar }, g);
+  el("line", { class: "scale", x1: x0, y1: y0, x2: x0 + bar, y2: y0, "stroke-width": fs / 3 }, sb);
+  for (const x of [x0, x0 + bar])
+    el("line", { class: "scale", x1: x, y1: y0 - fs / 2, x2: x, y2: y0 + fs / 2, "stroke-width": fs / 6 }, sb);
+  const t = el("text", { class: "axis-label", "font-size": fs, "text-anchor": "middle",
+    transform: "translate(" + (x0 + bar / 2) + "," + (y0 + fs * 0.4) + ") scale(1,-1)" }, sb);
+  t.textContent = bar >= 1000 ? (bar / 1000) + " m" : bar + " mm";
+}
+
+// The paths from the start of the run (live) or of the log (replay), as the server keeps them: a replay
+// draws the part up to the shown time, a live page continues from them with the ticks it draws.
+let trail = null;
+function loadTrail() {
+  fetch("/trail").then(r => r.json()).then(t => { trail = t; }).catch(() => {});
+}
+
+function trailUpTo(points, utime) {
+  let lo = 0, hi = points.length;   // the first point after utime
+  while (lo < hi) { const mid = (lo + hi) >> 1; if (points[mid][0] <= utime) lo = mid + 1; else hi = mid; }
+  return points.slice(0, lo).map(p => [p[1], p[2]]);
 }
 
 function buildTable(w) {
@@ -158,11 +209,17 @@ function draw(s) {
     v.g.dataset.xMm = r.x_mm;
     v.g.dataset.yMm = r.y_mm;
     v.g.dataset.tick = t.tick;
-    if (v.lastTick != null && (t.tick < v.lastTick || t.tick > v.lastTick + 100))
+    const kept = trail && trail.robots[String(r.id)];
+    if (kept && (s.mode === "replay" || !v.seeded)) {
+      // replay: the log's path up to the time shown; live: seeded once with the path since the run began
+      v.points = trailUpTo(kept, t.utime);
+      v.seeded = true;
+    } else if (v.lastTick != null && (t.tick < v.lastTick || t.tick > v.lastTick + 100)) {
       v.points = [];   // a seek (or a long gap): the old path would draw a false line
+    }
     v.lastTick = t.tick;
     const last = v.points[v.points.length - 1];
-    if (!last || Math.hypot(last[0] - r.x_mm, last[1] - r.y_mm) > 5) {
+    if (!last || Math.hypot(last[0] - r.x_mm, last[1] - r.y_mm) > 5 || s.mode === "replay") {
       v.points.push([r.x_mm, r.y_mm]);
       if (v.points.length > PATH_POINTS) v.points.shift();
       v.path.setAttribute("points", v.points.map(p => p[0].toFixed(1) + "," + p[1].toFixed(1)).join(" "));
@@ -310,4 +367,4 @@ async function poll() {
   setTimeout(poll, 33);
 }
 
-fetch("/world").then(r => r.json()).then(w => { world = w; drawWorld(w); wire(); poll(); });
+fetch("/world").then(r => r.json()).then(w => { world = w; drawWorld(w); wire(); loadTrail(); poll(); });

@@ -8,8 +8,11 @@
 It serves one page on http://127.0.0.1:8765/ (--bind, --port to change;
 nothing else listens) that draws, in arena coordinates and to scale, the
 walls, the grid, the RFID tags (lit when read), every robot's true pose and
-its firmware's estimate, recent paths, radio deliveries and the camera's
-detections, with a side panel per robot. Every asset is in tools/viewer/:
+its firmware's estimate, its true path from the start of the run or log
+(/trail: the server keeps it, so a page opened late still draws it all), radio
+deliveries and the camera's detections, mm axes along the arena and a scale
+bar, with a side panel per robot. A replay's clock starts when the page first
+asks for the state, not when the server starts. Every asset is in tools/viewer/:
 no CDN, it works offline.
 
 State flows one way and never queues: the LCM thread (or the replay clock)
@@ -33,6 +36,7 @@ import argparse
 import bisect
 import collections
 import json
+import math
 import os
 import struct
 import subprocess
@@ -47,6 +51,7 @@ STATIC = {"/": ("index.html", "text/html; charset=utf-8"),
           "/viewer.js": ("viewer.js", "text/javascript; charset=utf-8"),
           "/viewer.css": ("viewer.css", "text/css; charset=utf-8")}
 MAX_SPEED = 1000.0   # largest speed factor a control may ask for
+LIVE_TRAIL_US = 100000   # a live run's paths sample the truth every 100 ms of simulated time
 
 
 def load_types(build):
@@ -136,6 +141,24 @@ def validator_dict(m):
 TASK_KINDS = {"straight": 1, "rotate": 2, "stop": 3}   # task_t.KIND_*
 
 
+TRAIL_STEP_MM = 5.0    # a robot's path keeps a point each time it has moved this far
+
+
+def trail_of(samples, trails=None, last=None):
+    """Each robot's path as [[utime, x_mm, y_mm]], a point each TRAIL_STEP_MM, from (utime, [(id, x, y)])
+    samples in time order; trails and last (id -> last kept point) continue an earlier call."""
+    trails = {} if trails is None else trails
+    last = {} if last is None else last
+    for u, robots in samples:
+        for rid, x, y in robots:
+            k = str(rid)
+            p = last.get(k)
+            if p is None or math.hypot(x - p[0], y - p[1]) > TRAIL_STEP_MM:
+                trails.setdefault(k, []).append([u, round(x, 1), round(y, 1)])
+                last[k] = (x, y)
+    return trails
+
+
 def seq_newer(a, b):
     """Command number a is newer than b (int16 with wrap, as a robot compares them)."""
     return 0 < ((a - b) & 0xFFFF) < 0x8000
@@ -221,6 +244,8 @@ class Live:
         self.raw_status = {}       # channel -> bytes of its newest message
         self.raw_radio = {}
         self.decoded = {}          # bytes -> dict decoded by the last snapshot (reused by the next)
+        self.trail_pts, self.trail_last = {}, {}   # the robots' paths since the first tick heard (trail_of)
+        self.trail_utime, self.trail_start = None, None
         for channel, handler in (("SIM_TICK", self.on_tick), ("STATUS_R.*", self.on_raw(self.raw_status)),
                                  ("RADIO_R.*", self.on_raw(self.raw_radio)), ("CAMERA_POSES", self.on_camera),
                                  ("FORMATION_CMD", self.on_formation), ("SIM_VALIDATOR", self.on_validator)):
@@ -257,6 +282,20 @@ class Live:
             self.raw_ticks[utime] = data
             while len(self.raw_ticks) > 300:   # 3 s of 10 ms ticks: longer than any status period
                 self.raw_ticks.popitem(last=False)
+        if self.trail_utime is None or utime - self.trail_utime >= LIVE_TRAIL_US:
+            # the paths from the first tick the server heard, not from the page load (10 samples a second)
+            m = self.decode(self.ftb.sim_tick_t, data)
+            if m is not None:
+                with self.state.lock:
+                    if self.trail_utime is None:
+                        self.trail_start = utime
+                    self.trail_utime = utime
+                    trail_of([(utime, [(r.robot_id, r.x_mm, r.y_mm) for r in m.truth])], self.trail_pts,
+                             self.trail_last)
+
+    def trail(self):
+        with self.state.lock:
+            return {"start_us": self.trail_start, "robots": {k: list(v) for k, v in self.trail_pts.items()}}
 
     def on_raw(self, store):
         def handler(ch, data):
@@ -397,10 +436,19 @@ class Replay:
         self.bad = bad
         self.lock = threading.Lock()
         self.playing, self.speed = True, 1.0
-        self.sim_at_wall = (time.monotonic(), self.utimes[0])
+        # the replay's clock starts when a page first asks for the state, not when the server starts
+        self.sim_at_wall = (None, self.utimes[0])
+        self.trail_pts = trail_of((u, [(r["id"], r["x_mm"], r["y_mm"]) for r in t["robots"]])
+                                  for u, t in zip(self.utimes, self.ticks))
+
+    def trail(self):
+        return {"start_us": self.utimes[0], "robots": self.trail_pts}
 
     def now_us(self):
         w, s = self.sim_at_wall
+        if w is None:
+            self.sim_at_wall = (time.monotonic(), s)
+            return s
         if not self.playing:
             return s
         t = s + (time.monotonic() - w) * 1e6 * self.speed
@@ -484,6 +532,8 @@ def make_handler(source, world):
                 self.reply(200, world_bytes)
             elif path == "/state":
                 self.reply(200, json.dumps(source.snapshot()).encode())
+            elif path == "/trail":
+                self.reply(200, json.dumps(source.trail()).encode())
             else:
                 self.reply(404, b'{"error": "not found"}')
 

@@ -233,3 +233,10 @@ $(BUILD)/ftb_types.jar: $(LCM_STAMP)
 	javac -nowarn -cp /usr/share/java/lcm.jar -d $(BUILD)/java-classes \
 	    $$(find $(BUILD)/lcmtypes/java -name '*.java')
 	jar cf $@ -C $(BUILD)/java-classes .
+
+# ---- generated documents (issue 20): the lists in docs/ come from the sources ----
+.PHONY: docs docs-check
+docs: $(BIN)/scenario-check ## rewrite the generated docs (docs/scenario_keys.md from the loader's own keys)
+	@python3 tools/docs/gen_docs.py
+docs-check: $(BIN)/scenario-check ## fail if a generated doc is stale
+	@python3 tools/docs/gen_docs.py --check

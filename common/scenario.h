@@ -18,6 +18,7 @@
 #include <stdint.h>
 
 #include "grid.h"
+#include "yamlcheck.h"
 
 #include "scenario_camera.h"
 #include "scenario_drill.h"
@@ -121,6 +122,12 @@ typedef struct scenario {
 /* Load and validate path into s. Returns 0, or -1 with the message
  * "file:line: field: what is wrong" in err (err_len bytes). */
 int scenario_load(scenario_t *s, const char *path, char *err, int err_len);
+
+/* The same, telling note() of every key the loader asks for or allows, with
+ * its kind, limits and default (yamlcheck.h: yc_note_t): the loader's own
+ * table of keys, for scenario-check --keys and docs/scenario_keys.md. */
+int scenario_load_noting(scenario_t *s, const char *path, char *err, int err_len,
+                         void (*note)(void *ctx, const yc_note_t *n), void *note_ctx);
 
 /* Index of robot id in s->robots, or -1. */
 int scenario_robot_index(const scenario_t *s, int id);

@@ -37,7 +37,7 @@ static int load_named_model(yc_t *L, const yaml_node_t *name_node, scn_robot_mod
         return yc_fail(L, name_node, "robot_model", "no model '%s' (%s: %s)", name, path, strerror(errno));
     yaml_parser_t parser;
     yaml_document_t doc;
-    yc_t M = { path, &doc, L->err, L->err_len };
+    yc_t M = { path, &doc, L->err, L->err_len, NULL, NULL };   /* its keys are robot_model's, noted there */
     int rc = -1;
     yaml_parser_initialize(&parser);
     yaml_parser_set_input_file(&parser, f);
@@ -528,6 +528,12 @@ static int check_structure(const char *text, long len, const char *path, char *e
 
 int scenario_load(scenario_t *s, const char *path, char *err, int err_len)
 {
+    return scenario_load_noting(s, path, err, err_len, NULL, NULL);
+}
+
+int scenario_load_noting(scenario_t *s, const char *path, char *err, int err_len,
+                         void (*note)(void *ctx, const yc_note_t *n), void *note_ctx)
+{
     memset(s, 0, sizeof *s);
     snprintf(s->file, sizeof s->file, "%s", path);
     long len = 0;
@@ -540,7 +546,7 @@ int scenario_load(scenario_t *s, const char *path, char *err, int err_len)
     }
     yaml_parser_t parser;
     yaml_document_t doc;
-    yc_t L = { path, &doc, err, err_len };
+    yc_t L = { path, &doc, err, err_len, note, note_ctx };
     int rc = -1;
     yaml_parser_initialize(&parser);
     yaml_parser_set_input_string(&parser, (const unsigned char *)text, (size_t)len);

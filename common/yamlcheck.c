@@ -18,6 +18,20 @@
 
 
 
+static void note(yc_t *L, const char *path, const char *key, const char *kind, int required,
+                 int has_limits, double lo, double hi, int has_default, double def)
+{
+    if (!L->note)
+        return;
+    yc_note_t n = { path, key, kind, required, has_limits, has_default, lo, hi, def };
+    L->note(L->note_ctx, &n);
+}
+
+static const char *node_type_name(yaml_node_type_t type)
+{
+    return type == YAML_SCALAR_NODE ? "scalar" : type == YAML_SEQUENCE_NODE ? "list" : "mapping";
+}
+
 int yc_fail(yc_t *L, const yaml_node_t *n, const char *field, const char *fmt, ...)
 {
     char what[200];
@@ -59,6 +73,8 @@ int yc_is_quoted(const yaml_node_t *n)
 /* Reject keys not in allowed[] (NULL-terminated) and repeated keys. */
 int yc_check_keys(yc_t *L, const yaml_node_t *map, const char *path, const char *const allowed[])
 {
+    for (int i = 0; L->note && allowed[i]; i++)
+        note(L, path, allowed[i], "key", 0, 0, 0, 0, 0, 0);
     for (yaml_node_pair_t *p = map->data.mapping.pairs.start; p < map->data.mapping.pairs.top; p++) {
         yaml_node_t *k = yaml_document_get_node(L->doc, p->key);
         char field[YC_PATH_LEN];
@@ -97,7 +113,7 @@ yaml_node_t *yc_map_get(yc_t *L, const yaml_node_t *map, const char *key)
 }
 
 /* Find key; *out = NULL if absent and optional. Checks the node type. */
-int yc_get_node(yc_t *L, const yaml_node_t *map, const char *path, const char *key,
+static int get_node(yc_t *L, const yaml_node_t *map, const char *path, const char *key,
                     int required, yaml_node_type_t type, yaml_node_t **out)
 {
     char field[YC_PATH_LEN];
@@ -114,6 +130,13 @@ int yc_get_node(yc_t *L, const yaml_node_t *map, const char *path, const char *k
         return yc_fail(L, *out, field, "expected %s, got %s", want, yc_node_kind(*out));
     }
     return 0;
+}
+
+int yc_get_node(yc_t *L, const yaml_node_t *map, const char *path, const char *key,
+                int required, yaml_node_type_t type, yaml_node_t **out)
+{
+    note(L, path, key, node_type_name(type), required, 0, 0, 0, 0, 0);
+    return get_node(L, map, path, key, required, type, out);
 }
 
 int yc_parse_number(yc_t *L, const yaml_node_t *n, const char *field, double lo, double hi, double *out)
@@ -134,13 +157,13 @@ int yc_parse_number(yc_t *L, const yaml_node_t *n, const char *field, double lo,
     return 0;
 }
 
-int yc_get_num(yc_t *L, const yaml_node_t *map, const char *path, const char *key,
+static int get_num(yc_t *L, const yaml_node_t *map, const char *path, const char *key,
                    int required, double def, double lo, double hi, double *out)
 {
     yaml_node_t *n;
     char field[YC_PATH_LEN];
     yc_join(field, path, key);
-    if (yc_get_node(L, map, path, key, required, YAML_SCALAR_NODE, &n))
+    if (get_node(L, map, path, key, required, YAML_SCALAR_NODE, &n))
         return -1;
     if (!n) {
         *out = def;
@@ -149,10 +172,18 @@ int yc_get_num(yc_t *L, const yaml_node_t *map, const char *path, const char *ke
     return yc_parse_number(L, n, field, lo, hi, out);
 }
 
+int yc_get_num(yc_t *L, const yaml_node_t *map, const char *path, const char *key,
+               int required, double def, double lo, double hi, double *out)
+{
+    note(L, path, key, "number", required, 1, lo, hi, !required, def);
+    return get_num(L, map, path, key, required, def, lo, hi, out);
+}
+
 int yc_get_int(yc_t *L, const yaml_node_t *map, const char *path, const char *key,
                    int required, double def, double lo, double hi, double *out)
 {
-    if (yc_get_num(L, map, path, key, required, def, lo, hi, out))
+    note(L, path, key, "integer", required, 1, lo, hi, !required, def);
+    if (get_num(L, map, path, key, required, def, lo, hi, out))
         return -1;
     if (*out != floor(*out)) {
         char field[YC_PATH_LEN];
@@ -168,7 +199,8 @@ int yc_get_bool(yc_t *L, const yaml_node_t *map, const char *path, const char *k
     yaml_node_t *n;
     char field[YC_PATH_LEN];
     yc_join(field, path, key);
-    if (yc_get_node(L, map, path, key, 0, YAML_SCALAR_NODE, &n))
+    note(L, path, key, "bool", 0, 0, 0, 0, 1, def);
+    if (get_node(L, map, path, key, 0, YAML_SCALAR_NODE, &n))
         return -1;
     if (!n) {
         *out = def;
@@ -188,7 +220,8 @@ int yc_get_pair(yc_t *L, const yaml_node_t *map, const char *path, const char *k
     yaml_node_t *n;
     char field[YC_PATH_LEN];
     yc_join(field, path, key);
-    if (yc_get_node(L, map, path, key, required, YAML_SEQUENCE_NODE, &n))
+    note(L, path, key, "pair", required, 1, lo, hi, 0, 0);
+    if (get_node(L, map, path, key, required, YAML_SEQUENCE_NODE, &n))
         return -1;
     if (!n)
         return 0;
@@ -208,7 +241,8 @@ int yc_get_range(yc_t *L, const yaml_node_t *map, const char *path, const char *
     yaml_node_t *n;
     char field[YC_PATH_LEN];
     yc_join(field, path, key);
-    if (yc_get_node(L, map, path, key, 1, YAML_SEQUENCE_NODE, &n))
+    note(L, path, key, "range", 1, 1, -1e6, 1e6, 0, 0);
+    if (get_node(L, map, path, key, 1, YAML_SEQUENCE_NODE, &n))
         return -1;
     int count = (int)(n->data.sequence.items.top - n->data.sequence.items.start);
     if (count != 2)

@@ -9,11 +9,24 @@
 
 #define YC_PATH_LEN 96
 
+/* What a getter was asked for: the loader's own table of keys, read as it
+ * reads a file (scenario-check --keys; docs/scenario_keys.md is made from
+ * it). kind: "number", "integer", "bool", "pair", "range", "mapping",
+ * "list", "scalar", or "key" (allowed by yc_check_keys(), type not asked);
+ * lo/hi/def are meaningful where has_limits / has_default. */
+typedef struct {
+    const char *path, *key, *kind;
+    int required, has_limits, has_default;
+    double lo, hi, def;
+} yc_note_t;
+
 typedef struct {
     const char *file;           /* for messages */
     yaml_document_t *doc;
     char *err;                  /* message out */
     int err_len;
+    void (*note)(void *ctx, const yc_note_t *n);   /* NULL: nothing noted */
+    void *note_ctx;
 } yc_t;
 
 int yc_fail(yc_t *L, const yaml_node_t *n, const char *field, const char *fmt, ...)

@@ -3,6 +3,8 @@
  *   scenario-check FILE          exit 0 and print "ok: FILE" if valid
  *   scenario-check --info FILE   also print name=, seed=, duration_s=, robots= lines
  *   scenario-check --json FILE   print the world as JSON instead (scenario_json.h)
+ *   scenario-check --keys FILE   print every key the loader asked for or allowed while
+ *                                reading FILE, with kind, limits and default (tab-separated)
  *
  * On an invalid file it prints "file:line: field: what is wrong" and exits 2.
  */
@@ -13,32 +15,53 @@
 #include "scenario.h"
 #include "scenario_json.h"
 
+/* --keys: one line per key the loader asked about: path, key, kind,
+ * required, lo, hi, default ("-" where none), tab-separated, in order. */
+static void print_key(void *ctx, const yc_note_t *n)
+{
+    (void)ctx;
+    printf("%s\t%s\t%s\t%d\t", n->path[0] ? n->path : "(top)", n->key, n->kind, n->required);
+    if (n->has_limits)
+        printf("%.17g\t%.17g\t", n->lo, n->hi);
+    else
+        printf("-\t-\t");
+    if (n->has_default)
+        printf("%.17g\n", n->def);
+    else
+        printf("-\n");
+}
+
 int main(int argc, char **argv)
 {
     static scenario_t s;
     if (argc == 2 && (!strcmp(argv[1], "--help") || !strcmp(argv[1], "-h"))) {
-        printf("usage: scenario-check [--info | --json] FILE\n"
+        printf("usage: scenario-check [--info | --json | --keys] FILE\n"
                "Validate a scenario file as the launcher does before anything starts.\n"
                "  FILE          exit 0 and print \"ok: FILE\" if it is valid\n"
                "  --info FILE   print name=, seed=, duration_s=, tick_ms=, robots=, camera=, status_period_ms=,\n"
                "                radio_period_ms=, firmware= (id:target:board of each AVR robot), mqtt= (ids) lines\n"
                "  --json FILE   print the world as loaded (arena, grid, tags, robots, camera) as JSON\n"
+               "  --keys FILE   print each key the loader asked for or allowed while reading FILE:\n"
+               "                path, key, kind, required, lo, hi, default (tab-separated; '-': none)\n"
                "An invalid file prints \"file:line: field: what is wrong\" and exits 2.\n");
         return 0;
     }
     int info = argc == 3 && strcmp(argv[1], "--info") == 0;
     int json = argc == 3 && strcmp(argv[1], "--json") == 0;
-    if (argc != 2 + info + json || (!info && !json && argv[1][0] == '-')) {
-        fprintf(stderr, "usage: scenario-check [--info | --json] FILE\n");
+    int keys = argc == 3 && strcmp(argv[1], "--keys") == 0;
+    if (argc != 2 + info + json + keys || (!info && !json && !keys && argv[1][0] == '-')) {
+        fprintf(stderr, "usage: scenario-check [--info | --json | --keys] FILE\n");
         return 2;
     }
     char err[512];
-    if (scenario_load(&s, argv[1 + info + json], err, sizeof err)) {
+    if (scenario_load_noting(&s, argv[2 - !(info || json || keys)], err, sizeof err, keys ? print_key : NULL, NULL)) {
         fprintf(stderr, "%s\n", err);
         return 2;
     }
     if (json)
         return scenario_write_json(&s, stdout) ? 1 : 0;
+    if (keys)
+        return 0;
     if (!info) {
         printf("ok: %s\n", argv[1]);
         return 0;

@@ -66,9 +66,9 @@ def render(rows, used, total):
            "     through common/yamlcheck.c); `make docs` rewrites it, `make test` fails when it is stale -->", "",
            "Every key a scenario file may hold, with the limits the loader (common/scenario_load.c and its",
            "section loaders) holds it to: a value out of them is refused as `file:line: field: what is wrong`",
-           "(exit 2) before any process starts. Read from the loader itself as it reads the %d valid" % used,
-           "scenario files of scenarios/ and tests/integration/scenarios/ (%d files), so a key shows here" % total,
-           "once some scenario uses its section. Units are in the names (`_mm`, `_deg`, `_ms`).",
+           "(exit 2) before any process starts. Read from the loader itself as it reads every valid",
+           "scenario file of scenarios/ and tests/integration/scenarios/, so a key shows here once some",
+           "scenario uses its section. Units are in the names (`_mm`, `_deg`, `_ms`).",
            ""]
     by_path = collections.OrderedDict()
     for r in sorted(rows.values(), key=lambda r: r["order"]):

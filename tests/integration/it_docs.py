@@ -37,7 +37,7 @@ def test_docs_generated():
     p = subprocess.run([sys.executable, GEN, "--check"], capture_output=True, text=True, timeout=120)
     check(p.returncode == 0, "gen_docs --check: the committed scenario_keys.md is current (exit %d) %s"
           % (p.returncode, (p.stdout + p.stderr).strip()[-300:]))
-    doc = open(os.path.join(ROOT, "docs", "scenario_keys.md"), encoding="utf-8").read()
+    doc = open(os.path.join(ROOT, "docs/scenario_keys.md"), encoding="utf-8").read()
     # the limits come from the loader: tick_ms 1..100 default 10 (common/scenario_load.c)
     check(re.search(r"\| `tick_ms` \| integer \|  \| 1 \.\. 100 \| 10 \|", doc) is not None,
           "tick_ms is listed with the loader's limits 1 .. 100 and default 10")
@@ -53,7 +53,7 @@ def test_docs_generated():
     os.symlink(os.path.join(ROOT, "build"), os.path.join(scratch, "build"))
     for d in ("scenarios", "tests"):
         os.symlink(os.path.join(ROOT, d), os.path.join(scratch, d))
-    with open(os.path.join(scratch, "docs", "scenario_keys.md"), "w") as f:
+    with open(os.path.join(scratch, "docs/scenario_keys.md"), "w") as f:
         f.write(doc.replace("| `tick_ms` |", "| `tick_msec` |"))
     p = subprocess.run([sys.executable, os.path.join(scratch, "tools", "docs", "gen_docs.py"), "--check"],
                        capture_output=True, text=True, timeout=120)
@@ -77,3 +77,7 @@ def test_docs_paths_exist():
 
 
 TESTS = [test_docs_generated, test_docs_paths_exist]
+
+if __name__ == "__main__":
+    print("usage: it_docs is a module of tests/integration/run_all.py: run_all.py " +
+          " ".join(t.__name__ for t in TESTS))

@@ -245,8 +245,8 @@ def report_arena(label, per_seed, seeds, bound=False):
 def arena(a):
     """make exp-000: every line of ARENA_LINES in the arena; the paper's line and our last (best) line over
     --seeds, the others over --side-seeds."""
-    import runlib
     sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+    import runlib
     import lcmlog
     lcmlog.types()                        # load the generated types once, before the threads read logs
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")

@@ -128,6 +128,7 @@ help: ## list every target and variable
 	    "LF=1" "make firmware: the ATmega328P image with the leader-follower mode instead of paper 000's" \
 	    "KIN=1" "make exp-001 / exp-004: sim-lf (kinematic) instead of the ODE arena" \
 	    "QUICK=1" "make report: the same tables on fewer seeds" \
+	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr" \
 	    "BUILD=$(BUILD)" "output folder"
 
 deps: $(DEPS_STAMP) ## install missing Debian packages (apt-get; asks for sudo if needed)
@@ -188,8 +189,8 @@ exp-drift: build $(VENV)/.ok ## drift experiment (paper 000 A2): calibrates, the
 
 exp-grid: build $(VENV)/.ok ## grid experiment (paper 003): calibrates, then a 7x7 tour with the camera as master and with tags, 20 seeds
 	@$(VENV)/bin/python tools/exp/exp_grid.py
-exp-003: build $(VENV)/.ok ## paper 003's Drill (S003-1): 20 seeds, turn error, camera noise and drops, D1 and the multi-robot planner, figure
-	@nice $(VENV)/bin/python tools/exp/exp_003.py
+exp-003: build $(VENV)/.ok ## paper 003's Drill (S003-1): 20 seeds, turn error, camera noise and drops, D1 and the multi-robot planner, figure; AVR=1: every robot on its Spark V image in simavr
+	@nice $(VENV)/bin/python tools/exp/exp_003.py $(if $(filter 1,$(AVR)),--avr)
 
 exp-002-kin: build $(VENV)/.ok ## paper 002 laws on ideal unicycles: S002-1/-2 beside the paper's, N = 5..50 x 20 seeds, plots
 	@$(VENV)/bin/python tools/exp/exp_002.py

@@ -413,11 +413,26 @@ int robot_loop_step(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_c
             return rc;
         }
         lp->started = 1;
+        /* the first status and the first broadcast half a period apart:
+         * with equal periods the two never share a tick (the AVR's TX ring
+         * holds one frame of either). On the bus the status comes at once.
+         * Behind the AVR's serial link the status comes half a period in and
+         * the broadcast a period in: the command center answers a status at its
+         * next status-period tick (a camera fix refers to that status and
+         * counts only before the robot's next one, rx_pose_fix), and a fix
+         * takes 10.4 ms over the 38400-baud line; with the status on the
+         * command center's phase (at once) every fix came 0.4 ms late and
+         * none counted (paper 003's Drill never started); half a period
+         * leaves room for the status's 17 ms before the command center's
+         * tick and for the fix's 10 ms before the next status
+         * (docs/hardware.md, "The Drill on Spark V images"). */
+#ifdef __AVR__
+        lp->last_status_ms = in.now_ms - lcfg->status_period_ms / 2u;
+        lp->last_radio_ms = in.now_ms;
+#else
         lp->last_status_ms = in.now_ms - lcfg->status_period_ms;   /* report at once */
-        /* the first broadcast half a period after the first status: with
-         * equal periods a status and a broadcast never share a tick (the
-         * AVR's TX ring holds one frame of either) */
         lp->last_radio_ms = in.now_ms - (uint32_t)(lcfg->radio_period_ms - lcfg->radio_period_ms / 2u);
+#endif
     }
     receive_all(lp, &in);
     robot_step(&lp->robot, &in, &out);

@@ -1,11 +1,12 @@
 /* avr_sim_check: runs the real AVR image (build/avr/<board>/r1/robot.elf) in
  * simavr and checks what it does on its UART radio link and how deep its
  * stack goes. The robot is sent, as frames (avr_frame.h) on its UART:
- *   at 0.30 s  a task (ftb_task_t: grid command F, the deepest call path)
+ *   at 0.35 s  a task (ftb_task_t: grid command F, the deepest call path)
  *              and a peer's state broadcast (ftb_radio_msg_t from robot 2);
- *   at 0.85 s  a position fix (ftb_pose_fix_t) for its status of 0.81 s.
+ *   at 0.90 s  a position fix (ftb_pose_fix_t) for its status of 0.86 s.
  * (the times are the robot's clock: the frames go out when its statuses of
- * 0.21 s and 0.81 s have come in). It must send a status frame (ftb_robot_status_t, 61 B) and a state
+ * 0.26 s and 0.86 s have come in; the AVR's statuses come half a period
+ * after its first step at 0.01 s, robot_loop.c, so at 0.06 + 0.1 k s). It must send a status frame (ftb_robot_status_t, 61 B) and a state
  * broadcast (ftb_radio_msg_t, seq +1 each) every 100 ms (the default image), each a whole frame
  * with a good checksum, decoded with lcm-gen's decoders; the last status
  * must show the task taken and running (next_task_seq 1, active_kind GRID),
@@ -15,7 +16,7 @@
  * STACK_MARGIN_B untouched. The encoders do not move (no pins driven), so
  * the task never ends: motion and speed control run the whole time.
  *
- * The run lasts until the robot's status of 2.81 s (29 statuses). Clock:
+ * The run lasts until the robot's status of 2.86 s (29 statuses). Clock:
  * the first byte of the last status must leave between 0 and
  * CLOCK_LAG_MAX_US of simulated time after the robot clock the status
  * carries (the tick's work before the send), i.e. the robot clock is
@@ -27,10 +28,10 @@
  * to 2.2x (328p) its time on the chip; that is the model's, not ours.
  *
  * With "formation" after BOARD (an image with paper 000's formation mode,
- * ROBOT_COORD) the robot is sent instead, at 0.25 s, a formation command
+ * ROBOT_COORD) the robot is sent instead, at 0.30 s, a formation command
  * (ftb_formation_cmd_t: a line, robot 1 in slot 0, target robot 2), at
- * 0.55 s the target's state broadcast (robot 2 at (1000, 0) mm heading +x
- * at 60 mm/s) and at 2.05 s its next one (sent right after the 83-byte
+ * 0.60 s the target's state broadcast (robot 2 at (1000, 0) mm heading +x
+ * at 60 mm/s) and at 2.10 s its next one (sent right after the 83-byte
  * command frame, the broadcast was not taken: frames back to back are
  * spaced here, as the radio's period spaces them): the robot then
  * runs coord_step() every tick (the target never comes near, so the slot
@@ -84,11 +85,11 @@ static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
     if (parser.ch == 1 && ftb_robot_status_t_decode(parser.buf, 0, parser.len, &last_status) == parser.len) {
         n_status++;
         last_status_cycle = frame_start_cycle;
-        if (last_status.utime == 210000)
+        if (last_status.utime == 260000)
             send_upto = formation ? 1 : 2;         /* the formation command first */
-        else if (formation && last_status.utime == 510000)
+        else if (formation && last_status.utime == 560000)
             send_upto = 2;                      /* then the target's broadcast */                      /* the task and the peer's broadcast */
-        else if (last_status.utime == (formation ? 2010000 : 810000))
+        else if (last_status.utime == (formation ? 2060000 : 860000))
             send_upto = 3;                      /* the fix for this status, or the target's next broadcast */
     } else if (parser.ch == 3 && ftb_radio_msg_t_decode(parser.buf, 0, parser.len, &m) == parser.len) {
         if (m.from_id != 1 || m.kind != FTB_RADIO_MSG_T_KIND_STATE || m.seq != last_seq + 1)
@@ -137,7 +138,7 @@ int main(int argc, char **argv)
     }
     uint32_t f_hz = (uint32_t)f_arg;
     const char *name = argc >= 5 ? argv[4] : argv[2];
-    const int64_t last_utime = 2810000;      /* the 29th status [us] */
+    const int64_t last_utime = 2860000;      /* the 29th status [us] */
     avrsim_t sim;
     char err[256];
     if (avrsim_open(&sim, argv[1], argv[2], f_hz, err, sizeof err) != 0) {
@@ -164,7 +165,7 @@ int main(int argc, char **argv)
         peer = (ftb_radio_msg_t){ .from_id = 2, .seq = 1, .kind = FTB_RADIO_MSG_T_KIND_STATE, .x_mm = 1000,
                                   .v_mm_s = 60, .role = FTB_RADIO_MSG_T_ROLE_TARGET };
     wire_len[1] = frame(3, msg, ftb_radio_msg_t_encode(msg, 0, sizeof msg, &peer), wire[1]);
-    ftb_pose_fix_t fix = { .ref_utime = 810000, .x_mm = 20, .y_mm = 10, .has_heading = 0 };
+    ftb_pose_fix_t fix = { .ref_utime = 860000, .x_mm = 20, .y_mm = 10, .has_heading = 0 };
     peer.seq = 2;
     peer.x_mm = 1102;                        /* 1.7 s later at 60 mm/s */
     wire_len[2] = formation ? frame(3, msg, ftb_radio_msg_t_encode(msg, 0, sizeof msg, &peer), wire[2])

@@ -64,6 +64,40 @@ def test_drill():
           "S003-1's roles (mirrored): team A R01 (2, 2), R02 (3, 2); team B R03 (4, 6); 3 + 2 pushes")
 
 
+def test_drill_avr():
+    """S003-1's Drill with all three robots on their ATmega16A images (Spark V board) in simavr in lockstep: each applies the camera fixes (its status counts them), the object ends in the corner, zero cell conflicts and contacts, each robot's worst robot_step reported within the 10 ms tick."""
+    with open(os.path.join(ROOT, "scenarios", "paper003_drill.yaml")) as f:
+        text, n = re.subn(r"^(  - \{id: \d+, )(start: )", r"\1firmware: atmega16, board: sparkv, \2", f.read(),
+                          flags=re.M)
+    check(n == 3, "three robot lines put on the AVR (%d)" % n)
+    os.makedirs(RUNS, exist_ok=True)
+    path = os.path.join(RUNS, "paper003_drill_avr.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    rc, out, err, run_dir, s = run(path, timeout=900)
+    check(rc == 0 and s is not None and s["result"] == "ok", "the three-AVR Drill exits 0 (%d) %s" % (rc, err.strip()[-400:]))
+    if not s:
+        return
+    v = s["validator"]
+    check(object_cell(s) == (0, 6), "the object ends on cells (0..1, 6): its left cell %s, centre %s mm"
+          % (object_cell(s), s["objects"][0]["end_mm"]))
+    check(v["cell_conflicts"] == 0 and v["robot_robot_contacts"] == 0 and v["robot_wall_contacts"] == 0,
+          "zero cell conflicts (%d), robot-robot (%d) and robot-wall (%d) contacts"
+          % (v["cell_conflicts"], v["robot_robot_contacts"], v["robot_wall_contacts"]))
+    err_all = err + (open(os.path.join(run_dir, "stderr.txt")).read() if run_dir else "")
+    steps = dict(re.findall(r"^(R\d\d): AVR atmega16 .*robot_step: worst (\d+) cycles", err_all, re.M))
+    check(sorted(steps) == ["R01", "R02", "R03"] and all(0 < int(c) < 73728 for c in steps.values()),
+          "each robot's worst robot_step in cycles, under the 10 ms tick's 73728 at 7.3728 MHz: %s" % steps)
+    # the robots' own count of the camera fixes they applied: their last statuses (the bug: 0 of 1498 sent)
+    import lcmlog
+    last = {}
+    for m in lcmlog.messages(os.path.join(run_dir, "bus.lcmlog"), channels=["STATUS_R01", "STATUS_R02", "STATUS_R03"]):
+        if m.msg is not None:
+            last[m.channel] = m.msg.pose_fixes
+    check(len(last) == 3 and all(f >= 100 for f in last.values()),
+          "each AVR robot applied >= 100 camera fixes (one a status, 100 ms): %s" % last)
+
+
 def test_drill_crossing():
     """Crossing paths: R2's path runs through (2,1), the cell behind R1 parked at (2,2). The command center holds R2 out, first while R1 is in it, then for R1's back; after 30 s it fails the Drill naming why (exit 1), with zero contacts and cell conflicts."""
     rc, out, err, run_dir, s = run(scn("drill_crossing"))
@@ -91,7 +125,7 @@ def test_cell_conflict_counted():
           "cell conflicts counted (>= 1), the first R01 and R02: %s at %s" % (v.get("cell_conflicts"), v.get("first_cell_conflict")))
 
 
-TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_crossing, test_cell_conflict_counted]
+TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_avr, test_drill_crossing, test_cell_conflict_counted]
 
 if __name__ == "__main__":
     print("usage: python3 tests/integration/run_all.py NAME ... (it_paper003: paper 003's integration tests: %s)"

@@ -3,7 +3,11 @@
 with the turn error N(0, 3 deg) per turn (the scenario's), camera pixel
 noise raised to sigma 3 gray levels and 10 % of the camera frames dropped:
 
-    build/venv/bin/python tools/exp/exp_003.py [--seeds 1-20] [--planners d1,multi] [--out DIR]
+    build/venv/bin/python tools/exp/exp_003.py [--seeds 1-20] [--planners d1,multi] [--avr] [--out DIR]
+
+--avr (make exp-003 AVR=1) runs every robot on its ATmega16A image (the
+Spark V board, boards/sparkv.h) in simavr in lockstep, and prints each
+robot's worst robot_step in cycles (the AVR lines of the run's stderr).
 
 Per planner (d1: paper 003's path tracing, robots placed one after the other;
 multi: the prioritised multi-robot planner, all at once) and seed it runs the
@@ -41,11 +45,15 @@ def seeds_of(text):
     return list(range(int(a), int(b or a) + 1))
 
 
-def variant(out, planner):
+def variant(out, planner, avr):
     with open(SCENARIO) as f:
         text = f.read()
     text = text.replace("  master: true\n", "  master: true\n" + FAULTS).replace("planner: d1", "planner: " + planner)
-    path = os.path.join(out, "drill_%s.yaml" % planner)
+    if avr:   # every robot on the Spark V's ATmega16A image
+        text, n = re.subn(r"^(  - \{id: \d+, )(start: )", r"\1firmware: atmega16, board: sparkv, \2", text, flags=re.M)
+        if n != 3:
+            sys.exit("exp_003: %s: expected 3 robot lines to put on the AVR, found %d" % (SCENARIO, n))
+    path = os.path.join(out, "drill_%s%s.yaml" % (planner, "_avr" if avr else ""))
     with open(path, "w") as f:
         f.write(text)
     return path
@@ -67,6 +75,9 @@ def one(path, seed, out):
     r["cell_conflicts"] = v.get("cell_conflicts")
     r["contacts"] = (v.get("robot_robot_contacts"), v.get("robot_wall_contacts"))
     r["object_end"] = s["objects"][0]["end_mm"] if s and s.get("objects") else None
+    # an AVR robot's line (sim/avrsim): "R01: AVR atmega16 (...) ...; robot_step: worst N cycles (x ms), ..."
+    r["step_cycles"] = {k: (int(c), float(ms)) for k, c, ms in
+                        re.findall(r"^(R\d\d): AVR .*robot_step: worst (\d+) cycles \(([\d.]+) ms\)", err, re.M)}
     why = re.search(r"drill: failed at .*", err)
     r["cause"] = None if r["ok"] else (why.group(0) if why else (s or {}).get("end_reason", "no summary (exit %d)" % rc))
     return r
@@ -115,14 +126,16 @@ def main():
     ap.add_argument("--seeds", default="1-20")
     ap.add_argument("--planners", default="d1,multi")
     ap.add_argument("--out", default=None)
+    ap.add_argument("--avr", action="store_true", help="every robot on its ATmega16A (Spark V) image in simavr")
     a = ap.parse_args()
     out = a.out or os.path.join(ROOT, "runs", "exp003-" + datetime.datetime.now().strftime("%Y%m%d-%H%M%S"))
     os.makedirs(out, exist_ok=True)
     seeds, missed, first = seeds_of(a.seeds), [], {}
     print("Drill (S003-1 mirrored): turn error N(0, 3 deg) per turn, camera noise sigma 3, 10 %% frames dropped; "
-          "%d seeds; every number ours (paper 003 reports none)" % len(seeds))
+          "%d seeds%s; every number ours (paper 003 reports none)"
+          % (len(seeds), "; every robot on its ATmega16A image (Spark V) in simavr" if a.avr else ""))
     for planner in a.planners.split(","):
-        path, res = variant(out, planner), []
+        path, res = variant(out, planner, a.avr), []
         print("\nplanner %s:" % planner)
         for seed in seeds:
             r = one(path, seed, out)
@@ -134,6 +147,11 @@ def main():
                      r["contacts"][0], r["contacts"][1],
                      "(%.0f, %.0f) mm" % tuple(r["object_end"][:2]) if r["object_end"] else "-",
                      "" if r["ok"] else "  cause: " + str(r["cause"])))
+            if a.avr:
+                print("           robot_step worst: %s" % (", ".join("%s %d cycles (%.2f ms)" % (k, c, ms) for k, (c, ms)
+                                                                  in sorted(r["step_cycles"].items())) or "none reported"))
+                if len(r["step_cycles"]) != 3:
+                    r["ok"], r["cause"] = False, "%d of 3 AVR robots reported robot_step" % len(r["step_cycles"])
         ok = [r for r in res if r["ok"]]
         print("drill: %d/%d seeds, object in the corner (planner %s)" % (len(ok), len(res), planner))
         print("  commands %.1f (heading trims %.1f), makespan %.2f s (mean of the seeds that succeeded; max %.2f s), cell conflicts %d in all, "
@@ -141,6 +159,13 @@ def main():
                                           max([r["makespan_s"] for r in ok] or [float("nan")]),
                                           sum(r["cell_conflicts"] or 0 for r in res),
                                           sum(r["contacts"][0] or 0 for r in res)))
+        if a.avr:
+            worst = {}
+            for r in res:
+                for k, (c, ms) in r["step_cycles"].items():
+                    worst[k] = max(worst.get(k, (0, 0.0)), (c, ms))
+            print("  robot_step worst over the seeds: %s" % ", ".join("%s %d cycles (%.2f ms)" % (k, c, ms)
+                                                                   for k, (c, ms) in sorted(worst.items())))
         if res and res[0]["moves"]:
             mv, pl = res[0]["moves"], res[0]["planned"]
             print("  moves to the role cells, D1 vs BFS: %s; planned makespan d1 %s steps, multi %s steps"

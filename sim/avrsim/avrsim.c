@@ -81,7 +81,22 @@ int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_h
     avr_ioctl(s->avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
     flags &= ~(uint32_t)AVR_UART_FLAG_STDIO;
     avr_ioctl(s->avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
+    for (avr_io_t *io = s->avr->io_port; io; io = io->next)
+        if (strcmp(io->kind, "uart") == 0 && ((avr_uart_t *)io)->name == '0')
+            s->uart0 = (avr_uart_t *)io;   /* io is its first member */
+    if (!s->uart0) {
+        snprintf(err, (size_t)err_len, "simavr's %s has no UART 0", mcu);
+        return -1;
+    }
     return 0;
+}
+
+int avrsim_uart_rx_full(const avrsim_t *s)
+{
+    /* uart_fifo_isfull() of simavr's fifo_declare.h (its functions are
+     * defined inside simavr only) */
+    const uart_fifo_t *f = &s->uart0->input;
+    return ((f->write + 1u) & (uart_fifo_fifo_size - 1u)) == f->read;
 }
 
 int avrsim_stack_used(const avrsim_t *s)

@@ -40,6 +40,7 @@ typedef struct {
     avr_cycle_count_t tick_cycles;   /* F_CPU x 10 ms */
     avr_cycle_count_t busy_window, busy_now;   /* the window being counted, its awake cycles */
     avrsim_cycles_t busy;   /* per finished window */
+    struct avr_uart_t *uart0;   /* simavr's UART 0 (its receive FIFO: avrsim_uart_rx_full) */
 } avrsim_t;
 
 /* mcu: "atmega16" or "atmega328p". 0, or -1 with a message in err. */
@@ -56,6 +57,18 @@ int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_h
  * the loaded model. Returns 1 if it repaired the model, 0 if the model
  * already had them (a fixed simavr) or the chip is not an ATmega16. */
 int avrsim_fix_model(avr_t *avr, const char *mcu);
+
+/* 1 if simavr's receive FIFO of UART 0 is full: a byte raised on its
+ * UART_IRQ_INPUT now would be dropped, so a feeder must wait. simavr 1.6
+ * delivers the FIFO's bytes to the firmware at its own byte time, which is
+ * 1.6x (ATmega16) to 2.2x (ATmega328P) the chip's at our 38400 baud (it
+ * reads UBRR before U2X is set and counts a parity bit, see
+ * tests/avr/avr_sim_check.c), so bytes fed at the chip's rate pile up in the
+ * 63 the FIFO holds: an 83-byte formation frame and a 53-byte broadcast back
+ * to back overflowed it and the broadcast lost bytes (the parser then waited
+ * in its payload for bytes that never came, until the next frame, which
+ * failed its checksum). On the chip the UART takes each byte as it comes. */
+int avrsim_uart_rx_full(const avrsim_t *s);
 
 /* Stack used so far [bytes]: from the top of RAM down to the lowest byte
  * above the static data that is no longer the paint (ISRs included). */

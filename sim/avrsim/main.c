@@ -418,7 +418,9 @@ static int run_slice(avr_cycle_count_t end, const edge_t *e, int n_e)
             return st;
         for (; i < n_e && e[i].cycle <= avr->cycle; i++)
             avr_raise_irq(R.pin_d[e[i].pin], e[i].level);
-        if (R.rx_count && avr->cycle >= R.rx_next) {
+        if (R.rx_count && avr->cycle >= R.rx_next && avrsim_uart_rx_full(&R.sim)) {
+            R.rx_next = avr->cycle + byte_cycles;   /* simavr's FIFO is full: the byte would be lost */
+        } else if (R.rx_count && avr->cycle >= R.rx_next) {
             int last = R.rx_end[R.rx_head];
             avr_raise_irq(R.uart_in, R.rx[R.rx_head]);
             R.rx_head = (R.rx_head + 1) % RX_QUEUE_B;

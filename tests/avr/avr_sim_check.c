@@ -29,11 +29,12 @@
  *
  * With "formation" after BOARD (an image with paper 000's formation mode,
  * ROBOT_COORD) the robot is sent instead, at 0.30 s, a formation command
- * (ftb_formation_cmd_t: a line, robot 1 in slot 0, target robot 2), at
- * 0.60 s the target's state broadcast (robot 2 at (1000, 0) mm heading +x
- * at 60 mm/s) and at 2.10 s its next one (sent right after the 83-byte
- * command frame, the broadcast was not taken: frames back to back are
- * spaced here, as the radio's period spaces them): the robot then
+ * (ftb_formation_cmd_t: a line, robot 1 in slot 0, target robot 2) and
+ * right after it, back to back, the target's state broadcast (robot 2 at
+ * (1000, 0) mm heading +x at 60 mm/s), and at 2.10 s its next one. It must
+ * drive on the first (a status before 2.06 s with the motors driven): it
+ * once was lost, because simavr's UART FIFO overflowed (avrsim_uart_rx_full
+ * in sim/avrsim/avrsim.h; the bytes are now fed only when it has room). The robot then
  * runs coord_step() every tick (the target never comes near, so the slot
  * never stops it). The last status must show no task, nothing refused and
  * the motors driven, its broadcasts slot 0 and role follower; the stack
@@ -66,6 +67,7 @@ static int n_status, n_state, n_bad_frames, state_seq_ok = 1, last_seq = -1;
 static ftb_radio_msg_t last_state;   /* the robot's last state broadcast */
 static int formation;                /* the "formation" run (see above) */
 static ftb_robot_status_t last_status;
+static int drove_early;   /* a status before the target's second broadcast showed the motors driven */
 static int send_upto;          /* frames of wire[] the robot may be sent so far */
 static avr_t *the_avr;
 static avr_cycle_count_t frame_start_cycle;   /* when the frame being read began */
@@ -85,10 +87,10 @@ static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
     if (parser.ch == 1 && ftb_robot_status_t_decode(parser.buf, 0, parser.len, &last_status) == parser.len) {
         n_status++;
         last_status_cycle = frame_start_cycle;
+        if (last_status.utime < 2060000 && (last_status.duty_left_permille || last_status.duty_right_permille))
+            drove_early = 1;                    /* on the broadcast sent right after the command */
         if (last_status.utime == 260000)
-            send_upto = formation ? 1 : 2;         /* the formation command first */
-        else if (formation && last_status.utime == 560000)
-            send_upto = 2;                      /* then the target's broadcast */                      /* the task and the peer's broadcast */
+            send_upto = 2;                      /* the task or formation command, the peer's broadcast after it */
         else if (last_status.utime == (formation ? 2060000 : 860000))
             send_upto = 3;                      /* the fix for this status, or the target's next broadcast */
     } else if (parser.ch == 3 && ftb_radio_msg_t_decode(parser.buf, 0, parser.len, &m) == parser.len) {
@@ -177,7 +179,7 @@ int main(int argc, char **argv)
     /* until the state broadcast that follows the last status, at most 10 s */
     while (!(last_status.utime >= last_utime && n_state >= n_status) &&
            avr->cycle < (avr_cycle_count_t)10 * f_hz && state != cpu_Done && state != cpu_Crashed) {
-        if (sent_frame < send_upto && avr->cycle >= next_byte) {
+        if (sent_frame < send_upto && avr->cycle >= next_byte && !avrsim_uart_rx_full(&sim)) {
             avr_raise_irq(uart_in, wire[sent_frame][sent_byte]);
             if (++sent_byte == wire_len[sent_frame])
                 sent_frame++, sent_byte = 0;
@@ -220,6 +222,8 @@ int main(int argc, char **argv)
                            last_state.slot != 0 || last_state.role != FTB_RADIO_MSG_T_ROLE_FOLLOWER ||
                            last_state.formation != FTB_FORMATION_CMD_T_LINE))
         fail = "the last status and broadcast do not show a follower of slot 0 driving, nothing refused";
+    else if (formation && !drove_early)
+        fail = "the target's broadcast sent right after the formation command was not taken (no driving before 2.06 s)";
     else if (sim.step.n < 250 || sim.busy.max >= sim.tick_cycles)
         fail = "robot_step not measured every tick, or a tick's work takes the whole tick";
     else if (free_b - stack_b < STACK_MARGIN_B)

@@ -237,8 +237,17 @@ def n_runs(a, ns, out_dir, missed):
     with concurrent.futures.ProcessPoolExecutor(max_workers=a.jobs) as pool:   # reading a log is Python work: one process each
         for n in ns:
             k = a.seeds if n < 20 else a.seeds_large
-            res = list(pool.map(one_arena_random, [(n, s, a.shape, out_dir)
-                                                   for s in range(a.first_seed, a.first_seed + k)]))
+            res = []
+            for r in pool.map(one_arena_random, [(n, s, a.shape, out_dir)
+                                                 for s in range(a.first_seed, a.first_seed + k)]):
+                res.append(r)   # one line a seed as it ends (a 50-robot seed takes minutes)
+                print("    N=%d seed %d: %s as heard, %s by the truth (true |e| then up to %s), min separation "
+                      "%.1f mm, wall %.0f s, collisions: %d"
+                      % (n, r["seed"], "formed at %.1f s" % r["formed_heard_s"] if r["formed_heard_s"] is not None
+                         else "NOT formed", "formed at %.1f s" % r["formed_s"] if r["formed_s"] is not None
+                         else "NOT formed", "%.1f mm" % r["true_e_mm"] if r["true_e_mm"] is not None else "-",
+                         r["min_sep_mm"], r["wall_s"], r["contacts"]))
+                sys.stdout.flush()
             # formed as the robots know it (their broadcasts: their odometry); the truth beside it
             times = sorted(r["formed_heard_s"] for r in res if r["formed_heard_s"] is not None)
             true_e = [r["true_e_mm"] for r in res if r["true_e_mm"] is not None]

@@ -44,18 +44,23 @@ def object_cell(s, grid=(100, 100, 170)):
     return int(math.floor((x - ox) / cell - 0.5)), int(math.floor((y - oy) / cell))
 
 
-def test_drill():
-    """S003-1's Drill, the camera the command center's only position source: the object ends in the corner cells (0..1, 6), zero cell conflicts, zero contacts."""
-    rc, out, err, run_dir, s = run(os.path.join(ROOT, "scenarios", "paper003_drill.yaml"))
-    check(rc == 0 and s is not None and s["result"] == "ok", "Drill run exits 0 (%d) %s" % (rc, err.strip()[-400:]))
-    if not s:
-        return
+def check_drill_verdict(s):
+    """The Drill's verdict from summary.json: the object on its corner cells, no cell conflict, no contact."""
     v = s["validator"]
     check(object_cell(s) == (0, 6), "the object ends on cells (0..1, 6), the corner: its left cell %s, centre %s mm"
           % (object_cell(s), s["objects"][0]["end_mm"]))
     check(v["cell_conflicts"] == 0, "zero cell conflicts (%s)" % v["cell_conflicts"])
     check(v["robot_robot_contacts"] == 0 and v["robot_wall_contacts"] == 0,
           "zero robot-robot (%d) and robot-wall (%d) contacts" % (v["robot_robot_contacts"], v["robot_wall_contacts"]))
+
+
+def test_drill():
+    """S003-1's Drill, the camera the command center's only position source: the object ends in the corner cells (0..1, 6), zero cell conflicts, zero contacts."""
+    rc, out, err, run_dir, s = run(os.path.join(ROOT, "scenarios", "paper003_drill.yaml"))
+    check(rc == 0 and s is not None and s["result"] == "ok", "Drill run exits 0 (%d) %s" % (rc, err.strip()[-400:]))
+    if not s:
+        return
+    check_drill_verdict(s)
     done = re.search(r"drill: done at ([\d.]+) s: (\d+) commands \((\d+) heading trims\)", err)
     check(done is not None and int(done.group(2)) - 2 * int(done.group(3)) == 26,
           "the command center reports the Drill done: 26 commands (3 + 4 + 5 moves, 6 turns, 3 x 2 + 2 pushes) and "
@@ -78,12 +83,7 @@ def test_drill_avr():
     check(rc == 0 and s is not None and s["result"] == "ok", "the three-AVR Drill exits 0 (%d) %s" % (rc, err.strip()[-400:]))
     if not s:
         return
-    v = s["validator"]
-    check(object_cell(s) == (0, 6), "the object ends on cells (0..1, 6): its left cell %s, centre %s mm"
-          % (object_cell(s), s["objects"][0]["end_mm"]))
-    check(v["cell_conflicts"] == 0 and v["robot_robot_contacts"] == 0 and v["robot_wall_contacts"] == 0,
-          "zero cell conflicts (%d), robot-robot (%d) and robot-wall (%d) contacts"
-          % (v["cell_conflicts"], v["robot_robot_contacts"], v["robot_wall_contacts"]))
+    check_drill_verdict(s)
     err_all = err + (open(os.path.join(run_dir, "stderr.txt")).read() if run_dir else "")
     steps = dict(re.findall(r"^(R\d\d): AVR atmega16 .*robot_step: worst (\d+) cycles", err_all, re.M))
     check(sorted(steps) == ["R01", "R02", "R03"] and all(0 < int(c) < 73728 for c in steps.values()),

@@ -35,7 +35,7 @@ CC       ?= gcc
 HOST_CFLAGS := -std=c99 -Wall -Wextra -Werror -Wno-format-truncation -O2 -g -D_DEFAULT_SOURCE -MMD -MP \
                -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Icommon -Isim/arena -Ihost/planner -Ihost/robot \
                -I$(BUILD)/lcmtypes/c -I$(BUILD)/proto
-HOST_LDLIBS := -lode -llcm -lyaml -lm
+HOST_LDLIBS := -lode -llcm -lsodium -lyaml -lm
 
 # ---- run settings (make sim ...) ----
 SCENARIO ?= scenarios/default.yaml
@@ -79,10 +79,11 @@ OBJ = $(patsubst %.c,$(BUILD)/obj/%.o,$(1))
 $(BUILD)/obj/%.o: %.c $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(HOST_CFLAGS) -c $< -o $@
-# lcm-gen's C is not ours: compile it without -Werror
-$(BUILD)/obj/$(BUILD)/lcmtypes/c/%.o: $(BUILD)/lcmtypes/c/%.c $(LCM_STAMP)
+# lcm-gen's C is not ours: compile it without -Werror. Its publish functions
+# sign what they send (common/bus_auth.h): lcm_publish is bus_auth_publish there.
+$(BUILD)/obj/$(BUILD)/lcmtypes/c/%.o: $(BUILD)/lcmtypes/c/%.c $(LCM_STAMP) common/bus_auth.h
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O2 -g -I$(BUILD)/lcmtypes/c -c $< -o $@
+	$(CC) -std=c99 -O2 -g -Dlcm_publish=bus_auth_publish -I$(BUILD)/lcmtypes/c -c $< -o $@
 
 $(BUILD)/lib/libcore.a:     $(call OBJ,$(CORE_SRC))
 $(BUILD)/lib/libcommon.a:   $(call OBJ,$(COMMON_SRC))
@@ -94,7 +95,9 @@ $(BUILD)/lib/%.a:
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
 
-HOST_LIBS := $(BUILD)/lib/libplanner.a $(BUILD)/lib/libcommon.a $(BUILD)/lib/libsim.a $(BUILD)/lib/libcore.a $(BUILD)/lib/libproto.a $(BUILD)/lib/liblcmtypes.a
+# libcommon.a again last: the generated types' publish functions call its bus_auth_publish
+HOST_LIBS := $(BUILD)/lib/libplanner.a $(BUILD)/lib/libcommon.a $(BUILD)/lib/libsim.a $(BUILD)/lib/libcore.a $(BUILD)/lib/libproto.a \
+             $(BUILD)/lib/liblcmtypes.a $(BUILD)/lib/libcommon.a
 
 -include mk/host.mk
 -include mk/avr.mk
@@ -174,7 +177,7 @@ export: $(LCM_STAMP) ## write LOG as CSV, one file per channel, into its run fol
 	$(need-log)
 	@python3 tools/log/export.py $(LOG)
 
-bench: build $(BUILD)/bin/bench-physics $(BUILD)/bin/bench-kinematic ## speed benchmark: realtime factor, where the time per tick goes, kinematic vs ODE per robot-tick
+bench: build $(BUILD)/bin/bench-physics $(BUILD)/bin/bench-kinematic $(BUILD)/bin/bench-auth ## speed benchmark: realtime factor, where the time per tick goes, kinematic vs ODE per robot-tick
 	@python3 tools/bench/bench.py
 	@taskset -c 0 $(BUILD)/bin/bench-kinematic
 

@@ -1,15 +1,19 @@
 /* bus_filter: see bus_filter.h. */
 #include "bus_filter.h"
 
+#include <arpa/inet.h>
 #include <dirent.h>
+#include <ifaddrs.h>
 #include <linux/filter.h>
 #include <netinet/in.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/socket.h>
 
 #include "bus.h"
+#include "bus_auth.h"
 
 #define LC02        0x4c433032u   /* "LC02": an LCM short message */
 #define CHANNEL_AT  16            /* offset of the channel name: UDP header 8, magic 4, sequence 4 */
@@ -22,7 +26,7 @@ typedef struct {
 
 /* The process's subscriptions (host side; one bus per process). */
 static pattern_t subs[BUS_FILTER_MAX_PATTERNS];
-static int n_subs, open_bus, active;
+static int n_subs, open_bus, active, sources, attached_open;
 
 /* "SIM_TICK" -> exact, "STATUS_R.*" -> prefix STATUS_R; 0, or -1 if the
  * pattern is another regular expression. */
@@ -122,18 +126,84 @@ static int match_len(size_t len)
     return (int)(2 + 2 * words + (len % 4 != 0));
 }
 
-/* The program: not LC02 -> pass; a pattern matches -> pass; else drop.
- * Returns its length, or -1 if it would not fit. */
-static int compile(struct sock_filter *c, int max)
+/* The sources we take packets from: 127.0.0.0/8 and this host's own
+ * addresses (a looped-back multicast packet carries its outgoing
+ * interface's), plus FTB_BUS_PEERS ("10.231.1.2,10.231.1.1"); n_src -1:
+ * FTB_BUS_PEERS=any, every source (the opt-in mode over several hosts). */
+#define MAX_SOURCES 32
+static uint32_t src[MAX_SOURCES];   /* host order */
+static int n_src = -2;              /* -2: not read yet */
+
+static void add_source(uint32_t a)
+{
+    for (int k = 0; k < n_src; k++)
+        if (src[k] == a)
+            return;
+    if (n_src < MAX_SOURCES)
+        src[n_src++] = a;
+}
+
+static void read_sources(void)
+{
+    const char *peers = getenv("FTB_BUS_PEERS");
+    n_src = 0;
+    if (peers && !strcmp(peers, "any")) {
+        n_src = -1;
+        return;
+    }
+    struct ifaddrs *ifs = NULL;
+    if (getifaddrs(&ifs) == 0) {
+        for (struct ifaddrs *i = ifs; i; i = i->ifa_next)
+            if (i->ifa_addr && i->ifa_addr->sa_family == AF_INET)
+                add_source(ntohl(((const struct sockaddr_in *)(const void *)i->ifa_addr)->sin_addr.s_addr));
+        freeifaddrs(ifs);
+    }
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", peers ? peers : "");
+    for (char *t = strtok(buf, ", "); t; t = strtok(NULL, ", ")) {
+        struct in_addr a;
+        if (inet_pton(AF_INET, t, &a) == 1)
+            add_source(ntohl(a.s_addr));
+        else
+            fprintf(stderr, "bus: FTB_BUS_PEERS: '%s' is not an IPv4 address: ignored\n", t);
+    }
+}
+
+/* The source check: an IPv4 source of ours -> on to `at + len`, else drop. */
+static int emit_sources(struct sock_filter *c, int at)
+{
+    if (n_src < 0)
+        return at;
+    int start = at, len = 1 + n_src + 3;   /* load, one test per address, mask, 127/8, drop */
+    c[at++] = (struct sock_filter)BPF_STMT(BPF_LD | BPF_W | BPF_ABS, (uint32_t)(SKF_NET_OFF + 12));
+    for (int k = 0; k < n_src; k++, at++)
+        c[at] = (struct sock_filter)BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, src[k], (uint8_t)(start + len - at - 1), 0);
+    c[at++] = (struct sock_filter)BPF_STMT(BPF_ALU | BPF_AND | BPF_K, 0xff000000u);
+    c[at] = (struct sock_filter)BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, 0x7f000000u, 1, 0);
+    at++;
+    c[at++] = (struct sock_filter)BPF_STMT(BPF_RET | BPF_K, 0);   /* another host: drop */
+    return at;
+}
+
+/* The program: a source that is not ours -> drop (unless FTB_BUS_PEERS=any);
+ * then, if channels: not LC02 -> pass; a pattern matches -> pass; else
+ * drop (channels 0: pass). Returns its length, or -1 if it would not fit. */
+static int compile(struct sock_filter *c, int max, int channels)
 {
     static pattern_t pats[BUS_FILTER_MAX_PATTERNS + 1];
-    int n = effective(pats), len = 3;
+    if (n_src == -2)
+        read_sources();
+    int n = channels ? effective(pats) : 0, len = 3 + (n_src < 0 ? 0 : 4 + n_src);
     for (int k = 0; k < n; k++)
         len += match_len(strlen(pats[k].text) + !pats[k].prefix) + 1;
     len += 1;
     if (len > max)
         return -1;
-    int at = 0;
+    int at = emit_sources(c, 0);
+    if (!channels) {
+        c[at++] = (struct sock_filter)BPF_STMT(BPF_RET | BPF_K, 0xffffffffu);
+        return at;
+    }
     c[at++] = (struct sock_filter)BPF_STMT(BPF_LD | BPF_W | BPF_ABS, 8);
     c[at++] = (struct sock_filter)BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, LC02, 1, 0);
     c[at++] = (struct sock_filter)BPF_STMT(BPF_RET | BPF_K, 0xffffffffu);   /* not a short message: pass */
@@ -174,37 +244,84 @@ static int attach(const struct sock_fprog *prog)
     return done;
 }
 
+typedef struct {
+    lcm_msg_handler_t handler;
+    void *user;
+} checked_t;
+
+static bus_drop_hook_t drop_hook;
+static void *drop_user;
+
+void bus_set_drop_hook(bus_drop_hook_t hook, void *user)
+{
+    drop_hook = hook;
+    drop_user = user;
+}
+
+/* Every subscription's first step: the signature, owner and replay check
+ * (bus_auth.h); the handler gets the payload alone. */
+static void on_checked(const lcm_recv_buf_t *rb, const char *channel, void *user)
+{
+    const checked_t *c = user;
+    bus_auth_msg_t m;
+    char why[160];
+    uint64_t rx = (uint64_t)rb->recv_utime ^ ((uint64_t)(uintptr_t)rb->data << 20);
+    bus_auth_status_t st = bus_auth_accept(channel, rb->data, rb->data_size, rx, &m, why, sizeof why);
+    if (st != BUS_AUTH_OK) {
+        if (drop_hook) {
+            drop_hook(drop_user, channel, bus_auth_reason(st), why);
+        } else {
+            char text[200];
+            snprintf(text, sizeof text, "%s: %s", bus_auth_reason(st), why);
+            bus_reject(bus_auth_who(), channel, text);
+        }
+        return;
+    }
+    lcm_recv_buf_t payload = *rb;
+    payload.data_size = (uint32_t)m.payload_len;
+    c->handler(&payload, channel, c->user);
+}
+
 lcm_subscription_t *bus_subscribe(lcm_t *lcm, const char *channel, lcm_msg_handler_t handler, void *user)
 {
-    lcm_subscription_t *s = lcm_subscribe(lcm, channel, handler, user);
+    checked_t *c = malloc(sizeof *c);   /* lives as long as the subscription: the process */
+    if (!c)
+        return NULL;
+    *c = (checked_t){ handler, user };
+    lcm_subscription_t *s = lcm_subscribe(lcm, channel, on_checked, c);
     const char *e = getenv("FTB_BUS_FILTER");
-    if (!s || open_bus || (e && !strcmp(e, "0")))
+    if (!s || lcm_get_fileno(lcm) < 0)
         return s;
+    if (e && !strcmp(e, "0"))
+        open_bus = 1;          /* channels off by request; the source check stays */
     pattern_t p;
-    if (parse(channel, &p) == 0)
+    if (!open_bus && parse(channel, &p) == 0)
         for (int k = 0; k < n_subs; k++)
             if (covers(&subs[k], &p))
                 return s;      /* already passed (another robot's FORMATION_CMD) */
-    if (n_subs == BUS_FILTER_MAX_PATTERNS || parse(channel, &subs[n_subs]) < 0) {
-        open_bus = 1;          /* a pattern we cannot compile: everything passes */
-        if (active)
-            attach(NULL);
-        active = 0;
-        return s;
-    }
-    n_subs++;
+    if (!open_bus && (n_subs == BUS_FILTER_MAX_PATTERNS || parse(channel, &subs[n_subs]) < 0))
+        open_bus = 1;          /* a pattern we cannot compile: every channel passes */
+    else if (!open_bus)
+        n_subs++;
+    else if (attached_open)
+        return s;              /* the source check alone is on already */
     static struct sock_filter code[MAX_INSNS];
-    int n = compile(code, MAX_INSNS);
-    if (n < 0 || lcm_get_fileno(lcm) < 0) {
+    int n = open_bus ? -1 : compile(code, MAX_INSNS, 1);
+    if (n < 0) {
         open_bus = 1;
-        if (active)
-            attach(NULL);
-        active = 0;
-        return s;
+        n = compile(code, MAX_INSNS, 0);
     }
     struct sock_fprog prog = { (unsigned short)n, code };
-    active = attach(&prog) > 0;
+    int done = attach(&prog) > 0;
+    active = done && !open_bus;
+    sources = done && n_src >= 0;
+    attached_open = done && open_bus;
     return s;
+}
+
+int bus_filter_sources(void)
+{
+    return sources;
 }
 
 int bus_filter_active(void)

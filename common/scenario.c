@@ -33,15 +33,15 @@ int scenario_grid_cfg(const scenario_t *s, grid_cfg_t *g)
     return 1;
 }
 
-void scenario_commanded_end(const scenario_t *s, const scn_robot_t *r, double *x_mm, double *y_mm,
-                            double *theta_rad)
+void scenario_commanded_after(const scenario_t *s, const scn_robot_t *r, int n_tasks, double *x_mm, double *y_mm,
+                              double *theta_rad)
 {
     double x = r->x_mm, y = r->y_mm, th = r->theta_rad;
     grid_cfg_t g;
     grid_pose_t pose;
     int grid = r->n_tasks > 0 && r->tasks[0].kind == SCN_TASK_GRID && scenario_grid_cfg(s, &g) &&
                grid_pose_from_world(&g, (float)x, (float)y, (float)th, &pose) == 0;
-    for (int i = 0; i < r->n_tasks; i++) {
+    for (int i = 0; i < n_tasks && i < r->n_tasks; i++) {
         const scn_task_t *t = &r->tasks[i];
         if (t->kind == SCN_TASK_STRAIGHT) {
             x += t->value * cos(th);
@@ -128,4 +128,10 @@ void scenario_footprint(const scenario_t *s, double *centre_back_mm, double *rad
     double half_w = fmax(0.5 * m->chassis_width_mm, 0.5 * (m->wheel_base_mm + m->wheel_width_mm));
     *centre_back_mm = 0.5 * (back - front);
     *radius_mm = hypot(0.5 * (back + front), half_w);
+}
+
+void scenario_commanded_end(const scenario_t *s, const scn_robot_t *r, double *x_mm, double *y_mm,
+                            double *theta_rad)
+{
+    scenario_commanded_after(s, r, r->n_tasks, x_mm, y_mm, theta_rad);
 }

@@ -136,6 +136,9 @@ int scenario_robot_index(const scenario_t *s, int id);
  * tasks: the centre of the last cell, facing the last grid direction). */
 void scenario_commanded_end(const struct scenario *s, const scn_robot_t *r, double *x_mm, double *y_mm,
                             double *theta_rad);
+/* The same after its first n_tasks tasks (the verdict confirms each, sim/arena/confirm.h). */
+void scenario_commanded_after(const struct scenario *s, const scn_robot_t *r, int n_tasks, double *x_mm,
+                              double *y_mm, double *theta_rad);
 
 /* The firmware's grid configuration of s's grid section; 0 if it has none. */
 int scenario_grid_cfg(const struct scenario *s, grid_cfg_t *g);

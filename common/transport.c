@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "bus.h"
+#include "bus_auth.h"
 #include "bus_filter.h"
 
 #define TX_MAX_SUBS    4096   /* subscriptions of one transport */
@@ -167,7 +168,7 @@ static const tx_chan_t *chan_of(tx_t *t, const char *channel)
 int tx_publish(tx_t *t, const char *channel, const void *data, int len)
 {
     if (t->lcm)
-        return lcm_publish(t->lcm, channel, data, (unsigned)len) == 0 ? 0 : -1;
+        return bus_auth_publish(t->lcm, channel, data, (unsigned)len) == 0 ? 0 : -1;   /* signed */
     if (t->log) {
         lcm_eventlog_event_t ev = { .eventnum = t->events, .timestamp = t->utime,
                                     .channellen = (int32_t)strlen(channel), .datalen = len,

@@ -5,7 +5,8 @@
  * layouts:
  *   tx_lcm(lcm)    the bus: tx_subscribe() is bus_subscribe() (with its
  *                  socket filter and a queue of the given depth), and
- *                  tx_publish() is lcm_publish(); each process then waits in
+ *                  tx_publish() is bus_auth_publish() (lcm_publish() with the
+ *                  run's signature, bus_auth.h); each process then waits in
  *                  lcm_handle_timeout() as before.
  *   tx_inproc()    one process (sim/batch): tx_publish() calls every handler
  *                  whose pattern matches the channel at once, in the order

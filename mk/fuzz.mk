@@ -12,16 +12,16 @@ FUZZ_CFLAGS := -std=c99 -O1 -g -D_DEFAULT_SOURCE -fsanitize=address,undefined -f
 FUZZ_LCM_C := $(LCM_C)
 FUZZ_CORE  := $(CORE_SRC)
 
-FUZZ_LOADER_SRC := $(filter-out common/participant.c common/bus_filter.c common/transport.c,$(COMMON_SRC))   # the LCM-free part of common/
+FUZZ_LOADER_SRC := $(filter-out common/participant.c common/bus_filter.c common/transport.c common/bus_auth.c,$(COMMON_SRC))   # the LCM-free part of common/
 $(FUZZ_DIR)/fuzz_scenario: tests/fuzz/fuzz_scenario.c tests/fuzz/driver.c $(FUZZ_LOADER_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) -lyaml -lm -o $@
 $(FUZZ_DIR)/fuzz_radio: tests/fuzz/fuzz_radio.c tests/fuzz/driver.c $(SHELL_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
-$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/bus.c common/bus_filter.c common/transport.c $(FUZZ_CORE) $(LCM_STAMP)
+$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/bus.c common/bus_filter.c common/transport.c common/bus_auth.c $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(FUZZ_CFLAGS) -Ihost/robot $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
+	$(CC) $(FUZZ_CFLAGS) -Ihost/robot $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lsodium -lm -o $@
 $(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c proto/avr_frame.c
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $^ -o $@
@@ -30,7 +30,7 @@ FUZZ_CC_SRC := $(filter-out host/cc/main.c,$(wildcard host/cc/*.c))
 $(FUZZ_DIR)/fuzz_cc: tests/fuzz/fuzz_cc.c tests/fuzz/driver.c $(FUZZ_CC_SRC) $(COMMON_SRC) $(PLANNER_SRC) $(FUZZ_CORE) \
                      $(LCM_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(FUZZ_CFLAGS) -Ihost/cc -Ihost/planner $(filter %.c,$^) $(LCM_C) -w -llcm -lyaml -lm -o $@
+	$(CC) $(FUZZ_CFLAGS) -Ihost/cc -Ihost/planner $(filter %.c,$^) $(LCM_C) -w -llcm -lsodium -lyaml -lm -o $@
 $(FUZZ_DIR)/seeds/relay.bin: tests/fuzz/relay_seed.py $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	python3 tests/fuzz/relay_seed.py $(BUILD)/lcmtypes/python > $@
@@ -51,14 +51,19 @@ $(FUZZ_DIR)/fuzz_relay: tests/fuzz/fuzz_relay.c tests/fuzz/driver.c firmware/rel
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Ifirmware/relay -I$(BUILD)/proto -DAVR_FRAME_MAX_PAYLOAD=255 -Wno-type-limits $(filter %.c,$^) -o $@
 
+# the signature check of every received message (common/bus_auth.c)
+$(FUZZ_DIR)/fuzz_bus_auth: tests/fuzz/fuzz_bus_auth.c tests/fuzz/driver.c common/bus_auth.c
+	@mkdir -p $(dir $@)
+	$(CC) $(FUZZ_CFLAGS) $^ -llcm -lsodium -o $@
+
 FUZZ_BINS := $(FUZZ_DIR)/fuzz_relay $(FUZZ_DIR)/fuzz_scenario $(FUZZ_DIR)/fuzz_radio $(FUZZ_DIR)/fuzz_sim_tick \
-             $(FUZZ_DIR)/fuzz_avr_frame $(FUZZ_DIR)/fuzz_cc
+             $(FUZZ_DIR)/fuzz_avr_frame $(FUZZ_DIR)/fuzz_cc $(FUZZ_DIR)/fuzz_bus_auth
 
 # the arena's handlers of SIM_ACK_* and RADIO_R* (sim/arena/acks.c, medium.c), on ODE;
 # it links the whole arena library, so every generated type
 $(FUZZ_DIR)/fuzz_arena: tests/fuzz/fuzz_arena.c tests/fuzz/driver.c $(SIMLIB_SRC) $(COMMON_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(FUZZ_CFLAGS) -Isim/arena $(filter %.c,$^) $(LCM_C) -w -lode -llcm -lyaml -lm -o $@
+	$(CC) $(FUZZ_CFLAGS) -Isim/arena $(filter %.c,$^) $(LCM_C) -w -lode -llcm -lsodium -lyaml -lm -o $@
 FUZZ_BINS += $(FUZZ_DIR)/fuzz_arena
 define fuzz_run
 	$(FUZZ_DIR)/fuzz_scenario $(1) scenarios/*.yaml tests/integration/scenarios/*.yaml tests/integration/bad/*.yaml
@@ -67,6 +72,8 @@ define fuzz_run
 	$(FUZZ_DIR)/fuzz_avr_frame $(1) $(FUZZ_DIR)/seeds/frame.bin
 	$(FUZZ_DIR)/fuzz_relay $(1) $(FUZZ_DIR)/seeds/frame.bin $(FUZZ_DIR)/seeds/relay.bin
 	$(FUZZ_DIR)/fuzz_cc $(1) $(FUZZ_DIR)/seeds/cc.bin
+	$(FUZZ_DIR)/fuzz_bus_auth $(1) $(FUZZ_DIR)/seeds/sim_tick.bin $(FUZZ_DIR)/seeds/task.bin
+	python3 tests/fuzz/fuzz_viewer_request.py $(1)
 	$(FUZZ_DIR)/fuzz_arena $(1) $(FUZZ_DIR)/seeds/radio.bin tests/integration/scenarios/radio.yaml
 endef
 

@@ -19,6 +19,7 @@ $(BIN)/sim002: $(call OBJ,tools/sim002.c) $(HOST_LIBS)
 $(BIN)/bench-kinematic: $(call OBJ,tools/bench/bench_kinematic.c) $(HOST_LIBS)
 $(BIN)/sim000: $(call OBJ,tools/sim000.c) $(HOST_LIBS)
 $(BIN)/formation-cmd: $(call OBJ,tools/launch/formation_cmd.c) $(HOST_LIBS)
+$(BIN)/bench-auth: $(call OBJ,tools/bench/bench_auth.c) $(HOST_LIBS)
 $(BIN)/%:
 	@mkdir -p $(dir $@)
 	$(CC) $(filter %.o,$^) $(HOST_LIBS) $(HOST_LDLIBS) -o $@

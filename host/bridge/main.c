@@ -7,11 +7,18 @@
  *       --uart-pty): its STATUS and state-broadcast frames are published on
  *       STATUS_Rnn / RADIO_Rnn; TASK_Rnn, POSE_FIX_Rnn, FORMATION_CMD and
  *       the other robots' RADIO_Rmm go down the line as frames.
- *   --udp PORT                      any number of robots on Wi-Fi (an
- *       ESP8266 as the robot's modem, docs/hardware.md): each datagram is
- *       one frame, the same bytes as on a cable; a robot is known by the
- *       robot_id of its statuses (from_id of its broadcasts) and is sent its
- *       frames at the address it last spoke from.
+ *   --udp PORT --robot ID=ADDR[:PORT] ...   robots on Wi-Fi (an ESP8266
+ *       as the robot's modem, docs/hardware.md): each datagram is one
+ *       frame, the same bytes as on a cable. The socket is bound to
+ *       127.0.0.1 unless --bind names another address (the Wi-Fi one for
+ *       real robots). A datagram is taken only for a robot given with
+ *       --robot, and only from that robot's address (and port, if given):
+ *       its statuses' robot_id (from_id of its broadcasts) must be that
+ *       robot, so the first host to claim an id cannot take it over. It is
+ *       sent its frames at the address it last spoke from.
+ *
+ * What the bridge publishes is signed for the robots behind it
+ * (bus_auth.h): as Rnn for one robot, Raa-Rbb for several.
  *
  * Pacing (both ways of the robot's UART): one frame at a time down to a
  * robot, and then one robot tick (10 ms) of quiet before the next, so the
@@ -26,6 +33,7 @@
  * device, socket or LCM error.
  */
 #include <errno.h>
+#include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <signal.h>
@@ -39,25 +47,30 @@
 
 #include "avr_frame.h"
 #include "bus.h"
+#include "bus_auth.h"
 #include "bus_filter.h"
 #include "ftb_radio_msg_t.h"
 #include "ftb_robot_status_t.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
 #include "serial_line.h"
 
-#define MAX_ID 99
+#define MAX_ID 255
 #define QUEUE 16              /* frames waiting per robot */
 #define QUIET_MS 10           /* after a frame: one robot tick */
 
 static const char USAGE[] =
-    "usage: serial-bridge (--device PATH --baud B --id N | --udp PORT) [--lcm URL] [--quiet]\n"
+    "usage: serial-bridge (--device PATH --baud B --id N | --udp PORT [--bind ADDR] --robot ID=ADDR[:PORT]...)\n"
+    "                     [--lcm URL] [--quiet]\n"
     "Real robots on the bus: the AVR frame protocol (avr_frame.h) on a serial line or in UDP\n"
     "datagrams <-> STATUS_Rnn, RADIO_Rnn (from the robot) and TASK_Rnn, POSE_FIX_Rnn, RADIO_Rmm\n"
     "(to it). One frame at a time to a robot, 10 ms of quiet after each.\n"
     "  --device PATH   serial device (/dev/ttyUSB0, a pty), 8N1 raw\n"
     "  --baud B        its speed: 9600, 19200, 38400 (the firmware's), 57600, 115200\n"
-    "  --id N          the robot on that line (1..99)\n"
-    "  --udp PORT      instead: listen for robots' datagrams on UDP PORT (all addresses)\n"
+    "  --id N          the robot on that line (1..255)\n"
+    "  --udp PORT      instead: listen for robots' datagrams on UDP PORT\n"
+    "  --bind ADDR     the address to listen on (default 127.0.0.1: this host only)\n"
+    "  --robot ID=ADDR[:PORT]  robot ID speaks from ADDR (and PORT): datagrams for it from\n"
+    "                  anywhere else are refused; repeat for each robot (at least one)\n"
     "  --lcm URL       LCM provider URL (default: LCM_DEFAULT_URL, else LCM's default)\n"
     "  --quiet         no line per robot heard first, no totals at the end\n"
     "Exit status: 0 on SIGINT/SIGTERM or a hang-up of the device, 2 bad arguments, 3 device,\n"
@@ -70,6 +83,9 @@ typedef struct {
     double next_s;                 /* no frame before this wall time */
     int known;                     /* UDP: we heard it (addr is valid) */
     struct sockaddr_in addr;
+    int allowed;                   /* UDP: given with --robot */
+    struct in_addr allow_addr;     /* its address */
+    uint16_t allow_port;           /* and port (network order), 0: any */
     avr_frame_parser_t parser;     /* its bytes (serial: the line) */
     long up, down, dropped;        /* frames to the bus, to the robot, lost on a full queue */
 } link_t;
@@ -80,6 +96,7 @@ static struct {
     int udp, id, baud, quiet;
     link_t r[MAX_ID + 1];
     long bad;                      /* frames with a bad checksum, unknown channel or robot */
+    long refused;                  /* datagrams for a robot from an address not its own */
 } B;
 
 static volatile sig_atomic_t stop;
@@ -94,7 +111,9 @@ static int channel_id(const char *channel, hal_channel_t *ch)
         *ch = HAL_CH_##name;                                                                     \
         return 0;                                                                                \
     }                                                                                            \
-    if (strncmp(channel, prefix, sizeof prefix - 1) == 0 && strlen(channel) == sizeof prefix + 1) { \
+    if (strncmp(channel, prefix, sizeof prefix - 1) == 0 && strlen(channel) >= sizeof prefix + 1 &&  \
+        strlen(channel) <= sizeof prefix + 2 &&                                                  \
+        strspn(channel + sizeof prefix - 1, "0123456789") == strlen(channel) - (sizeof prefix - 1)) { \
         int n = atoi(channel + sizeof prefix - 1);                                               \
         *ch = HAL_CH_##name;                                                                     \
         return n >= 1 && n <= MAX_ID ? n : -1;                                                   \
@@ -150,6 +169,18 @@ static void on_frame(int id, const avr_frame_parser_t *p, const struct sockaddr_
         }
         if (id < 0)
             id = said;
+        if (from && id >= 1 && id <= MAX_ID &&
+            (!B.r[id].allowed || from->sin_addr.s_addr != B.r[id].allow_addr.s_addr ||
+             (B.r[id].allow_port && from->sin_port != B.r[id].allow_port))) {
+            if (B.refused++ == 0) {   /* the first; the rest are counted (the account at the end) */
+                char a[INET_ADDRSTRLEN];
+                inet_ntop(AF_INET, &from->sin_addr, a, sizeof a);
+                fprintf(stderr, "serial-bridge: a frame for R%02d from %s:%d refused: %s\n", id, a,
+                        ntohs(from->sin_port), B.r[id].allowed ? "not the address --robot gives it"
+                                                              : "no --robot gives that robot");
+            }
+            return;
+        }
         if (id >= 1 && id <= MAX_ID && said == id) {
             link_t *r = &B.r[id];
             if (from) {
@@ -160,7 +191,7 @@ static void on_frame(int id, const avr_frame_parser_t *p, const struct sockaddr_
             }
             char name[24];
             snprintf(name, sizeof name, "%s%02d", p->ch == HAL_CH_STATUS ? "STATUS_R" : "RADIO_R", id);
-            lcm_publish(B.lcm, name, p->buf, p->len);
+            bus_auth_publish(B.lcm, name, p->buf, p->len);
             r->up++;
             return;
         }
@@ -190,13 +221,16 @@ static void send_due(double t)
     }
 }
 
-static int open_udp(int port)
+static int open_udp(int port, const char *bind_addr)
 {
-    struct sockaddr_in a = { .sin_family = AF_INET, .sin_port = htons((uint16_t)port),
-                             .sin_addr.s_addr = htonl(INADDR_ANY) };
+    struct sockaddr_in a = { .sin_family = AF_INET, .sin_port = htons((uint16_t)port) };
+    if (inet_pton(AF_INET, bind_addr, &a.sin_addr) != 1) {
+        fprintf(stderr, "serial-bridge: --bind %s: not an IPv4 address\n", bind_addr);
+        return -1;
+    }
     int fd = socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK, 0);
     if (fd < 0 || bind(fd, (struct sockaddr *)&a, sizeof a) != 0) {
-        fprintf(stderr, "serial-bridge: --udp %d: %s\n", port, strerror(errno));
+        fprintf(stderr, "serial-bridge: --udp %d --bind %s: %s\n", port, bind_addr, strerror(errno));
         return -1;
     }
     return fd;
@@ -209,10 +243,41 @@ static int bad_usage(const char *what)
     return 2;
 }
 
+/* "ID=ADDR[:PORT]" into B.r[ID]; 0, or -1 */
+static int allow_robot(const char *v)
+{
+    char addr[64];
+    int id = 0, used = 0, p = 0;
+    if (sscanf(v, "%d=%63[0-9.]%n", &id, addr, &used) != 2 || id < 1 || id > MAX_ID)
+        return -1;
+    if (v[used] == ':' && (sscanf(v + used + 1, "%d", &p) != 1 || p < 1 || p > 65535))
+        return -1;
+    if ((v[used] && v[used] != ':') || inet_pton(AF_INET, addr, &B.r[id].allow_addr) != 1)
+        return -1;
+    B.r[id].allowed = 1;
+    B.r[id].allow_port = htons((uint16_t)p);
+    return 0;
+}
+
+/* what we publish is signed as the robots behind us: Rnn, or Raa-Rbb */
+static void sender_name(char *name, size_t len)
+{
+    int lo = 0, hi = 0;
+    for (int id = 1; id <= MAX_ID; id++)
+        if (B.udp ? B.r[id].allowed : id == B.id) {
+            lo = lo ? lo : id;
+            hi = id;
+        }
+    if (lo == hi)
+        snprintf(name, len, "R%02d", lo);
+    else
+        snprintf(name, len, "R%02d-R%02d", lo, hi);
+}
+
 int main(int argc, char **argv)
 {
-    const char *device = NULL, *url = getenv("LCM_DEFAULT_URL");
-    int port = 0;
+    const char *device = NULL, *url = getenv("LCM_DEFAULT_URL"), *bind_addr = "127.0.0.1";
+    int port = 0, n_allowed = 0;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
@@ -232,6 +297,12 @@ int main(int argc, char **argv)
             port = atoi(v), i++;
         } else if (strcmp(a, "--lcm") == 0) {
             url = v, i++;
+        } else if (strcmp(a, "--bind") == 0) {
+            bind_addr = v, i++;
+        } else if (strcmp(a, "--robot") == 0) {
+            if (allow_robot(v))
+                return bad_usage("--robot: ID=ADDR or ID=ADDR:PORT, ID 1..255, ADDR an IPv4 address");
+            n_allowed++, i++;
         } else {
             return bad_usage("unknown option");
         }
@@ -242,8 +313,14 @@ int main(int argc, char **argv)
     if (B.udp && (port < 1 || port > 65535))
         return bad_usage("--udp: a port 1..65535");
     if (!B.udp && (!serial_line_baud_ok(B.baud) || B.id < 1 || B.id > MAX_ID))
-        return bad_usage("--baud one of 9600 19200 38400 57600 115200, --id 1..99");
-    B.fd = B.udp ? open_udp(port) : serial_line_open("serial-bridge", device, B.baud);
+        return bad_usage("--baud one of 9600 19200 38400 57600 115200, --id 1..255");
+    if (B.udp && n_allowed == 0)
+        return bad_usage("--udp: give each robot's address with --robot ID=ADDR[:PORT]");
+    char sender[16];
+    sender_name(sender, sizeof sender);
+    if (bus_auth_start(sender, "serial-bridge"))
+        return 2;
+    B.fd = B.udp ? open_udp(port, bind_addr) : serial_line_open("serial-bridge", device, B.baud);
     if (B.fd < 0)
         return 3;
     B.lcm = lcm_create(url);
@@ -306,7 +383,8 @@ int main(int argc, char **argv)
         for (int id = 1; id <= MAX_ID; id++)
             if (B.r[id].up || B.r[id].down || B.r[id].dropped)
                 fprintf(stderr, "serial-bridge: R%02d: %ld frames to the bus, %ld to the robot, %ld dropped; "
-                        "%ld bad frames in all\n", id, B.r[id].up, B.r[id].down, B.r[id].dropped, B.bad);
+                        "%ld bad frames in all, %ld refused\n", id, B.r[id].up, B.r[id].down, B.r[id].dropped,
+                        B.bad, B.refused);
     lcm_destroy(B.lcm);
     return rc;
 }

@@ -15,6 +15,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "bus_auth.h"
 #include "bus.h"
 #include "cc.h"
 #include "cli.h"
@@ -49,6 +50,8 @@ int main(int argc, char **argv)
     cli_load_scenario(&cli, &c.scn, "cc");
     cc_init(&c);
     c.quiet = cli.quiet;
+    if (bus_auth_start("CC", "cc"))
+        return 2;
     lcm_t *lcm = lcm_create(cli.lcm_url);
     c.tx = tx_lcm(lcm);
     if (!lcm || !c.tx) {

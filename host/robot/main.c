@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "bus_auth.h"
 #include "bus.h"
 #include "cli.h"
 #include "robots_host.h"
@@ -44,6 +45,8 @@ int main(int argc, char **argv)
         snprintf(name, sizeof name, "R%02d-R%02d", cli.ids[0], cli.ids[cli.n_ids - 1]);
     cli_load_scenario(&cli, &scn, name);
     if (robots_host_init(robots, &scn, cli.ids, cli.n_ids, name))
+        return 2;
+    if (bus_auth_start(name, name))
         return 2;
     lcm_t *lcm = lcm_create(cli.lcm_url);
     if (!lcm) {

@@ -31,6 +31,7 @@
 #include <opencv2/videoio.hpp>
 
 extern "C" {   /* C headers without their own guards */
+#include "bus_auth.h"
 #include "bus.h"
 #include "cli.h"
 #include "lockstep.h"
@@ -154,6 +155,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "tracker: %s: %s\n", points ? points : scn.file, tracker_error(t));
         return 2;
     }
+    if (bus_auth_start("TRACKER", "tracker"))
+        return 2;
     lcm_t *lcm = lcm_create(cli.lcm_url);
     if (!lcm) {
         fprintf(stderr, "tracker: cannot open LCM at %s\n", cli.lcm_url);

@@ -23,7 +23,8 @@
  * keep them stable):
  *   result        "ok" | "failed" | "interrupted": the verdict. ok only if
  *                 goal tasks: every robot reports all its tasks done
- *                 (STATUS tasks_done) AND its true end pose is within
+ *                 (STATUS tasks_done), the truth confirms each of them
+ *                 when claimed (confirm.h), AND its true end pose is within
  *                 limits.end_error_mm / end_error_deg of the commanded end;
  *                 goal duration: the duration was reached; and in both no
  *                 limit of the scenario is broken (validator.h).
@@ -44,6 +45,7 @@
  *                 bad_messages counts them and the undecodable ones
  *   robots        per robot: true_end, commanded_end, end_error_mm/_deg,
  *                 rfid counts, odom_error_mm/_deg, tasks_done/_total,
+ *                 tasks_confirmed (goal tasks: those the truth backs, confirm.h),
  *                 rejected, saturation_s
  *   retransmits   ticks published again because an ack was missing after
  *                 RETRANSMIT_S (0 when no ack is lost)
@@ -61,6 +63,8 @@
 #include <string.h>
 
 #include "acks.h"
+#include "bus_filter.h"
+#include "confirm.h"
 #include "control.h"
 #include "bus.h"
 #include "ftb_robot_status_t.h"
@@ -109,6 +113,7 @@ static struct {
     medium_t medium;           /* the radio */
     control_t control;         /* pause, resume, speed (SIM_CONTROL) */
     val_t val;                 /* the validator */
+    confirm_t confirm;         /* the tasks the truth has carried out */
     robot_view_t views[SCN_MAX_ROBOTS];
     int32_t tick;
     int n_rx;                  /* radio deliveries of the tick being published */
@@ -153,6 +158,12 @@ static void on_control(void *user, const char *channel, const void *data, int le
     control_take(&A.control, channel, data, len);
 }
 
+/* bus_subscribe()'s drops (unsigned, bad signature, replayed, not the owner) into the tally */
+static void on_drop(void *user, const char *channel, const char *reason, const char *detail)
+{
+    rejects_add(user, channel, reason, detail);
+}
+
 static void on_status(void *user, const char *channel, const void *data, int len)
 {
     (void)user;
@@ -169,8 +180,9 @@ static void on_status(void *user, const char *channel, const void *data, int len
         rejects_add(&A.rejects, channel, "robot_id not the channel's or not in the scenario", detail);
         return;
     }
-    /* in the Drill the command center makes up the task lists (up to SCN_MAX_TASKS) */
-    int n_tasks = A.scn.drill.enabled ? SCN_MAX_TASKS : A.scn.robots[idx].n_tasks;
+    /* in the Drill the command center makes up the task lists, and a TASK_REQUEST appends to a
+     * robot's list (up to SCN_MAX_TASKS in all): only the scenario's tasks are confirmed (confirm.h) */
+    int n_tasks = SCN_MAX_TASKS;
     if (!isfinite(m.x_mm) || !isfinite(m.y_mm) || !isfinite(m.theta_rad) || m.tasks_done < 0 || m.tasks_done > n_tasks) {
         snprintf(detail, sizeof detail, "tasks_done %d of %d", m.tasks_done, n_tasks);
         rejects_add(&A.rejects, channel, "NaN pose or tasks_done out of range", detail);
@@ -183,6 +195,7 @@ static void on_status(void *user, const char *channel, const void *data, int len
     robot_view_t *v = &A.views[idx];
     v->have = 1;
     v->last = m;
+    confirm_claim(&A.confirm, A.world, idx, m.tasks_done, (double)m.utime * 1e-6);
     v->odom_err_mm = hypot(m.x_mm - t.x_mm, m.y_mm - t.y_mm);
     v->odom_err_deg = fabs(scenario_wrap_rad(m.theta_rad - t.theta_rad)) * 180.0 / M_PI;
 }
@@ -344,6 +357,8 @@ static void write_summary(const char *path, const run_stats_t *st)
         const sens_robot_t *sr = &A.sens.robots[i];
         fprintf(f, "\"rfid_reads\": %ld, \"rfid_misses\": %ld, \"rfid_false_reads\": %ld, ",
                 sr->reads, sr->misses, sr->false_reads);
+        if (A.confirm.enabled)
+            fprintf(f, "\"tasks_confirmed\": %d, ", confirm_count(&A.confirm, i));
         if (v->have)
             fprintf(f, "\"odom_error_mm\": %.2f, \"odom_error_deg\": %.3f, "
                        "\"tasks_done\": %d, \"tasks_total\": %d, \"rejected\": %d}",
@@ -371,7 +386,7 @@ static void judge(run_stats_t *st, int reached_duration)
         for (int i = 0; i < A.scn.n_robots; i++) {
             const scn_robot_t *r = &A.scn.robots[i];
             const robot_view_t *v = &A.views[i];
-            int done = v->have ? v->last.tasks_done : 0;
+            int done = v->have ? (v->last.tasks_done < r->n_tasks ? v->last.tasks_done : r->n_tasks) : 0;
             double err_mm, err_deg;
             robot_end_error(i, &err_mm, &err_deg);
             if (done < r->n_tasks)
@@ -383,6 +398,8 @@ static void judge(run_stats_t *st, int reached_duration)
                          err_deg, lim->end_error_mm, lim->end_error_deg);
         }
     }
+    if (A.scn.world.goal == SCN_GOAL_TASKS)
+        confirm_check(&A.confirm, &st->failures);   /* ok needs every task confirmed by the truth */
     val_check_limits(&A.val, &st->failures);
     if (st->failures.n && !strcmp(st->result, "ok"))
         st->result = "failed";
@@ -461,7 +478,9 @@ int arena_init(const scenario_t *scn, int64_t run_id, const char *ack_owners, do
     }
     medium_init(&A.medium, &A.scn, &A.rejects);
     val_init(&A.val, &A.scn, A.world);
+    confirm_init(&A.confirm, &A.scn, A.world);
     A.cc = acks_part(&A.acks, "CC");
+    bus_set_drop_hook(on_drop, &A.rejects);
     if (tx_subscribe(tx, "SIM_ACK_.*", on_ack, NULL, ACK_QUEUE) ||
         tx_subscribe(tx, "STATUS_R.*", on_status, NULL, ACK_QUEUE) ||
         tx_subscribe(tx, "RADIO_R.*", on_radio, NULL, MEDIUM_MAX_PER_TICK) ||
@@ -556,6 +575,7 @@ int arena_end_tick(void)
     st->ticks++;
     st->sim_s = (double)(A.tick + 1) * A.scn.tick_ms * 1e-3;
     val_after_tick(&A.val, A.world, st->sim_s, A.scn.tick_ms * 1e-3, A.duty_l, A.duty_r);
+    confirm_after_tick(&A.confirm, A.world);
     if ((A.tick + 1) % (1000 / A.scn.tick_ms) == 0) {
         tx_set_utime(A.tx, utime + A.period_us);
         publish_validator(utime + A.period_us);

@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "bus_auth.h"
 #include "arena.h"
 #include "bus.h"
 #include "cli.h"
@@ -49,6 +50,8 @@ int main(int argc, char **argv)
     cli_t cli;
     cli_parse(&cli, argc, argv, "arena", USAGE);
     cli_load_scenario(&cli, &scn, "arena");
+    if (bus_auth_start("ARENA", "arena"))
+        return 2;
     lcm_t *lcm = lcm_create(cli.lcm_url);
     tx_t *tx = lcm ? tx_lcm(lcm) : NULL;
     if (!tx) {

@@ -57,6 +57,7 @@
 #include <avr_uart.h>
 #include <sim_avr.h>
 
+#include "bus_auth.h"
 #include "avr_frame.h"
 #include "avrsim.h"
 #include "bus.h"
@@ -226,11 +227,11 @@ static void on_uart_out(struct avr_irq_t *irq, uint32_t value, void *param)
      * is (or by the bridge, on the cable) */
     if (R.tx_parser.ch == HAL_CH_STATUS) {
         if (R.pty < 0)
-            lcm_publish(R.lcm, R.ch[HAL_CH_STATUS], R.tx_parser.buf, R.tx_parser.len);
+            bus_auth_publish(R.lcm, R.ch[HAL_CH_STATUS], R.tx_parser.buf, R.tx_parser.len);
         R.statuses++;
     } else if (R.tx_parser.ch == HAL_CH_PEER) {
         if (R.pty < 0)
-            lcm_publish(R.lcm, R.ch[HAL_CH_PEER], R.tx_parser.buf, R.tx_parser.len);
+            bus_auth_publish(R.lcm, R.ch[HAL_CH_PEER], R.tx_parser.buf, R.tx_parser.len);
         R.broadcasts++;
     } else {
         R.bad_frames++;
@@ -508,6 +509,8 @@ int main(int argc, char **argv)
             return 3;
         R.motor_on = 0;
     }
+    if (bus_auth_start(R.name, R.name))
+        return 2;
     R.lcm = lcm_create(cli.lcm_url);
     if (!R.lcm) {
         fprintf(stderr, "%s: cannot open LCM at %s\n", R.name, cli.lcm_url);

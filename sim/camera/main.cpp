@@ -55,6 +55,7 @@
 #include <opencv2/imgproc.hpp>
 
 extern "C" {   /* C headers without their own guards */
+#include "bus_auth.h"
 #include "bus.h"
 #include "bus_filter.h"
 #include "cli.h"
@@ -365,6 +366,8 @@ int main(int argc, char **argv)
     }
     c->faults.state = c->scn.seed * 0x2545F4914F6CDD1DULL + 0x64726f70ULL;   /* "drop" */
     if (calibrate(c))
+        return 2;
+    if (bus_auth_start("CAMERA", "camera"))
         return 2;
     c->lcm = lcm_create(cli.lcm_url);
     if (!c->lcm) {

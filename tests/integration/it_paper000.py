@@ -105,7 +105,9 @@ def test_paper000_by_hand():
         if found and os.path.exists(found[-1]):
             url = open(found[-1]).read().strip() or None
     time.sleep(3.0)                           # some seconds of the run first (2x real time)
-    sent = subprocess.run([FORMATION_CMD, "--scenario", TRACK, "--shape", "wedge", "--lcm", url or "none"],
+    # the run folder gives the bus and the key the command is signed with (an unsigned one is dropped)
+    sent = subprocess.run([FORMATION_CMD, "--scenario", TRACK, "--shape", "wedge",
+                           "--run", os.path.dirname(found[-1]) if url else "none"],
                           capture_output=True, text=True, timeout=30)
     out, err = launcher.communicate(timeout=120)
     m = re.search(r"sent wedge, seq (\d+), utime (\d+) us", sent.stdout)

@@ -128,7 +128,7 @@ def test_udp_bridge():
     probe.close()
     url = "udpm://239.255.%d.%d:%d?ttl=0" % (os.getpid() % 250, port % 250, 7000 + port % 2000)
     bridge = subprocess.Popen([os.path.join(ROOT, "build", "bin", "serial-bridge"), "--udp", str(port),
-                               "--lcm", url], stderr=subprocess.PIPE, text=True)
+                               "--robot", "5=127.0.0.1", "--lcm", url], stderr=subprocess.PIPE, text=True)
     try:
         p = subprocess.run([os.path.join(ROOT, "build", "venv", "bin", "python"), os.path.join(HERE, "udp_robot.py"),
                             str(port), url], capture_output=True, text=True, timeout=60)
@@ -150,7 +150,7 @@ def test_udp_bridge():
           "(10 less the clock's grain)" % (len(back), [ok for ok, _ in back], ["%.1f" % g for g in gaps_ms]))
     check(res.get("formation_back") is True, "FORMATION_CMD published: one frame on channel 4 at the robot, byte for "
           "byte: %s" % res.get("formation_back"))
-    check(bridge.returncode == 0 and "R05: 1 frames to the bus, 4 to the robot, 0 dropped; 1 bad frames" in err,
+    check(bridge.returncode == 0 and "R05: 1 frames to the bus, 4 to the robot, 0 dropped; 1 bad frames in all, 0 refused" in err,
           "SIGTERM: exit %d, its account: %s" % (bridge.returncode, err.strip().splitlines()[-1:]))
 
 def wall_cc(robot_args, timeout=30):

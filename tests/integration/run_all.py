@@ -272,7 +272,8 @@ def test_garbage_messages():
     stop.set()
     t.join()
     check(p.returncode == 0, "run with garbage on the bus exits 0 (got %d) %s" % (p.returncode, err.strip()[-300:]))
-    check("not the expected type" in err, "garbage is reported: %s" % (err.strip().splitlines()[:1]))
+    check("ignored: unsigned: " in err, "garbage is reported (as unsigned: it carries no trailer): %s"
+          % (err.strip().splitlines()[:1]))
     robot_lines = [l for l in err.splitlines() if re.match(r"R01-R02: TASK_R01: ignored", l)]
     check(1 <= len(robot_lines) <= 12, "the robots report TASK_R01's garbage per channel, at most a line a "
           "second: %d lines (%s)" % (len(robot_lines), robot_lines[-1:] if robot_lines else ""))
@@ -912,7 +913,7 @@ print(n)
 
 
 def test_forged_status():
-    """Forged statuses (next_task_seq -30000 and -1, NaN, wrong ids, a future time) and another run's SIM_TICK at a live run: counted by name, no crash, the run as alone."""
+    """Forged statuses (next_task_seq -30000 and -1, NaN, wrong ids, a future time) and another run's SIM_TICK at a live run, unsigned as an outsider's: each dropped as unsigned and counted by channel, no crash, the run as alone."""
     want = alone_hash()
     runs = os.path.join(RUNS, "forged")
     os.makedirs(runs, exist_ok=True)
@@ -936,14 +937,15 @@ def test_forged_status():
     check(q.returncode == 0, "forger sent %s messages %s" % (q.stdout.strip(), q.stderr.strip()[-200:]))
     out, err = p.communicate(timeout=120)
     check(p.returncode == 0, "run with forged statuses exits 0 (got %d) %s" % (p.returncode, err.strip()[-300:]))
-    check("cc: STATUS_R01: ignored: next_task_seq -30000 out of [0, 8]" in err,
-          "cc names the first bad field: %s" % [l for l in err.splitlines() if "STATUS_R01: ignored" in l][:1])
+    # (the field checks behind the signature: fuzz_cc and the unit tests; an outsider's message never gets there)
+    check("cc: STATUS_R01: ignored: unsigned: " in err,
+          "cc names the reason, unsigned: %s" % [l for l in err.splitlines() if "STATUS_R01: ignored" in l][:1])
     lines = [l for l in err.splitlines() if l.startswith("cc: STATUS_R01: ignored")]
     check(1 <= len(lines) <= 4, "reported rate-limited: %d lines for STATUS_R01 over ~1 s of forgery" % len(lines))
     counts = {m.group(1): int(m.group(2)) for m in re.finditer(r"^cc: bad messages: (\S+) (\d+)", err, re.M)}
     check(counts.get("STATUS_R01", 0) + counts.get("STATUS_R02", 0) == sent * 10 // 11,
           "cc counted all %d forged statuses: %s" % (sent * 10 // 11, counts))
-    check(counts.get("SIM_TICK", 0) == sent // 11, "cc counted the %d SIM_TICKs of another run: %s"
+    check(counts.get("SIM_TICK", 0) == sent // 11, "cc counted the %d unsigned SIM_TICKs: %s"
           % (sent // 11, counts.get("SIM_TICK")))
     m = re.search(r"^run folder: (.*)$", out, re.M)
     s = json.load(open(os.path.join(m.group(1), "summary.json"))) if m else None

@@ -35,7 +35,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BUILD = os.path.join(ROOT, "build")
 sys.path.insert(0, os.path.join(BUILD, "lcmtypes", "python"))
 sys.path.insert(0, os.path.join(ROOT, "tools", "viewer"))
-from browser import browser, start_viewer  # noqa: E402
+from browser import browser, post_control, start_viewer  # noqa: E402
 failures = []
 
 
@@ -46,12 +46,7 @@ def check(ok, what):
 
 
 def post(url, body):
-    req = urllib.request.Request(url + "control", data=json.dumps(body).encode(), method="POST")
-    try:
-        with urllib.request.urlopen(req) as r:
-            return r.status, json.load(r)
-    except urllib.error.HTTPError as e:
-        return e.code, json.load(e)
+    return post_control(url, body)   # as the page does: JSON with the page's token
 
 
 def truth_by_tick(log):

@@ -11,8 +11,11 @@ SPEED=max (real LCM udpm, lcm-logger recording) and reads summary.json:
 realtime factor, wall time per tick split into publish+wait-for-acks
 (the lockstep protocol: every participant's work and its messages) and
 physics, plus the CPU time all processes used per tick (user and kernel,
-from the launcher's rusage). Then it times the physics alone
-(build/bin/bench-physics) for 1, 3 and 10 robots.
+from the launcher's rusage). Then the signatures' cost (common/bus_auth.h):
+as many signed and unsigned (run.py --unsigned) runs, interleaved, with
+their realtime factors and wall time per tick side by side, and the cost
+per message (build/bin/bench-auth: sign and check, ns). Then it times the
+physics alone (build/bin/bench-physics) for 1, 3 and 10 robots.
 
 --camera: the 3-robot camera scenario (tests/integration/scenarios/
 camera.yaml, 30 fps) against the same scenario without its camera section,
@@ -218,6 +221,32 @@ def bench_camera(repeat):
           "same window (%.0f%%)" % (ca, ar, 100 * ca / ar if ar else float("nan")))
 
 
+def bench_signing(scenario, duration, repeat):
+    """What signing every message costs (common/bus_auth.h): signed and --unsigned runs of the
+    scenario side by side (interleaved, so both see the same machine), and the cost per message
+    (build/bin/bench-auth)."""
+    print("signing: %d signed and %d unsigned runs, interleaved" % (repeat, repeat))
+    got = {"signed": [], "unsigned": []}
+    for i in range(repeat):
+        for label, extra in (("signed", ()), ("unsigned", ("--unsigned",))):
+            s = one_run(scenario, duration, extra=extra)
+            got[label].append(s)
+            print("  %3d  %-8s  %11.1fx real time  %6.1f us/tick  bad messages %d" % (
+                i + 1, label, s["realtime_factor"], s["time_per_tick_us"]["total"], s["bad_messages"]))
+    med = {k: statistics.median(s["realtime_factor"] for s in v) for k, v in got.items()}
+    per_tick = {k: statistics.median(s["time_per_tick_us"]["total"] for s in v) for k, v in got.items()}
+    msgs = got["signed"][0]
+    print("signing: median %.1fx real time signed, %.1fx unsigned (%+.1f%%); %.1f vs %.1f us of wall time "
+          "per tick (%+.1f us per tick, %d robots)" % (
+              med["signed"], med["unsigned"], 100 * (med["signed"] / med["unsigned"] - 1),
+              per_tick["signed"], per_tick["unsigned"], per_tick["signed"] - per_tick["unsigned"],
+              len(msgs["robots"])))
+    ba = os.path.join(ROOT, "build", "bin", "bench-auth")
+    if os.access(ba, os.X_OK):
+        sys.stdout.flush()
+        subprocess.run([ba])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenario", default=os.path.join(ROOT, "scenarios", "default.yaml"))
@@ -253,6 +282,7 @@ def main():
               100 * t["physics"] / t["total"], t["physics"],
               med["cpu_user_us_per_tick"] + med["cpu_sys_us_per_tick"],
               100 * med["cpu_sys_us_per_tick"] / (med["cpu_user_us_per_tick"] + med["cpu_sys_us_per_tick"])))
+    bench_signing(a.scenario, a.duration, a.repeat)
     bp = os.path.join(ROOT, "build", "bin", "bench-physics")
     if os.access(bp, os.X_OK):
         print("physics alone (%s):" % os.path.relpath(bp))

@@ -15,7 +15,7 @@ fi
 
 PKGS=(build-essential pkg-config python3 python3-venv
       liblcm-dev liblcm-bin liblcm-java libode-dev libccd-dev libyaml-dev
-      libcmocka-dev gcc-avr avr-libc binutils-avr simavr libsimavr-dev avrdude
+      libcmocka-dev libsodium-dev gcc-avr avr-libc binutils-avr simavr libsimavr-dev avrdude
       default-jdk-headless libjchart2d-java libopencv-dev libapriltag-dev
       chromium chromium-driver gcc-xtensa-lx106 picolibc-xtensa-lx106-elf
       mosquitto mosquitto-clients libmosquitto-dev)

@@ -3,7 +3,12 @@
  * built-in shape, the scenario's slots and spacings, on a run's bus.
  *
  *   formation-cmd --scenario FILE --shape line|column|wedge|diamond
- *                 [--lcm URL] [--seq N] [--listen S]
+ *                 [--run DIR | --lcm URL] [--seq N] [--listen S]
+ *
+ * --run DIR: the run folder gives the bus (bus.url), the run id (run.id)
+ * and the key (run.key) it signs the command with, as the controller
+ * CTL_FCMD (common/bus_auth.h); without its key the robots and the command
+ * center drop an unsigned command.
  *
  * It listens up to --listen seconds of wall time (default 2) for the run's
  * SIM_TICK and FORMATION_CMD: the command is stamped with the newest tick's
@@ -17,7 +22,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "bus_auth.h"
 #include "bus.h"
 #include "bus_filter.h"
 #include "formation.h"
@@ -26,10 +33,12 @@
 #include "ftb_sim_tick_t.h"
 
 static const char USAGE[] =
-    "usage: formation-cmd --scenario FILE --shape line|column|wedge|diamond [--lcm URL] [--seq N] [--listen S]\n"
+    "usage: formation-cmd --scenario FILE --shape line|column|wedge|diamond [--run DIR | --lcm URL] [--seq N]\n"
+    "                     [--listen S]\n"
     "Publish one FORMATION_CMD on a run's bus: the shape with the scenario's followers and spacings,\n"
     "stamped with the newest SIM_TICK heard and numbered after the newest FORMATION_CMD heard in\n"
-    "--listen seconds (default 2; --seq N: that number). The run's bus URL is runs/<run>/bus.url.\n"
+    "--listen seconds (default 2; --seq N: that number). --run runs/<run>: that run's bus, id and key\n"
+    "(bus.url, run.id, run.key: the command is signed with it; a run takes no unsigned command).\n"
     "Exit 0 sent, 2 bad arguments or scenario, 3 LCM error.\n";
 
 static struct {
@@ -60,11 +69,41 @@ static void on_cmd(const lcm_recv_buf_t *rb, const char *ch, void *u)
     heard.have_seq = 1;
 }
 
+/* A line of dir/name into out; 0, or -1. */
+static int read_line(const char *dir, const char *name, char *out, size_t len)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    FILE *f = fopen(path, "r");
+    int ok = f && fgets(out, (int)len, f) != NULL;
+    if (f)
+        fclose(f);
+    out[ok ? strcspn(out, "\r\n") : 0] = '\0';
+    return ok && out[0] ? 0 : -1;
+}
+
+/* --run DIR: its bus into url, its run id and key into the environment bus_auth reads */
+static int run_folder(const char *dir, char *url, size_t len)
+{
+    char id[32], key[1024];
+    if (read_line(dir, "bus.url", url, len) || read_line(dir, "run.id", id, sizeof id)) {
+        fprintf(stderr, "formation-cmd: --run %s: no bus.url or run.id there (a run folder of tools/launch/run.py?)\n", dir);
+        return -1;
+    }
+    snprintf(key, sizeof key, "%s/run.key", dir);
+    setenv("FTB_RUN_ID", id, 1);
+    if (access(key, F_OK) == 0)
+        setenv("FTB_RUN_KEY", key, 1);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     static scenario_t scn;
     static const char *const shapes[] = { "line", "column", "wedge", "diamond", NULL };
     const char *path = NULL, *shape = NULL, *url = getenv("LCM_DEFAULT_URL");
+    const char *run_dir = NULL;
+    static char run_url[512];
     long seq = -1;
     double listen_s = 2.0;
     for (int i = 1; i < argc; i++) {
@@ -75,6 +114,7 @@ int main(int argc, char **argv)
         } else if (!strcmp(argv[i], "--scenario") && more) path = argv[++i];
         else if (!strcmp(argv[i], "--shape") && more) shape = argv[++i];
         else if (!strcmp(argv[i], "--lcm") && more) url = argv[++i];
+        else if (!strcmp(argv[i], "--run") && more) run_dir = argv[++i];
         else if (!strcmp(argv[i], "--seq") && more) seq = strtol(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--listen") && more) listen_s = atof(argv[++i]);
         else {
@@ -101,6 +141,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "formation-cmd: %s has no formation section\n", path);
         return 2;
     }
+    if (run_dir && run_folder(run_dir, run_url, sizeof run_url))
+        return 2;
+    if (run_dir)
+        url = run_url;
+    if (bus_auth_start("CTL_FCMD", "formation-cmd"))
+        return 2;
     lcm_t *lcm = lcm_create(url ? url : "udpm://239.255.76.67:7667?ttl=0");
     if (!lcm) {
         fprintf(stderr, "formation-cmd: cannot open LCM at %s\n", url ? url : "(default)");

@@ -55,6 +55,7 @@ import tempfile
 import threading
 import time
 
+import busauth  # noqa: E402  (tools/launch/busauth.py: the run key)
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "log"))
 import lcmlog  # noqa: E402  (tools/log/lcmlog.py)
 import broker as mqtt_broker  # noqa: E402  (tools/launch/broker.py)
@@ -421,6 +422,9 @@ def check_flags(a):
     if a.robots_netns is not None and not os.path.exists(os.path.join("/run/netns", a.robots_netns)):
         fail("--robots-netns: no network namespace '%s' (tools/launch/netns_pair.sh up NAME makes two)"
              % a.robots_netns, 2)
+    if not 1 <= a.view_port <= 65535:
+        fail("--view-port: %d is not a port in [1, 65535] (a taken one: the viewer takes the next free one)"
+             % a.view_port, 2)
     if a.run_id is not None:
         try:
             v = int(a.run_id, 10)
@@ -627,7 +631,8 @@ def main():
     ap.add_argument("--no-plots", action="store_true", help="skip path.png and error.png")
     ap.add_argument("--view", action="store_true",
                     help="serve the browser viewer of this run (tools/viewer) while it runs")
-    ap.add_argument("--view-port", type=int, default=8765, help="the viewer's port on 127.0.0.1 (default 8765)")
+    ap.add_argument("--view-port", type=int, default=8765,
+                    help="the viewer's port on 127.0.0.1 (default 8765; taken: the next free one, printed)")
     ap.add_argument("--lcm-url", help="run on this LCM URL instead of a private bus of its own "
                                       "(e.g. %s, LCM's default)" % LCM_DEFAULT)
     ap.add_argument("--robots-per-process", default=None, metavar="N",
@@ -643,6 +648,9 @@ def main():
     ap.add_argument("--avr-serial", action="store_true",
                     help="each AVR robot's UART on a pty, carried to the bus by build/bin/serial-bridge (the "
                          "cable path of a real robot; runs on the bridge's wall clock, so not reproducible)")
+    ap.add_argument("--unsigned", action="store_true",
+                    help="no run key: messages go unsigned and are taken unsigned (only to measure what "
+                         "signing costs, make bench; anyone on the bus can then forge the run)")
     ap.add_argument("--mqtt-listen", default="127.0.0.1", metavar="ADDR",
                     help="the address the MQTT broker of a link: mqtt scenario listens on (default 127.0.0.1, "
                          "this host only; 0.0.0.0 for robots on a real Wi-Fi network)")
@@ -699,6 +707,9 @@ def main():
         f.write("%d\n" % run_id)       # tools that send controls (viewer)
     with open(os.path.join(run_dir, "launcher.pid"), "w") as f:
         f.write("%d\n" % os.getpid())
+    # The run's secret key (common/bus_auth.h): every process signs what it sends with it and takes
+    # only what is signed with it. Mode 0600 from the start; never on the bus.
+    key_path = None if a.unsigned else busauth.new_key_file(run_dir)
     print("run bus: %s (run id %d)" % (url, run_id), flush=True)
     proc_url = url
     if "recv_buf_size" not in proc_url:
@@ -709,6 +720,27 @@ def main():
         proc_url += ("&" if "?" in proc_url else "?") + "recv_buf_size=4194304"
     env = dict(os.environ, LCM_DEFAULT_URL=proc_url, FTB_LAUNCHER_PID=str(os.getpid()))
     env["FTB_RUN_ID"] = str(run_id)
+    env.pop("FTB_RUN_KEY", None)
+    if key_path:
+        env["FTB_RUN_KEY"] = key_path
+    # which robot process hosts which robots, for every process: a robot's command, status and radio
+    # are taken only from its host (the arena's acks, bus_auth's owner check)
+    host_ids = [i for i in info["robots"] if i not in avr_images]
+    per_proc = int(a.robots_per_process or 0) or max(1, len(host_ids))
+    owners = ["R%02d=%d" % (rid, rid) for rid in sorted(avr_images)]
+    for group in (host_ids[i:i + per_proc] for i in range(0, len(host_ids), per_proc)):
+        name = "R%02d" % group[0] if len(group) == 1 else "R%02d-R%02d" % (group[0], group[-1])
+        owners.append("%s=%s" % (name, ",".join(map(str, group))))
+    env["FTB_ACK_OWNERS"] = ";".join(owners)
+    # Closed to other hosts (common/bus_filter.h): the processes take packets from this host only,
+    # unless the bus is meant to cross hosts (ttl >= 1, opt-in: --lcm-url): then from any, signed.
+    ttl = re.search(r"[?&]ttl=(\d+)", url)
+    if ttl and int(ttl.group(1)) >= 1:
+        env["FTB_BUS_PEERS"] = "any"
+        print("run: the bus crosses hosts (ttl=%s): packets from other hosts are taken if signed with the "
+              "run's key" % ttl.group(1), flush=True)
+    else:
+        env.pop("FTB_BUS_PEERS", None)
     common = ["--scenario", scn, "--lcm", proc_url]
     quiet = ["--quiet"] if a.quiet else []
     stderr_log = open(os.path.join(run_dir, "stderr.txt"), "w")
@@ -754,11 +786,8 @@ def main():
                                         "--port", str(broker.port), "--lcm", proc_url,
                                         "--counts", os.path.join(broker.dir, "counts.json")] + quiet,
                         cpus=SIM_CPUS, env=env)
-        ids = [i for i in info["robots"] if i not in avr_images]   # host-built robots
-        per = int(a.robots_per_process or 0) or max(1, len(ids))
-        owners = []   # which robot process hosts which robots: the arena takes a robot's command from it only
+        ids, per = host_ids, per_proc   # host-built robots, and how many each robot process hosts
         for rid, (elf, header) in sorted(avr_images.items()):   # an AVR image under simavr each
-            owners.append("R%02d=%d" % (rid, rid))
             on_mqtt = rid in info["mqtt"]
             pty = ["--uart-pty", os.path.join(run_dir, "R%02d.pty" % rid)] if a.avr_serial or on_mqtt else []
             line = ["--motor-line", os.path.join(run_dir, "R%02d.motor" % rid)] if on_mqtt else []
@@ -785,11 +814,12 @@ def main():
                                 cpus=SIM_CPUS, env=env)
         for group in (ids[i:i + per] for i in range(0, len(ids), per)):
             name = "R%02d" % group[0] if len(group) == 1 else "R%02d-R%02d" % (group[0], group[-1])
-            owners.append("%s=%s" % (name, ",".join(map(str, group))))
             argv = [os.path.join(BIN, "robot"), "--id", ",".join(map(str, group))] + common
             if a.no_robots:   # another machine starts them (docs/scale.md, "Several machines")
-                print("run: start on the robots' machine (scenario: a copy of %s): FTB_RUN_ID=%d %s"
-                      % (scn, run_id, " ".join(shlex.quote(x) for x in argv)), flush=True)
+                print("run: start on the robots' machine (scenario: a copy of %s%s): FTB_RUN_ID=%d%s %s"
+                      % (scn, ", the key: a copy of " + key_path + " (mode 0600)" if key_path else "", run_id,
+                         " FTB_RUN_KEY=" + shlex.quote(key_path) if key_path else "",
+                         " ".join(shlex.quote(x) for x in argv)), flush=True)
                 continue
             if a.robots_netns:   # nsenter execs the robot in place: its death signal holds
                 argv = ["nsenter", "--net=" + os.path.join("/run/netns", a.robots_netns), "--"] + argv
@@ -799,7 +829,7 @@ def main():
             procs.start("camera", [os.path.join(BIN, "camera")] + common + quiet, cpus=LOGGER_CPUS, env=env)
         arena = procs.start("arena", [os.path.join(BIN, "arena"), "--speed", a.speed,
                                       "--summary", os.path.join(run_dir, "summary.json")]
-                            + common + quiet, cpus=SIM_CPUS, env=dict(env, FTB_ACK_OWNERS=";".join(owners)))
+                            + common + quiet, cpus=SIM_CPUS, env=env)
         t_arena = time.monotonic()
         broker_gone = None   # (wall time, what): the broker died; the run goes on BROKER_GRACE_S, then fails
         while failure is None:

@@ -21,6 +21,31 @@ def start_viewer(args):
     return p, "http://127.0.0.1:%s/" % m.group(1)
 
 
+def page_token(url):
+    """The run's token, as the viewer's page carries it (what its own page sends controls with)."""
+    import urllib.request
+    with urllib.request.urlopen(url) as r:
+        m = re.search(rb'<meta name="ftb-token" content="([0-9a-f]+)">', r.read())
+    return m.group(1).decode() if m else ""
+
+
+def post_control(url, body, token=None, headers=None, raw=None):
+    """POST a control to the viewer at url as its page does (JSON, the page's token), or with
+    other headers / a raw body; (HTTP status, the JSON answer)."""
+    import json
+    import urllib.error
+    import urllib.request
+    h = {"Content-Type": "application/json", "X-FTB-Token": page_token(url) if token is None else token}
+    h.update(headers or {})
+    data = raw if raw is not None else json.dumps(body).encode()
+    req = urllib.request.Request(url + "control", data=data, method="POST", headers=h)
+    try:
+        with urllib.request.urlopen(req) as r:
+            return r.status, json.load(r)
+    except urllib.error.HTTPError as e:
+        return e.code, json.load(e)
+
+
 def browser(width=1280, height=900):
     """A headless Chromium driven by selenium."""
     from selenium import webdriver
@@ -33,4 +58,4 @@ def browser(width=1280, height=900):
 
 
 if __name__ == "__main__":
-    print("usage: a module, not a program: from browser import browser, start_viewer\n" + __doc__)
+    print("usage: a module, not a program: from browser import browser, start_viewer, post_control\n" + __doc__)

@@ -280,8 +280,10 @@ function draw(s) {
 }
 
 async function control(body) {
-  const r = await fetch("/control", { method: "POST", headers: { "Content-Type": "application/json" },
-    body: JSON.stringify(body) });
+  // the run's token came with the page: the viewer takes controls only with it
+  const token = document.querySelector('meta[name="ftb-token"]').content;
+  const r = await fetch("/control", { method: "POST",
+    headers: { "Content-Type": "application/json", "X-FTB-Token": token }, body: JSON.stringify(body) });
   const answer = await r.json();
   message(r.ok ? (answer.sent ? "sent on " + answer.sent : "") : answer.error);
   return r.ok;

@@ -5,8 +5,8 @@
     viewer.py --lcm-url URL --scenario FILE  attach to a bus
     viewer.py --log runs/<run>/bus.lcmlog    replay a recorded run, with a timeline
 
-It serves one page on http://127.0.0.1:8765/ (--bind, --port to change;
-nothing else listens) that draws, in arena coordinates and to scale, the
+It serves one page on http://127.0.0.1:8765/ (--bind, --port to change; a
+taken port: the next free one, printed; nothing else listens) that draws, in arena coordinates and to scale, the
 walls, the grid, the RFID tags (lit when read), every robot's true pose and
 its firmware's estimate, its true path from the start of the run or log
 (/trail: the server keeps it, so a page opened late still draws it all), radio
@@ -19,8 +19,12 @@ State flows one way and never queues: the LCM thread (or the replay clock)
 overwrites one "newest state"; the page polls /state and draws whatever is
 newest, so at SPEED=max it drops frames instead of falling behind.
 
-Controls are LCM messages, checked here before anything is sent (a bad
-value is answered with HTTP 400 and a message the page shows):
+Controls are taken only from the viewer's own page (tools/viewer/request.py:
+the Host and Origin name the viewer, the body is JSON with typed fields, and
+the page's per-run token is in X-FTB-Token; anything else gets a 4xx and a
+message). They are LCM messages signed with the run's key (run.key, as the
+controller CTL_VIEWER), checked here before anything is sent (a bad value is
+answered with HTTP 400 and a message the page shows):
     pause / resume / speed  -> SIM_CONTROL (sim_control_t), obeyed by the arena
     formation               -> FORMATION_CMD (formation_cmd_t), numbered after
                                the newest command heard, taken by the followers
@@ -38,6 +42,7 @@ import collections
 import json
 import math
 import os
+import secrets
 import struct
 import subprocess
 import sys
@@ -47,6 +52,9 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, "tools", "launch"))
+import busauth  # noqa: E402
+from request import MAX_BODY, RequestError, check_host, own_hosts, parse_control  # noqa: E402
 STATIC = {"/": ("index.html", "text/html; charset=utf-8"),
           "/viewer.js": ("viewer.js", "text/javascript; charset=utf-8"),
           "/viewer.css": ("viewer.css", "text/css; charset=utf-8")}
@@ -173,8 +181,8 @@ class Commands:
     """The controls that reach the robots (formation, task), checked against
     the world (scenario-check --json: the loader's own shapes and limits)."""
 
-    def __init__(self, ftb, lc, run_id, world, state):
-        self.ftb, self.lc, self.run_id, self.world, self.state = ftb, lc, run_id, world, state
+    def __init__(self, ftb, lc, run_id, world, state, sign):
+        self.ftb, self.lc, self.run_id, self.world, self.state, self.sign = ftb, lc, run_id, world, state, sign
 
     def formation(self, req):
         f = self.world.get("formation")
@@ -197,7 +205,7 @@ class Commands:
         m.forward_mm = [s["forward_mm"] for s in slots] + pad
         m.left_mm = [s["left_mm"] for s in slots] + pad
         m.net = [s["net"] for s in slots] + pad
-        self.lc.publish("FORMATION_CMD", m.encode())
+        self.lc.publish("FORMATION_CMD", self.sign("FORMATION_CMD", m.encode()))
         with self.state.lock:
             self.state.formation = formation_dict(m)   # a repeat of an older seq must not undo it here
         return {"sent": "FORMATION_CMD", "seq": m.seq, "shape": shape}
@@ -220,7 +228,7 @@ class Commands:
         m = self.ftb.task_request_t()
         m.utime, m.run_id, m.robot_id = 0, self.run_id, robot
         m.kind, m.value, m.speed_mm_s = TASK_KINDS[kind], float(value), float(speed)
-        self.lc.publish("TASK_REQUEST", m.encode())
+        self.lc.publish("TASK_REQUEST", self.sign("TASK_REQUEST", m.encode()))
         return {"sent": "TASK_REQUEST", "robot": robot, "kind": kind, "value": value}
 
 
@@ -233,11 +241,16 @@ class Live:
 
     TICK_HEAD = struct.Struct(">qqi")   # sim_tick_t after its 8-byte fingerprint: utime, run_id, tick
 
-    def __init__(self, ftb, url, run_id, world):
+    def __init__(self, ftb, url, run_id, world, key=None):
         import lcm
         self.ftb, self.lcm, self.run_id = ftb, lcm.LCM(url), run_id
         self.state = State()
-        self.commands = Commands(ftb, self.lcm, run_id, world, self.state)
+        # the run's key (its folder's run.key): controls go signed, and only what the run's own
+        # processes signed is shown (common/bus_auth.h)
+        self.signer = busauth.Signer(key, run_id, "CTL_VIEWER")
+        owners = busauth.owners_from(os.environ.get("FTB_ACK_OWNERS"))
+        self.verifier = busauth.Verifier(key, run_id, lambda ch, who: busauth.owner_ok(ch, who, owners))
+        self.commands = Commands(ftb, self.lcm, run_id, world, self.state, self.signer.sign)
         self.rate = (None, None)   # (wall, sim) of the previous tick seen, for the real-time factor
         self.rtf = None
         self.raw_ticks = collections.OrderedDict()   # utime -> bytes of the last ticks, newest last
@@ -249,8 +262,19 @@ class Live:
         for channel, handler in (("SIM_TICK", self.on_tick), ("STATUS_R.*", self.on_raw(self.raw_status)),
                                  ("RADIO_R.*", self.on_raw(self.raw_radio)), ("CAMERA_POSES", self.on_camera),
                                  ("FORMATION_CMD", self.on_formation), ("SIM_VALIDATOR", self.on_validator)):
-            self.lcm.subscribe(channel, handler)
+            self.lcm.subscribe(channel, self.checked(handler))
         threading.Thread(target=self.loop, daemon=True).start()
+
+    def checked(self, handler):
+        def on_message(ch, data):
+            try:
+                payload, _, _ = self.verifier.check(ch, data)
+            except busauth.BadMessage:
+                with self.state.lock:
+                    self.state.bad += 1
+                return
+            handler(ch, payload)
+        return on_message
 
     def loop(self):
         while True:
@@ -377,7 +401,7 @@ class Live:
         m.run_id = self.run_id
         m.action = {"pause": m.ACTION_PAUSE, "resume": m.ACTION_RESUME, "speed": m.ACTION_SPEED}[action]
         m.speed = float(speed)
-        self.lcm.publish("SIM_CONTROL", m.encode())
+        self.lcm.publish("SIM_CONTROL", self.signer.sign("SIM_CONTROL", m.encode()))
         with self.state.lock:
             if action == "speed":
                 self.state.control["speed"] = speed
@@ -507,7 +531,9 @@ class Replay:
         return {"action": action}
 
 
-def make_handler(source, world):
+def make_handler(source, world, token, hosts):
+    """The HTTP side: the page (with the run's token in it), /world, /state, and POST
+    /control checked by request.py (Host, Origin, JSON, token, typed fields)."""
     world_bytes = json.dumps(world).encode()
 
     class Handler(BaseHTTPRequestHandler):
@@ -519,39 +545,81 @@ def make_handler(source, world):
             self.send_header("Content-Type", ctype)
             self.send_header("Content-Length", str(len(body)))
             self.send_header("Cache-Control", "no-store")
+            self.send_header("X-Content-Type-Options", "nosniff")
             self.end_headers()
             self.wfile.write(body)
 
+        def refuse(self, code, message):
+            self.reply(code, json.dumps({"error": message}).encode())
+
         def do_GET(self):
-            path = self.path.split("?")[0]
-            if path in STATIC:
-                name, ctype = STATIC[path]
-                with open(os.path.join(HERE, name), "rb") as f:
-                    self.reply(200, f.read(), ctype)
-            elif path == "/world":
-                self.reply(200, world_bytes)
-            elif path == "/state":
-                self.reply(200, json.dumps(source.snapshot()).encode())
-            elif path == "/trail":
-                self.reply(200, json.dumps(source.trail()).encode())
-            else:
-                self.reply(404, b'{"error": "not found"}')
+            try:
+                check_host(self.headers, hosts)
+                path = self.path.split("?")[0]
+                if path in STATIC:
+                    name, ctype = STATIC[path]
+                    with open(os.path.join(HERE, name), "rb") as f:
+                        body = f.read()
+                    if name == "index.html":   # the run's token comes with the page, and only with it
+                        body = body.replace(b"{{FTB_TOKEN}}", token.encode())
+                    self.reply(200, body, ctype)
+                elif path == "/world":
+                    self.reply(200, world_bytes)
+                elif path == "/state":
+                    self.reply(200, json.dumps(source.snapshot()).encode())
+                elif path == "/trail":
+                    self.reply(200, json.dumps(source.trail()).encode())
+                else:
+                    self.refuse(404, "not found")
+            except RequestError as e:
+                self.refuse(e.code, e.message)
+            except Exception as e:   # a bug of ours: a message, never a traceback to the client
+                print("viewer: GET %s: %s: %s" % (self.path[:80], type(e).__name__, e), file=sys.stderr)
+                self.refuse(500, "the viewer failed on this request: %s" % type(e).__name__)
 
         def do_POST(self):
-            if self.path != "/control":
-                return self.reply(404, b'{"error": "not found"}')
             try:
-                n = int(self.headers.get("Content-Length", "0"))
-                if not 0 < n <= 4096:
-                    raise ValueError("a control is a JSON object of at most 4096 bytes")
-                req = json.loads(self.rfile.read(n))
-                if not isinstance(req, dict):
-                    raise ValueError("a control is a JSON object such as {\"action\": \"pause\"}")
+                if self.path != "/control":
+                    raise RequestError(404, "not found")
+                try:
+                    n = int(self.headers.get("Content-Length", "0"))
+                except ValueError:
+                    raise RequestError(400, "Content-Length is not a number")
+                if not 0 < n <= MAX_BODY:
+                    raise RequestError(413 if n > 0 else 400, "a control is a JSON object of 1 to %d bytes"
+                                       % MAX_BODY)
+                req = parse_control(self.headers, self.rfile.read(n), token, hosts)
                 self.reply(200, json.dumps(source.control(req)).encode())
-            except (ValueError, json.JSONDecodeError) as e:
-                self.reply(400, json.dumps({"error": str(e)}).encode())
+            except RequestError as e:
+                self.refuse(e.code, e.message)
+            except ValueError as e:   # the controls' own checks of values (Commands, Replay.control)
+                self.refuse(400, str(e))
+            except Exception as e:
+                print("viewer: POST %s: %s: %s" % (self.path[:80], type(e).__name__, e), file=sys.stderr)
+                self.refuse(500, "the viewer failed on this control: %s" % type(e).__name__)
+
+        def do_PUT(self):
+            self.refuse(405, "only GET and POST /control")
+
+        do_DELETE = do_PATCH = do_OPTIONS = do_PUT
 
     return Handler
+
+
+def serve(bind, port, handler_for):
+    """The server on port, or on the next free one of the 20 after it (printed): a taken port
+    does not stop the viewer. handler_for(port) makes the handler."""
+    import errno
+    last = None
+    for p in ([port] if port == 0 else range(port, min(port + 20, 65535) + 1)):
+        try:
+            return ThreadingHTTPServer((bind, p), handler_for(p))
+        except OSError as e:
+            if e.errno != errno.EADDRINUSE:
+                raise
+            last = e
+            print("viewer: port %d is taken, trying %d" % (p, p + 1), file=sys.stderr)
+    raise last
 
 
 def main():
@@ -564,6 +632,7 @@ def main():
     src.add_argument("--log", help="a run's bus.lcmlog to replay")
     ap.add_argument("--scenario", help="scenario file (default: the run folder's scenario.yaml)")
     ap.add_argument("--run-id", type=int, default=0, help="the run's id for controls (default: the run folder's)")
+    ap.add_argument("--key", help="the run's key file (default: the run folder's run.key; none: unsigned)")
     ap.add_argument("--bind", default="127.0.0.1", help="address to serve on (default 127.0.0.1)")
     ap.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 = any free one)")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"), help="build folder (default build/)")
@@ -594,8 +663,18 @@ def main():
                     run_id = run_id or int(f.read())
             except (OSError, ValueError):
                 ap.error("%s has no readable run.id: controls would be refused" % a.run)
-        source = Live(ftb, url, run_id, world)
-    server = ThreadingHTTPServer((a.bind, a.port), make_handler(source, world))
+        try:
+            key = busauth.read_key(a.key or a.run) if (a.key or a.run) else None
+        except (OSError, ValueError) as e:
+            ap.error("the run's key: %s" % e)
+        source = Live(ftb, url, run_id, world, key)
+    token = secrets.token_hex(16)   # the page's: a control without it is refused (request.py)
+    try:
+        server = serve(a.bind, a.port, lambda p: make_handler(
+            source, world, token, None if a.bind in ("0.0.0.0", "::") else own_hosts(a.bind, p)))
+    except OSError as e:
+        print("viewer: cannot serve on %s:%d: %s" % (a.bind, a.port, e.strerror), file=sys.stderr)
+        return 2
     print("viewer: http://%s:%d/ (%s)" % (a.bind, server.server_address[1],
                                           "replay of " + a.log if a.log else "live"), flush=True)
     try:

@@ -284,10 +284,20 @@ static void on_checked(const lcm_recv_buf_t *rb, const char *channel, void *user
 
 lcm_subscription_t *bus_subscribe(lcm_t *lcm, const char *channel, lcm_msg_handler_t handler, void *user)
 {
-    checked_t *c = malloc(sizeof *c);   /* lives as long as the subscription: the process */
-    if (!c)
+    /* the (handler, user) pairs live as long as the process: one entry each, reused by a
+     * subscription of the same pair (another channel, or a bus made again) */
+    static checked_t pairs[4 * BUS_FILTER_MAX_PATTERNS];
+    static int n_pairs;
+    checked_t *c = NULL;
+    for (int k = 0; k < n_pairs && !c; k++)
+        if (pairs[k].handler == handler && pairs[k].user == user)
+            c = &pairs[k];
+    if (!c && n_pairs == (int)(sizeof pairs / sizeof pairs[0]))
         return NULL;
-    *c = (checked_t){ handler, user };
+    if (!c) {
+        c = &pairs[n_pairs++];
+        *c = (checked_t){ handler, user };
+    }
     lcm_subscription_t *s = lcm_subscribe(lcm, channel, on_checked, c);
     const char *e = getenv("FTB_BUS_FILTER");
     if (!s || lcm_get_fileno(lcm) < 0)

@@ -95,13 +95,15 @@ def test_paper000_by_hand():
     check(p.returncode == 2 and "--shape" in p.stderr, "an unknown shape: exit 2 naming --shape (%d)" % p.returncode)
     import sys
     runs = os.path.join(RUNS, "by_hand")
+    before = set(os.listdir(runs)) if os.path.isdir(runs) else set()   # this run's folder is a new one
     launcher = subprocess.Popen([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), TRACK, "--speed", "2",
                                  "--duration", "30", "--quiet", "--no-plots", "--runs-dir", runs],
                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     url, deadline = None, time.monotonic() + 60
     while url is None and time.monotonic() < deadline and launcher.poll() is None:
         time.sleep(0.2)
-        found = sorted(os.path.join(runs, d, "bus.url") for d in os.listdir(runs)) if os.path.isdir(runs) else []
+        found = sorted(os.path.join(runs, d, "bus.url") for d in set(os.listdir(runs)) - before) \
+            if os.path.isdir(runs) else []
         if found and os.path.exists(found[-1]):
             url = open(found[-1]).read().strip() or None
     time.sleep(3.0)                           # some seconds of the run first (2x real time)

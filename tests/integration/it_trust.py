@@ -6,6 +6,7 @@ and checked against the truth, and passes now (module of run_all.py)."""
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -293,9 +294,12 @@ def test_trust_viewer_controls():
     sys.path.insert(0, os.path.join(ROOT, "tools", "viewer"))
     from browser import post_control
     runs = trust_runs("viewer")
+    empty = trust_runs("viewer-none")
+    for d in os.listdir(empty):
+        shutil.rmtree(os.path.join(empty, d))
     p = subprocess.run([sys.executable, RUN_PY, scn("short"), "--view", "--view-port",
-                        "99999", "--runs-dir", runs], capture_output=True, text=True, timeout=30)
-    check(p.returncode == 2 and "--view-port: 99999" in p.stderr and not os.listdir(runs),
+                        "99999", "--runs-dir", empty], capture_output=True, text=True, timeout=30)
+    check(p.returncode == 2 and "--view-port: 99999" in p.stderr and not os.listdir(empty),
           "--view-port 99999: exit %d before any run folder: %s" % (p.returncode, p.stderr.strip()[-160:]))
     taken = socket.socket()
     taken.bind(("127.0.0.1", 0))
@@ -327,13 +331,15 @@ def test_trust_viewer_controls():
                 ("a foreign Host (DNS rebinding)", dict(headers={"Host": "evil.example:%d" % port}), 421),
                 ("a list-valued field", dict(raw=b'{"action": "formation", "shape": ["wedge"]}'), 400),
                 ("2000-deep JSON", dict(raw=b'{"action": ' + b"[" * 2000 + b"]" * 2000 + b"}"), 400),
-                ("a 100 m task", dict(body={"action": "task", "robot": 1, "kind": "straight", "value": 100000}),
+                ("a task beyond the scenario's limits (200 m)",
+                 dict(body={"action": "task", "robot": 1, "kind": "straight", "value": 200000}), 400),
+                ("a robot id as a string", dict(body={"action": "task", "robot": "1", "kind": "stop", "value": 1}),
                  400)]
         for what, kw, want in evil:
             body = kw.pop("body", {"action": "pause"})
             code, answer = post_control(vurl, body, **kw)
             check(code == want and isinstance(answer.get("error"), str) and "Traceback" not in answer["error"],
-                  "%s: %d (%d) %r" % (what, code, want, answer.get("error", answer)[:100]))
+                  "%s: %d (%d) %r" % (what, code, want, str(answer.get("error", answer))[:100]))
         code, answer = post_control(vurl, {"action": "speed", "speed": 4})
         check(code == 200 and answer.get("sent") == "SIM_CONTROL", "the page's own speed control: %d %s"
               % (code, answer))
@@ -362,3 +368,8 @@ def test_trust_viewer_controls():
 
 TESTS = [test_trust_impostor_status, test_trust_claim_from_truth, test_trust_forged_ack, test_trust_forged_tick,
          test_trust_key_and_log, test_trust_udp_bridge, test_trust_lan, test_trust_viewer_controls]
+
+
+if __name__ == "__main__":
+    print("usage: it_trust is a module of tests/integration/run_all.py: run_all.py "
+          + " ".join(t.__name__[5:] for t in TESTS))

@@ -103,3 +103,10 @@ def parse_control(headers, body, token, hosts):
     if missing:
         raise RequestError(400, "%s needs %s" % (action, ", ".join(missing)))
     return req
+
+
+if __name__ == "__main__":
+    import sys
+    print("usage: request is a module of tools/viewer/viewer.py (from request import parse_control)\n"
+          + __doc__.strip())
+    sys.exit(0 if sys.argv[1:] in (["--help"], ["-h"]) else 2)

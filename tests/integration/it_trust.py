@@ -124,8 +124,10 @@ def test_trust_forged_ack():
     check(sent.get("SIM_ACK_CC", 0) > 100, "the forger sent %s" % sent)
     check(rc == 0 and honest(s, want), "forged done: exit %d, %s at %s s, hash %s (alone %s)" % (
         rc, s and s["result"], s and s["sim_time_s"], s and s["truth_hash"], want and want["truth_hash"]))
-    check(rejected(s, "SIM_ACK_CC", "unsigned") == sent.get("SIM_ACK_CC"), "the arena counted %s unsigned acks "
-          "(sent %s)" % (rejected(s, "SIM_ACK_CC", "unsigned"), sent.get("SIM_ACK_CC")))
+    # (the forger answers the last ticks too; the arena may have ended before those arrive)
+    check(0 <= sent.get("SIM_ACK_CC", 0) - rejected(s, "SIM_ACK_CC", "unsigned") <= 2,
+          "the arena counted %s unsigned acks (sent %s, the last one or two may come after its end)"
+          % (rejected(s, "SIM_ACK_CC", "unsigned"), sent.get("SIM_ACK_CC")))
     t0 = time.monotonic()
     rc, out, err, s, sent = run_with_forger("pause", trust_runs("pause"))
     wall = time.monotonic() - t0
@@ -238,7 +240,7 @@ def test_trust_udp_bridge():
 
 def test_trust_lan():
     """Defect 8: a host on the LAN (another network namespace over a veth, tools/netns_pair.sh) publishes impostor statuses and garbage on a single-host run's private bus: the kernel drops them at every process's socket (none even counted), and the run is the one it is alone."""
-    tool = os.path.join(ROOT, "tools", "netns_pair.sh")
+    tool = os.path.join(ROOT, "tools", "launch", "netns_pair.sh")
     name, n = "tr%d" % (os.getpid() % 100000), 30 + os.getpid() % 200
     up = subprocess.run([tool, "up", name, str(n)], capture_output=True, text=True)
     if up.returncode:

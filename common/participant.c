@@ -6,6 +6,7 @@
 
 #include "bus.h"
 #include "lockstep.h"
+#include "msg_sim_tick_lcm.h"   /* build/proto: the count walk before lcm-gen allocates */
 
 static void on_tick_msg(void *user, const char *channel, const void *data, int len)
 {
@@ -35,6 +36,13 @@ static int32_t next_tick(const participant_t *p, int32_t after)
 void participant_on_tick(participant_t *p, const char *channel, const void *data, int len)
 {
     ftb_sim_tick_t t;
+    /* counts first: lcm-gen's decoder allocates each array before it checks its bytes (and leaks
+     * on a later failure), so a stream of ticks with big counts grew a process by hundreds of MB */
+    if (!msg_sim_tick_fits(data, len)) {
+        bus_reject(p->cfg.who, channel, "counts (n_robots, n_ranges, n_radio, n_objects) do not fit the "
+                                        "message or its limits");
+        return;
+    }
     if (ftb_sim_tick_t_decode(data, 0, len, &t) < 0) {
         bus_bad_message(p->cfg.who, channel, len);
         return;

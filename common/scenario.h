@@ -98,6 +98,7 @@ typedef struct scenario {
     int tick_ms;           /* control / lockstep tick */
     int status_period_ms;  /* how often robots report */
     double ack_timeout_s;  /* wall time the arena waits for an ack before naming the stalled participant */
+    double pause_max_s;    /* wall time a SIM_CONTROL pause may last at most (sim/arena/control.h) */
     double x_min_mm, x_max_mm, y_min_mm, y_max_mm;
     int walls;
     double substep_ms;     /* physics substep (ODE) */

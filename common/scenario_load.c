@@ -345,7 +345,7 @@ static int load_physics(yc_t *L, const yaml_node_t *root, scenario_t *s)
 static int load_root(yc_t *L, yaml_node_t *root, scenario_t *s)
 {
     static const char *const keys[] = { "name", "seed", "duration_s", "tick_ms", "status_period_ms",
-                                        "ack_timeout_s", "arena", "robot_model", "robots", "grid", "rfid",
+                                        "ack_timeout_s", "pause_max_s", "arena", "robot_model", "robots", "grid", "rfid",
                                         "faults", "calibration", "camera", "radio", "physics", "formation",
                                         "leader_follower", "obstacles", "objects", "goal", "limits", "init002", "drill",
                                         NULL };
@@ -370,6 +370,7 @@ static int load_root(yc_t *L, yaml_node_t *root, scenario_t *s)
         yc_get_int(L, root, "", "tick_ms", 0, 10, 1, 100, &tick) ||
         yc_get_int(L, root, "", "status_period_ms", 0, 100, 1, 10000, &status) ||
         yc_get_num(L, root, "", "ack_timeout_s", 0, 2.0, 0.05, 600, &s->ack_timeout_s) ||
+        yc_get_num(L, root, "", "pause_max_s", 0, 600, 1, 86400, &s->pause_max_s) ||
         yc_get_node(L, root, "", "arena", 1, YAML_MAPPING_NODE, &arena) ||
         yc_check_keys(L, arena, "arena", arena_keys) ||
         yc_get_range(L, arena, "arena", "x_mm", 100, &s->x_min_mm, &s->x_max_mm) ||

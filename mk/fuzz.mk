@@ -8,7 +8,7 @@ FUZZ_SMOKE_RUNS ?= 3000
 FUZZ_CFLAGS := -std=c99 -O1 -g -D_DEFAULT_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
                -Wall -Wextra -Werror -Wno-format-truncation \
                -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr -Icommon \
-               -I$(BUILD)/lcmtypes/c
+               -I$(BUILD)/lcmtypes/c -I$(BUILD)/proto
 FUZZ_LCM_C := $(LCM_C)
 FUZZ_CORE  := $(CORE_SRC)
 
@@ -27,7 +27,7 @@ $(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c prot
 	$(CC) $(FUZZ_CFLAGS) $^ -o $@
 # the command center's bus handlers (host/cc), on the in-process transport (common/transport.h)
 FUZZ_CC_SRC := $(filter-out host/cc/main.c,$(wildcard host/cc/*.c))
-$(FUZZ_DIR)/fuzz_cc: tests/fuzz/fuzz_cc.c tests/fuzz/driver.c $(FUZZ_CC_SRC) $(COMMON_SRC) $(PLANNER_SRC) $(FUZZ_CORE) \
+$(FUZZ_DIR)/fuzz_cc: tests/fuzz/fuzz_cc.c tests/fuzz/driver.c $(FUZZ_CC_SRC) $(COMMON_SRC) $(PROTO_SRC) $(PLANNER_SRC) $(FUZZ_CORE) \
                      $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Ihost/cc -Ihost/planner $(filter %.c,$^) $(LCM_C) -w -llcm -lsodium -lyaml -lm -o $@
@@ -61,7 +61,7 @@ FUZZ_BINS := $(FUZZ_DIR)/fuzz_relay $(FUZZ_DIR)/fuzz_scenario $(FUZZ_DIR)/fuzz_r
 
 # the arena's handlers of SIM_ACK_* and RADIO_R* (sim/arena/acks.c, medium.c), on ODE;
 # it links the whole arena library, so every generated type
-$(FUZZ_DIR)/fuzz_arena: tests/fuzz/fuzz_arena.c tests/fuzz/driver.c $(SIMLIB_SRC) $(COMMON_SRC) $(FUZZ_CORE) $(LCM_STAMP)
+$(FUZZ_DIR)/fuzz_arena: tests/fuzz/fuzz_arena.c tests/fuzz/driver.c $(SIMLIB_SRC) $(COMMON_SRC) $(PROTO_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Isim/arena $(filter %.c,$^) $(LCM_C) -w -lode -llcm -lsodium -lyaml -lm -o $@
 FUZZ_BINS += $(FUZZ_DIR)/fuzz_arena

@@ -16,6 +16,7 @@
 #include "bus.h"
 #include "cc.h"
 #include "ftb_formation_cmd_t.h"
+#include "msg_formation_cmd_lcm.h"   /* build/proto: the field checks the robots apply too */
 
 #define CC_FORMATION_REPEAT_S 1.0   /* the command in force is repeated this often [sim s] */
 
@@ -35,8 +36,11 @@ void cc_on_formation(cc_t *c, const char *channel, const void *data, int len)
         bus_bad_message("cc", channel, len);
         return;
     }
-    if (m.formation < FTB_FORMATION_CMD_T_LINE || m.formation > FTB_FORMATION_CMD_T_CUSTOM) {
-        bus_reject("cc", channel, "formation kind unknown");
+    /* adopt only what the robots take: a command they refuse (a bad kind, slot count, target or
+     * robot id) would leave the command center repeating nothing while no robot moved */
+    int bad = msg_formation_cmd_check_lcm(&m);
+    if (bad) {
+        bus_reject("cc", channel, msg_formation_cmd_why(bad));
         return;
     }
     if (!c->has_plan || (int16_t)(m.seq - c->plan.seq) <= 0)

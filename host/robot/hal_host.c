@@ -101,6 +101,8 @@ static struct {
     int16_t ack_ids[HAL_HOST_MAX_ROBOTS];
     ftb_motor_cmd_t ack_motors[HAL_HOST_MAX_ROBOTS];
     ftb_sim_ack_t ack;
+    int have_bounds;           /* pose fixes are held to the arena (hal_host_set_bounds) */
+    double bounds[4];          /* x_min, x_max, y_min, y_max [mm] */
 } H;
 
 /* Count a bad message on channel and report it, rate-limited (bus.h). */
@@ -342,6 +344,16 @@ static const char *message_bad(hal_channel_t ch, const void *data, int len, char
             return "x_mm, y_mm or theta_rad not finite";
         if (f.has_heading != 0 && f.has_heading != 1)
             return "has_heading not 0 or 1";
+        const double *b = H.bounds, m = HAL_HOST_FIX_MARGIN_MM;
+        if (H.have_bounds && (f.x_mm < b[0] - m || f.x_mm > b[1] + m || f.y_mm < b[2] - m || f.y_mm > b[3] + m)) {
+            snprintf(why, n, "(%g, %g) mm outside the arena [%g, %g] x [%g, %g] mm", (double)f.x_mm,
+                     (double)f.y_mm, b[0], b[1], b[2], b[3]);
+            return why;
+        }
+        if (f.has_heading && fabsf(f.theta_rad) > 4.0f * (float)M_PI) {
+            snprintf(why, n, "theta_rad %g beyond +-4 pi", (double)f.theta_rad);
+            return why;
+        }
     }
 #if ROBOT_COORD
     if (ch == HAL_CH_FORMATION) {
@@ -395,6 +407,15 @@ static void on_message(void *user, const char *channel, const void *data, int si
             enqueue(&r->rx[ch], d, len, channel);
         return;
     }
+}
+
+void hal_host_set_bounds(double x_min_mm, double x_max_mm, double y_min_mm, double y_max_mm)
+{
+    H.bounds[0] = x_min_mm;
+    H.bounds[1] = x_max_mm;
+    H.bounds[2] = y_min_mm;
+    H.bounds[3] = y_max_mm;
+    H.have_bounds = 1;
 }
 
 int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double idle_timeout_s,

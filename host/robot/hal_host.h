@@ -38,6 +38,12 @@
 int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double idle_timeout_s,
                    int64_t run_id);
 
+/* After hal_host_setup(): a pose fix more than HAL_HOST_FIX_MARGIN_MM outside
+ * this arena, or with a heading beyond +-4 pi, is refused and counted (a
+ * finite absurd fix such as 3e38 mm threw the robot's estimate away). */
+#define HAL_HOST_FIX_MARGIN_MM 100.0
+void hal_host_set_bounds(double x_min_mm, double x_max_mm, double y_min_mm, double y_max_mm);
+
 /* Wait for the next tick on the bus: 0 = run it, -1 = stop (see
  * hal_host_exit_status). */
 int hal_host_wait_tick(void);

@@ -58,6 +58,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: cannot subscribe on %s\n", name, cli.lcm_url);
         return 3;
     }
+    hal_host_set_bounds(scn.x_min_mm, scn.x_max_mm, scn.y_min_mm, scn.y_max_mm);
     int rc = 0;
     while (rc == 0 && hal_host_wait_tick() == 0)
         rc = robots_host_step(robots, cli.n_ids);

@@ -47,6 +47,8 @@
  *                 rfid counts, odom_error_mm/_deg, tasks_done/_total,
  *                 tasks_confirmed (goal tasks: those the truth backs, confirm.h),
  *                 rejected, saturation_s
+ *   controls      {taken, pauses_ended_silent, pauses_ended_bound, paused_s}:
+ *                 SIM_CONTROL obeyed, and pauses the arena ended (control.h)
  *   retransmits   ticks published again because an ack was missing after
  *                 RETRANSMIT_S (0 when no ack is lost)
  *   and scenario, seed, ticks, tick_ms, sim_time_s, wall_time_s,
@@ -59,6 +61,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -275,13 +278,34 @@ static void robot_end_error(int i, double *err_mm, double *err_deg)
     *err_deg = fabs(scenario_wrap_rad(t.theta_rad - cth)) * 180 / M_PI;
 }
 
+/* summary.json is written to path.tmp and renamed over path when whole: a
+ * full disk leaves no half file, only the one line saying so. */
+static void write_summary_to(FILE *f, const run_stats_t *st);
+
 static void write_summary(const char *path, const run_stats_t *st)
 {
-    FILE *f = fopen(path, "w");
+    char tmp[4096];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
     if (!f) {
-        fprintf(stderr, "arena: cannot write %s\n", path);
+        fprintf(stderr, "arena: cannot write %s: %s\n", path, strerror(errno));
         return;
     }
+    write_summary_to(f, st);
+    int failed = ferror(f) || fflush(f) != 0;
+    int err = errno;
+    if (fclose(f) != 0 && !failed) {
+        failed = 1;
+        err = errno;
+    }
+    if (failed || rename(tmp, path) != 0) {
+        fprintf(stderr, "arena: cannot write %s: %s\n", path, strerror(failed ? err : errno));
+        remove(tmp);
+    }
+}
+
+static void write_summary_to(FILE *f, const run_stats_t *st)
+{
     double per_tick = st->ticks ? 1e6 / (double)st->ticks : 0;
     fprintf(f, "{\n  \"scenario\": \"%s\",\n  \"result\": \"%s\",\n  \"end_reason\": ", A.scn.name, st->result);
     json_string(f, st->reason);
@@ -298,6 +322,9 @@ static void write_summary(const char *path, const run_stats_t *st)
     } else {
         fprintf(f, "null");
     }
+    fprintf(f, ",\n  \"controls\": {\"taken\": %ld, \"pauses_ended_silent\": %ld, \"pauses_ended_bound\": %ld, "
+               "\"paused_s\": %.3f}", A.control.taken, A.control.ended_silent, A.control.ended_bound,
+            A.control.paused_s);
     fprintf(f, ",\n  \"seed\": %llu,\n  \"ticks\": %ld,\n  \"retransmits\": %ld,\n  \"tick_ms\": %d,\n",
             (unsigned long long)A.scn.seed, st->ticks, st->retransmits, A.scn.tick_ms);
     fprintf(f, "  \"sim_time_s\": %.3f,\n  \"wall_time_s\": %.3f,\n  \"realtime_factor\": %.1f,\n"
@@ -370,7 +397,6 @@ static void write_summary(const char *path, const run_stats_t *st)
         fprintf(f, "%s\n", i + 1 < A.scn.n_robots ? "," : "");
     }
     fprintf(f, "  ]\n}\n");
-    fclose(f);
 }
 
 /* The honest verdict (see the header comment): failures into st. */
@@ -486,7 +512,7 @@ int arena_init(const scenario_t *scn, int64_t run_id, const char *ack_owners, do
         tx_subscribe(tx, "RADIO_R.*", on_radio, NULL, MEDIUM_MAX_PER_TICK) ||
         tx_subscribe(tx, "SIM_CONTROL", on_control, NULL, 0))
         return 3;
-    control_init(&A.control, A.run_id, speed, &A.rejects);
+    control_init(&A.control, A.run_id, speed, A.scn.pause_max_s, &A.rejects);
     A.period_us = A.scn.tick_ms * 1000;
     A.max_ticks = (long)ceil(A.scn.duration_s * 1000.0 / A.scn.tick_ms - 1e-9);
     A.st = (run_stats_t){ .hash = 0xcbf29ce484222325ULL, .result = "ok", .stalled_tick = -1 };

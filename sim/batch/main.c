@@ -114,6 +114,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "batch: the robots cannot be set up\n");
         return 2;
     }
+    hal_host_set_bounds(scn.x_min_mm, scn.x_max_mm, scn.y_min_mm, scn.y_max_mm);
     c.scn = scn;
     cc_init(&c);
     c.quiet = cli.quiet;

@@ -15,6 +15,13 @@ MODE:
   tick     for ticks 5..7, SIM_TICK k+1 ahead of the arena: the same
            message with every robot's encoders advanced and the truth moved
   garbage  the same as status, plus bytes that do not decode, on STATUS_R01
+  formation  a FORMATION_CMD numbered far ahead (seq 30000) that the robots
+           refuse (n_slots 0, robot_id 300), at tick 100
+  fix      POSE_FIX_R01 at (3e38, 3e38) mm, heading 3e38 rad, on ticks 50..59
+  owner    as a participant that owns neither: RADIO_R01 (robot 1's broadcast)
+           and SIM_ACK_<the robots' process> with robot 1 at full duty, on
+           every tick from 2 (with --key and --as CC: signed, but not the
+           owner's)
 With --key and --as it signs what it sends with that key as SENDER and seq
 numbers far above any real sender's (an insider who has the key: the
 verdict from the truth must still hold). Prints "ready" once subscribed,
@@ -35,14 +42,16 @@ import busauth  # noqa: E402
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("url")
-    ap.add_argument("mode", choices=["status", "ack", "pause", "tick", "garbage"])
+    ap.add_argument("mode", choices=["status", "ack", "pause", "tick", "garbage", "fix", "owner",
+                                           "formation"])
+    ap.add_argument("--robots-process", default="R01-R02", help="owner mode: the robots' ack channel's name")
     ap.add_argument("--key", help="sign with this run key file, or the newest run.key under this runs folder "
                                   "(read at the first tick: the launcher makes it before any process starts)")
     ap.add_argument("--as", dest="sender", default="R01-R02", help="the sender name to sign as")
     ap.add_argument("--tasks", default="1:2,2:1", help="robot:tasks_done claimed (status mode)")
     a = ap.parse_args()
     import lcm
-    from ftb import robot_status_t, sim_ack_t, sim_control_t, sim_tick_t
+    from ftb import formation_cmd_t, motor_cmd_t, pose_fix_t, radio_msg_t, robot_status_t, sim_ack_t, sim_control_t, sim_tick_t
     lc = lcm.LCM(a.url)
     key = [None]
     signer = [None]
@@ -92,6 +101,25 @@ def main():
             c = sim_control_t()
             c.utime, c.run_id, c.action, c.speed = 0, m.run_id, c.ACTION_PAUSE, 0.0
             pub("SIM_CONTROL", c.encode())
+        if a.mode == "formation" and m.tick == 100:
+            f = formation_cmd_t()
+            f.utime, f.seq, f.target_id, f.formation, f.n_slots = m.utime, 30000, 1, 3, 0
+            f.robot_id, f.forward_mm, f.left_mm, f.net = [300] + [0] * 7, [0] * 8, [0] * 8, [0] * 8
+            pub("FORMATION_CMD", f.encode())
+        if a.mode == "fix" and 50 <= m.tick <= 59:
+            f = pose_fix_t()
+            f.utime, f.ref_utime, f.x_mm, f.y_mm, f.theta_rad, f.has_heading = m.utime, m.utime, 3e38, 3e38, 3e38, 1
+            pub("POSE_FIX_R01", f.encode())
+        if a.mode == "owner" and m.tick >= 2:
+            r = radio_msg_t()
+            r.utime, r.from_id, r.seq = m.utime, 1, m.tick
+            pub("RADIO_R01", r.encode())
+            k = sim_ack_t()
+            k.utime, k.run_id, k.tick, k.flags, k.n_robots, k.robot_ids = m.utime, m.run_id, m.tick, 0, 1, [1]
+            mc = motor_cmd_t()
+            mc.utime, mc.duty_left_permille, mc.duty_right_permille = m.utime, 1000, -1000
+            k.motors = [mc]
+            pub("SIM_ACK_" + a.robots_process, k.encode())
         if a.mode == "tick" and 5 <= m.tick <= 7:
             f = sim_tick_t.decode(busauth.payload_of(data))
             f.tick, f.utime = m.tick + 1, m.utime + m.period_us

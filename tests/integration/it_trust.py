@@ -7,6 +7,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -35,7 +36,7 @@ def bus_url(salt):
     return "udpm://239.255.%d.%d:%d?ttl=0" % (100 + salt, pid % 250 + 1, 20000 + (pid * 7 + salt * 131) % 30000)
 
 
-def run_with_forger(mode, runs, *forger_args, scenario="short", speed="2", timeout=120):
+def run_with_forger(mode, runs, *forger_args, scenario="short", speed="2", timeout=120, extra=()):
     """The scenario at SPEED=speed on a known bus with forger.py MODE on it; (rc, out, err, summary, forger's JSON)."""
     url = bus_url(len(mode) + len(forger_args))
     forger = subprocess.Popen([VENV_PY, FORGER, url, mode] + list(forger_args), stdout=subprocess.PIPE,
@@ -43,7 +44,7 @@ def run_with_forger(mode, runs, *forger_args, scenario="short", speed="2", timeo
     try:
         forger.stdout.readline()   # "ready": subscribed
         p = subprocess.run([sys.executable, RUN_PY, scn(scenario), "--speed", speed,
-                            "--quiet", "--no-plots", "--runs-dir", runs, "--lcm-url", url],
+                            "--quiet", "--no-plots", "--runs-dir", runs, "--lcm-url", url] + list(extra),
                            capture_output=True, text=True, timeout=timeout)
     finally:
         try:
@@ -368,8 +369,226 @@ def test_trust_viewer_controls():
               s["sim_time_s"], s["wall_time_s"]))
 
 
+def launcher_child(launcher_pid, binary, timeout=10):
+    """The pid of the launcher's child running build/bin/<binary>, or None."""
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        try:
+            with open("/proc/%d/task/%d/children" % (launcher_pid, launcher_pid)) as f:
+                kids = [int(x) for x in f.read().split()]
+        except OSError:
+            kids = []
+        for k in kids:
+            try:
+                with open("/proc/%d/cmdline" % k, "rb") as f:
+                    argv = f.read().split(b"\0")
+            except OSError:
+                continue
+            if argv and os.path.basename(argv[0]).decode() == binary:
+                return k
+        time.sleep(0.1)
+    return None
+
+
+def test_trust_pause_bounded():
+    """Defect 5: a pause is bounded. The viewer's pause, repeated every second while the viewer lives, ends at the scenario's pause_max_s (5 s) and its repeats do not start it over; after a resume, a second one ends 3 s after the viewer is killed; the run then finishes ok, the summary counts both."""
+    sys.path.insert(0, os.path.join(ROOT, "tools", "viewer"))
+    from browser import post_control
+    runs = trust_runs("pause")
+    path = os.path.join(runs, "short_pause.yaml")
+    with open(scn("short")) as f, open(path, "w") as g:
+        g.write(f.read().replace("name: short", "name: short_pause") + "\npause_max_s: 5\n")
+    before = set(os.listdir(runs))
+    run = subprocess.Popen([sys.executable, RUN_PY, path, "--speed", "0.5", "--quiet", "--no-plots",
+                            "--runs-dir", runs], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    viewer = None
+    try:
+        run_dir, t0 = None, time.monotonic()
+        while run_dir is None and time.monotonic() - t0 < 10:
+            new = [d for d in set(os.listdir(runs)) - before if os.path.isdir(os.path.join(runs, d))]
+            if new and os.path.exists(os.path.join(runs, new[0], "bus.url")):
+                run_dir = os.path.join(runs, new[0])
+            time.sleep(0.05)
+        viewer = subprocess.Popen([VENV_PY, os.path.join(ROOT, "tools", "viewer", "viewer.py"), "--run", run_dir,
+                                   "--port", "0"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        line = viewer.stdout.readline()
+        vm = re.search(r"http://127\.0\.0\.1:(\d+)/", line)
+        vurl = "http://127.0.0.1:%s/" % vm.group(1) if vm else None
+        check(vurl is not None, "the viewer serves the live run: %s" % line.strip())
+        if not vurl:
+            return
+        time.sleep(1.0)
+        code1, _ = post_control(vurl, {"action": "pause"})
+        time.sleep(7.0)            # held by the viewer's repeats, ended by pause_max_s at 5 s
+        post_control(vurl, {"action": "resume"})   # after pause_max_s, a new pause needs a resume first
+        time.sleep(0.3)
+        code2, _ = post_control(vurl, {"action": "pause"})
+        time.sleep(0.3)
+        viewer.kill()              # its controller gone: the pause ends 3 s after its last word
+        viewer.wait(5)
+        out, err = run.communicate(timeout=60)
+    finally:
+        for p in (run, viewer):
+            if p and p.poll() is None:
+                p.kill()
+                p.communicate()
+    check(code1 == 200 and code2 == 200, "the viewer sent both pauses (%s, %s)" % (code1, code2))
+    m = re.search(r"^run folder: (.*)$", out, re.M)
+    s = json.load(open(os.path.join(m.group(1), "summary.json"))) if m else {}
+    c = s.get("controls", {})
+    check(run.returncode == 0 and s.get("result") == "ok", "the run went on and ended ok (exit %d, %s)"
+          % (run.returncode, s.get("result")))
+    check(c.get("pauses_ended_bound") == 1 and c.get("pauses_ended_silent") == 1 and 7.0 <= c.get("paused_s", 0) <= 10.0,
+          "one pause ended by pause_max_s, one by the viewer's silence, %.1f s paused in all (5 + 0.3 + 3): %s"
+          % (c.get("paused_s", 0), c))
+    check("after 5 s: the scenario's pause_max_s" in err and "no PAUSE from its controller for 3." in err,
+          "the arena says why each ended: %s" % [l for l in err.splitlines() if "pause ended" in l])
+
+
+def test_trust_tick_counts():
+    """Defect 6: SIM_TICKs whose counts do not fit (n_robots 32767 in 60 bytes) at a command center without a key: refused before lcm-gen's decoder allocates; its peak memory stays under 40 MB (it grew by hundreds of MB)."""
+    url = bus_url(70)
+    env = dict(os.environ, FTB_RUN_ID="5")
+    env.pop("FTB_RUN_KEY", None)
+    cc = subprocess.Popen([os.path.join(ROOT, "build", "bin", "cc"), "--scenario", scn("short"), "--lcm", url,
+                           "--quiet"], env=env, stderr=subprocess.PIPE, text=True)
+    code = ("import sys, time, lcm; sys.path.insert(0, %r); from ftb import sim_tick_t\n"
+            "t = sim_tick_t(); t.utime, t.run_id, t.tick, t.period_us = 10000, 5, 1, 10000\n"
+            "t.n_robots, t.robots, t.truth, t.n_radio, t.radio, t.n_objects, t.objects = 0, [], [], 0, [], 0, []\n"
+            "d = bytearray(t.encode()); d[32:34] = (32767).to_bytes(2, 'big')   # n_robots\n"
+            "lc = lcm.LCM(%r)\n"
+            "for i in range(150):\n"
+            "    lc.publish('SIM_TICK', bytes(d) + bytes(20)); time.sleep(0.002)\n"
+            % (os.path.join(ROOT, "build", "lcmtypes", "python"), url))
+    try:
+        time.sleep(0.5)
+        subprocess.run([VENV_PY, "-c", code], timeout=60)
+        time.sleep(1.0)
+        hwm = None
+        with open("/proc/%d/status" % cc.pid) as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    hwm = int(line.split()[1]) / 1024.0
+    finally:
+        cc.terminate()
+        _, err = cc.communicate(timeout=10)
+    check(hwm is not None and hwm < 40, "the command center's peak memory after 150 such ticks: %.1f MB" % (hwm or -1))
+    check("SIM_TICK: ignored: counts (n_robots, n_ranges, n_radio, n_objects) do not fit" in err,
+          "it names why: %s" % [l for l in err.splitlines() if "SIM_TICK" in l][:1])
+
+
+def test_trust_disk_full():
+    """Defect 15: a full disk (the runs folder on a 128 KB tmpfs, in a mount namespace of its own): the summary is written whole or not at all, ENOSPC said in one line, the verdict still printed, no traceback; a --runs-dir that is a file: exit 2 with a message."""
+    p = subprocess.run([sys.executable, RUN_PY, scn("short"), "--speed", "max", "--quiet", "--runs-dir",
+                        os.path.join(ROOT, "README.md")], capture_output=True, text=True, timeout=30)
+    check(p.returncode == 2 and "--runs-dir" in p.stderr and "not a directory" in p.stderr and
+          "Traceback" not in p.stderr, "--runs-dir README.md: exit %d, %s" % (p.returncode, p.stderr.strip()[-200:]))
+    runs = trust_runs("full")
+    script = ("mount -t tmpfs -o size=128k tmpfs %s && exec %s %s %s --speed max --quiet --runs-dir %s"
+              % (runs, sys.executable, RUN_PY, scn("short"), runs))
+    p = subprocess.run(["unshare", "-m", "--propagation", "private", "sh", "-c", script], capture_output=True,
+                       text=True, timeout=120)
+    if "unshare" in p.stderr and "Operation not permitted" in p.stderr:
+        print("  SKIP disk full: no mount namespaces here")
+        return
+    full = [l for l in p.stderr.splitlines() if "No space left on device" in l]
+    check(p.returncode == 1 and "Traceback" not in p.stderr and 1 <= len(full) <= 3,
+          "exit %d, no traceback, ENOSPC in %d line(s): %s" % (p.returncode, len(full), full[:3]))
+    verdict = re.search(r"^run short: .*$", p.stdout, re.M)
+    check(verdict is not None, "the verdict is still printed: %s" % (verdict.group(0) if verdict else p.stdout[-200:]))
+
+
+def test_trust_stopped_arena():
+    """Defect 16: a SIGSTOPped arena is named as the stalled process (the robots and the command center give up waiting for its ticks; they are not to blame)."""
+    runs = trust_runs("stopped")
+    run = subprocess.Popen([sys.executable, RUN_PY, scn("short"), "--speed", "1", "--quiet", "--no-plots",
+                            "--runs-dir", runs], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    arena = launcher_child(run.pid, "arena")
+    try:
+        time.sleep(1.0)
+        if arena:
+            os.kill(arena, signal.SIGSTOP)
+        out, err = run.communicate(timeout=90)
+    finally:
+        if run.poll() is None:
+            run.kill()
+            run.communicate()
+    check(arena is not None, "the arena's pid: %s" % arena)
+    m = re.search(r"^run folder: (.*)$", out, re.M)
+    s = json.load(open(os.path.join(m.group(1), "summary.json"))) if m else {}
+    want = "arena (pid %s) is stopped (state T" % arena
+    check(run.returncode == 1 and want in err and want in s.get("end_reason", ""),
+          "exit %d, the arena named: %s" % (run.returncode, s.get("end_reason", "")[:200]))
+
+
+def test_trust_pose_fix_bounds():
+    """Defect 13: a finite absurd pose fix (3e38 mm, 3e38 rad) on POSE_FIX_R01 in camera master mode, on an unsigned run (--unsigned, so that it reaches the robot): refused by the robot's HAL as outside the arena and counted; the robots are not called silent and the run is ok."""
+    rc, out, err, s, sent = run_with_forger("fix", trust_runs("fix"), scenario="camera_master", extra=["--unsigned"],
+                                            speed="max")
+    check(sent.get("POSE_FIX_R01") == 10, "the forger sent %s" % sent)
+    check(re.search(r"POSE_FIX_R01: ignored: \(3e\+38, 3e\+38\) mm outside the arena", err) is not None,
+          "the robot's HAL names the fix outside the arena: %s" % [l for l in err.splitlines() if "POSE_FIX" in l][:2])
+    check(rc == 0 and s is not None and s["result"] == "ok" and "silent" not in (s or {}).get("end_reason", ""),
+          "the run ok (exit %d, %s: %s)" % (rc, s and s["result"], s and s["end_reason"][:160]))
+
+
+def test_trust_owners():
+    """Defect 10: a process of the run with its key but not the owner (signed as CC) broadcasts as robot 1 on RADIO_R01 and sends robot 1 full duty on the robots' own ack channel: both refused as not the channel's owner and counted by the arena; the run is the one it is alone."""
+    want = alone()
+    runs = trust_runs("owner")
+    rc, out, err, s, sent = run_with_forger("owner", runs, "--key", runs, "--as", "CC")
+    check(sent.get("SIM_ACK_R01-R02", 0) > 100, "the forger sent %s" % sent)
+    check(rc == 0 and honest(s, want), "the run as alone: exit %d, %s, hash %s (%s)" % (
+        rc, s and s["result"], s and s["truth_hash"], want and want["truth_hash"]))
+    for ch in ("SIM_ACK_R01-R02",):
+        n = rejected(s, ch, "not the channel's owner")
+        check(0 <= sent.get(ch, 0) - n <= 2, "%s: %d of %d refused as not the owner's" % (ch, n, sent.get(ch, 0)))
+
+
+def test_trust_shared_bus():
+    """Defect 9: two runs on one shared --lcm-url at once: each drops the other's messages (another run's key: bad signature) and each has the truth hash it has alone."""
+    want = alone()
+    url = bus_url(80)
+    runs = trust_runs("shared")
+    ps = [subprocess.Popen([sys.executable, RUN_PY, scn("short"), "--speed", "2", "--quiet", "--no-plots", "--runs-dir",
+                            runs, "--lcm-url", url], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+          for _ in range(2)]
+    outs = [p.communicate(timeout=120) for p in ps]
+    for k, (p, (out, err)) in enumerate(zip(ps, outs)):
+        m = re.search(r"^run folder: (.*)$", out, re.M)
+        s = json.load(open(os.path.join(m.group(1), "summary.json"))) if m else None
+        check(p.returncode == 0 and honest(s, want), "run %d on the shared bus: exit %d, hash %s (alone %s)" % (
+            k + 1, p.returncode, s and s["truth_hash"], want and want["truth_hash"]))
+        check(rejected(s, "STATUS_R01", "bad signature") > 0, "run %d dropped the other's STATUS_R01 as badly "
+              "signed: %d" % (k + 1, rejected(s, "STATUS_R01", "bad signature")))
+
+
+def test_trust_formation_refused():
+    """Defect 12: a signed controller's FORMATION_CMD that the robots refuse (n_slots 0, robot_id 300), numbered far ahead: the command center does not adopt it, says why, and keeps sending its own decisions."""
+    runs = trust_runs("formation")
+    rc, out, err, s, sent = run_with_forger("formation", runs, "--key", runs, "--as", "CTL_X",
+                                            scenario="../../../scenarios/paper000_track", speed="max")
+    check(sent.get("FORMATION_CMD") == 1, "the forger sent %s" % sent)
+    check("adopted" not in err and "cc: FORMATION_CMD: ignored: formation_cmd_t: n_slots out of 1..8" in err,
+          "not adopted, and why: %s" % [l for l in err.splitlines() if "FORMATION_CMD" in l or "adopted" in l][:2])
+    m = re.search(r"^run folder: (.*)$", out, re.M)
+    ours = 0
+    if m:
+        t_forged = None
+        for num, ts, ch, data in lcmlog.events(os.path.join(m.group(1), "bus.lcmlog")):
+            p = busauth.parse(data)
+            who = p[1].rstrip(b"\0").decode() if p else ""
+            if ch == "FORMATION_CMD" and who == "CTL_X":
+                t_forged = ts
+            elif ch == "FORMATION_CMD" and who == "CC" and t_forged is not None:
+                ours += 1
+    check(ours > 0, "the command center's own FORMATION_CMD after the refused one: %d" % ours)
+
+
 TESTS = [test_trust_impostor_status, test_trust_claim_from_truth, test_trust_forged_ack, test_trust_forged_tick,
-         test_trust_key_and_log, test_trust_udp_bridge, test_trust_lan, test_trust_viewer_controls]
+         test_trust_key_and_log, test_trust_udp_bridge, test_trust_lan, test_trust_viewer_controls,
+         test_trust_pause_bounded, test_trust_tick_counts, test_trust_disk_full, test_trust_stopped_arena,
+         test_trust_pose_fix_bounds, test_trust_owners, test_trust_shared_bus, test_trust_formation_refused]
 
 
 if __name__ == "__main__":

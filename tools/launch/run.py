@@ -41,6 +41,7 @@ printed names the run folder.
 import argparse
 import ctypes
 import datetime
+import errno
 import json
 import math
 import os
@@ -155,7 +156,10 @@ def scenario_as_run(text, seed, duration, scenario_dir="."):
 def make_run_dir(runs_dir, name):
     """runs_dir/<time>-<name>, or with a -2, -3 ... suffix: os.mkdir is atomic,
     so two runs started in the same second never get one folder."""
-    os.makedirs(runs_dir, exist_ok=True)
+    try:
+        os.makedirs(runs_dir, exist_ok=True)
+    except OSError as e:
+        fail("--runs-dir %s: %s" % (runs_dir, e.strerror or e), 2)
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
     base = os.path.join(runs_dir, "%s-%s" % (stamp, name))
     for n in range(1, 10000):
@@ -165,6 +169,8 @@ def make_run_dir(runs_dir, name):
             return path
         except FileExistsError:
             continue
+        except OSError as e:
+            fail("cannot make a run folder %s: %s" % (path, e.strerror or e), 1 if e.errno == errno.ENOSPC else 2)
     fail("cannot make a run folder under %s: 10000 of %s-* exist" % (runs_dir, base), 2)
 
 
@@ -259,8 +265,14 @@ class Procs:
             with self.lock:
                 sys.stderr.write(line)
                 sys.stderr.flush()
-                self.stderr_log.write(line)
-                self.stderr_log.flush()
+                if self.stderr_log is not None:
+                    try:
+                        self.stderr_log.write(line)
+                        self.stderr_log.flush()
+                    except OSError as e:   # a full disk: said once, the terminal still gets it all
+                        sys.stderr.write("run: stderr.txt: %s: the rest goes to the terminal only\n"
+                                         % (e.strerror or e))
+                        self.stderr_log = None
                 self.last_lines.setdefault(name, []).append(line.rstrip("\n"))
                 del self.last_lines[name][:-20]
         pipe.close()
@@ -379,13 +391,32 @@ def read_summary(path):
     return v, None
 
 
+def proc_state(pid):
+    """The state letter of a process (/proc/<pid>/stat: R, S, D, T stopped, t traced, Z), or None."""
+    try:
+        with open("/proc/%d/stat" % pid) as f:
+            return f.read().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return None
+
+
 def write_json(path, obj):
-    """Write obj as strict JSON (NaN and infinity as null), atomically."""
+    """Write obj as strict JSON (NaN and infinity as null), atomically: to path.tmp, renamed over
+    path when whole (a full disk leaves the old file, or none, never half of one)."""
     tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump(finite_or_none(obj), f, indent=2, allow_nan=False)
-        f.write("\n")
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w") as f:
+            json.dump(finite_or_none(obj), f, indent=2, allow_nan=False)
+            f.write("\n")
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except OSError:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
 
 
 def check_flags(a):
@@ -422,6 +453,8 @@ def check_flags(a):
     if a.robots_netns is not None and not os.path.exists(os.path.join("/run/netns", a.robots_netns)):
         fail("--robots-netns: no network namespace '%s' (tools/launch/netns_pair.sh up NAME makes two)"
              % a.robots_netns, 2)
+    if os.path.exists(a.runs_dir) and not os.path.isdir(a.runs_dir):
+        fail("--runs-dir %s: not a directory" % a.runs_dir, 2)
     if not 1 <= a.view_port <= 65535:
         fail("--view-port: %d is not a port in [1, 65535] (a taken one: the viewer takes the next free one)"
              % a.view_port, 2)
@@ -545,7 +578,12 @@ def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, inter
     if log and isinstance(summary.get("ticks"), int) and recorded < summary["ticks"]:
         print("run: warning: bus.lcmlog holds %d of the %d ticks: lcm-logger fell behind"
               % (recorded, summary["ticks"]), file=sys.stderr)
-    write_json(summary_path, summary)
+    disk_full = False
+    try:
+        write_json(summary_path, summary)
+    except OSError as e:   # a full disk: one line, and the verdict is still printed below
+        print("run: cannot write %s: %s" % (summary_path, e.strerror or e), file=sys.stderr)
+        code, disk_full = code or 1, True
     print_summary(summary, sys.stdout)
     if code == 0 and summary.get("result") != "ok":
         code = 1
@@ -554,10 +592,15 @@ def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, inter
     except OSError:
         pass
     venv_py = os.path.join(ROOT, "build", "venv", "bin", "python")
-    if not a.no_plots and log and os.path.exists(log) and not interrupted:
+    if not a.no_plots and log and os.path.exists(log) and not interrupted and not disk_full:
         if os.access(venv_py, os.X_OK):
-            subprocess.run([venv_py, os.path.join(ROOT, "tools", "log", "plot_run.py"), run_dir],
-                           stdout=subprocess.DEVNULL)
+            plot = subprocess.run([venv_py, os.path.join(ROOT, "tools", "log", "plot_run.py"), run_dir],
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+            if plot.returncode:   # its last line (a full disk: "OSError: ... No space left on device")
+                last = (plot.stderr.strip().splitlines() or ["exit %d" % plot.returncode])[-1]
+                print("run: no plots: %s" % last, file=sys.stderr)
+            elif plot.stderr:
+                sys.stderr.write(plot.stderr)
         else:
             print("run: no plots (build/venv is missing: make build/venv/.ok)", file=sys.stderr)
     print("run folder: %s" % os.path.relpath(run_dir, os.getcwd()))
@@ -690,8 +733,11 @@ def main():
         os.unlink(f.name)
     run_dir = make_run_dir(a.runs_dir, info["name"])
     scn = os.path.join(run_dir, "scenario.yaml")
-    with open(scn, "w") as f:
-        f.write(as_run)
+    try:
+        with open(scn, "w") as f:
+            f.write(as_run)
+    except OSError as e:
+        fail("cannot write %s: %s" % (scn, e.strerror or e), 1)
     if a.in_process:
         run_in_process(a, info, run_dir, scn)   # exits
 
@@ -861,6 +907,10 @@ def main():
                     continue
                 if name == "arena" or rc != 0:
                     failure = "%s (pid %d) %s" % (name, p.pid, what)
+                    state = proc_state(arena.pid) if name != "arena" else None
+                    if state in ("T", "t"):   # the others gave up waiting for its ticks: it is the stall
+                        failure = ("arena (pid %d) is stopped (state %s: SIGSTOP or a debugger), the stalled "
+                                   "process: %s" % (arena.pid, state, failure))
                     if broker_gone:
                         failure = "%s; then %s" % (broker_gone[1], failure)
                     break
@@ -900,4 +950,8 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except OSError as e:   # the run folder cannot be written (a full disk): one line, not a traceback
+        print("run: %s%s" % (e.filename + ": " if e.filename else "", e.strerror or e), file=sys.stderr)
+        sys.exit(1)

@@ -248,9 +248,10 @@ class Live:
         # the run's key (its folder's run.key): controls go signed, and only what the run's own
         # processes signed is shown (common/bus_auth.h)
         self.signer = busauth.Signer(key, run_id, "CTL_VIEWER")
+        self.sign_lock = threading.Lock()
         owners = busauth.owners_from(os.environ.get("FTB_ACK_OWNERS"))
         self.verifier = busauth.Verifier(key, run_id, lambda ch, who: busauth.owner_ok(ch, who, owners))
-        self.commands = Commands(ftb, self.lcm, run_id, world, self.state, self.signer.sign)
+        self.commands = Commands(ftb, self.lcm, run_id, world, self.state, self.locked_sign)
         self.rate = (None, None)   # (wall, sim) of the previous tick seen, for the real-time factor
         self.rtf = None
         self.raw_ticks = collections.OrderedDict()   # utime -> bytes of the last ticks, newest last
@@ -277,8 +278,15 @@ class Live:
         return on_message
 
     def loop(self):
+        said = time.monotonic()
         while True:
             self.lcm.handle_timeout(200)
+            # a pause lasts while its controller says so (sim/arena/control.h): repeat it every second
+            with self.state.lock:
+                paused = self.state.control.get("paused")
+            if paused and time.monotonic() - said >= 1.0:
+                self.send_control("pause", 0.0)
+                said = time.monotonic()
 
     def decode(self, cls, data):
         try:
@@ -382,6 +390,21 @@ class Live:
         s.update(tick=tick, status=status, heard=heard)
         return s
 
+    def locked_sign(self, channel, data):
+        """Sign under the lock: seq numbers in the order the messages go out (a receiver drops an
+        older seq on a channel as a replay)."""
+        with self.sign_lock:
+            return self.signer.sign(channel, data)
+
+    def send_control(self, action, speed):
+        m = self.ftb.sim_control_t()
+        m.utime = 0
+        m.run_id = self.run_id
+        m.action = {"pause": m.ACTION_PAUSE, "resume": m.ACTION_RESUME, "speed": m.ACTION_SPEED}[action]
+        m.speed = float(speed)
+        with self.sign_lock:   # the page's thread and the LCM thread both send
+            self.lcm.publish("SIM_CONTROL", self.signer.sign("SIM_CONTROL", m.encode()))
+
     def control(self, req):
         action = req.get("action")
         if action == "formation":
@@ -396,12 +419,7 @@ class Live:
             if not isinstance(speed, (int, float)) or not finite(speed) or not 0.01 <= speed <= MAX_SPEED:
                 raise ValueError("speed must be a number in [0.01, %g] (a factor of real time; "
                                  "0 = as fast as it goes is SPEED=max at the start)" % MAX_SPEED)
-        m = self.ftb.sim_control_t()
-        m.utime = 0
-        m.run_id = self.run_id
-        m.action = {"pause": m.ACTION_PAUSE, "resume": m.ACTION_RESUME, "speed": m.ACTION_SPEED}[action]
-        m.speed = float(speed)
-        self.lcm.publish("SIM_CONTROL", self.signer.sign("SIM_CONTROL", m.encode()))
+        self.send_control(action, speed)
         with self.state.lock:
             if action == "speed":
                 self.state.control["speed"] = speed
@@ -669,12 +687,14 @@ def main():
             ap.error("the run's key: %s" % e)
         source = Live(ftb, url, run_id, world, key)
     token = secrets.token_hex(16)   # the page's: a control without it is refused (request.py)
+    hosts = None if a.bind in ("0.0.0.0", "::") else set()   # filled once the port is known
     try:
-        server = serve(a.bind, a.port, lambda p: make_handler(
-            source, world, token, None if a.bind in ("0.0.0.0", "::") else own_hosts(a.bind, p)))
+        server = serve(a.bind, a.port, lambda p: make_handler(source, world, token, hosts))
     except OSError as e:
         print("viewer: cannot serve on %s:%d: %s" % (a.bind, a.port, e.strerror), file=sys.stderr)
         return 2
+    if hosts is not None:
+        hosts.update(own_hosts(a.bind, server.server_address[1]))
     print("viewer: http://%s:%d/ (%s)" % (a.bind, server.server_address[1],
                                           "replay of " + a.log if a.log else "live"), flush=True)
     try:

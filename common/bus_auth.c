@@ -157,6 +157,11 @@ void bus_auth_trailer(const uint8_t key[BUS_AUTH_KEY_LEN], int64_t run_id, const
 
 int bus_auth_publish(lcm_t *lcm, const char *channel, const void *data, unsigned int len)
 {
+    return bus_auth_publish_as(lcm, channel, data, len, S.sender);
+}
+
+int bus_auth_publish_as(lcm_t *lcm, const char *channel, const void *data, unsigned int len, const char *sender)
+{
     if (!S.keyed)
         return lcm_publish(lcm, channel, data, len);
     size_t need = (size_t)len + BUS_AUTH_TRAILER_LEN;
@@ -168,7 +173,7 @@ int bus_auth_publish(lcm_t *lcm, const char *channel, const void *data, unsigned
         S.cap = need;
     }
     memcpy(S.buf, data, len);
-    bus_auth_trailer(S.key, S.run_id, channel, S.sender, ++S.seq, data, len, S.buf + len);
+    bus_auth_trailer(S.key, S.run_id, channel, sender, ++S.seq, data, len, S.buf + len);
     return lcm_publish(lcm, channel, S.buf, (unsigned int)need);
 }
 

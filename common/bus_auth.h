@@ -101,6 +101,11 @@ void bus_auth_setup(const uint8_t *key, int64_t run_id, const char *sender, cons
 /* lcm_publish() with the trailer appended (keyed), else lcm_publish(). */
 int bus_auth_publish(lcm_t *lcm, const char *channel, const void *data, unsigned int len);
 
+/* The same as sender: a bridge signs each robot's channels as that robot
+ * (STATUS_R05 as R05, the name FTB_ACK_OWNERS gives its host), so that the
+ * owner check holds for robots whose frames it carries (mqtt-bridge). */
+int bus_auth_publish_as(lcm_t *lcm, const char *channel, const void *data, unsigned int len, const char *sender);
+
 /* The trailer for data on channel as sender with seq: BUS_AUTH_TRAILER_LEN
  * bytes into out. Pure (tests, and the Python side's reference). */
 void bus_auth_trailer(const uint8_t key[BUS_AUTH_KEY_LEN], int64_t run_id, const char *channel,

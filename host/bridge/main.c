@@ -18,7 +18,7 @@
  *       sent its frames at the address it last spoke from.
  *
  * What the bridge publishes is signed for the robots behind it
- * (bus_auth.h): as Rnn for one robot, Raa-Rbb for several.
+ * (bus_auth.h): robot nn's STATUS_Rnn and RADIO_Rnn as Rnn.
  *
  * Pacing (both ways of the robot's UART): one frame at a time down to a
  * robot, and then one robot tick (10 ms) of quiet before the next, so the
@@ -191,7 +191,9 @@ static void on_frame(int id, const avr_frame_parser_t *p, const struct sockaddr_
             }
             char name[24];
             snprintf(name, sizeof name, "%s%02d", p->ch == HAL_CH_STATUS ? "STATUS_R" : "RADIO_R", id);
-            bus_auth_publish(B.lcm, name, p->buf, p->len);
+            char robot[8];
+            snprintf(robot, sizeof robot, "R%02d", id);
+            bus_auth_publish_as(B.lcm, name, p->buf, p->len, robot);   /* signed as the robot it carries */
             r->up++;
             return;
         }
@@ -259,21 +261,6 @@ static int allow_robot(const char *v)
     return 0;
 }
 
-/* what we publish is signed as the robots behind us: Rnn, or Raa-Rbb */
-static void sender_name(char *name, size_t len)
-{
-    int lo = 0, hi = 0;
-    for (int id = 1; id <= MAX_ID; id++)
-        if (B.udp ? B.r[id].allowed : id == B.id) {
-            lo = lo ? lo : id;
-            hi = id;
-        }
-    if (lo == hi)
-        snprintf(name, len, "R%02d", lo);
-    else
-        snprintf(name, len, "R%02d-R%02d", lo, hi);
-}
-
 int main(int argc, char **argv)
 {
     const char *device = NULL, *url = getenv("LCM_DEFAULT_URL"), *bind_addr = "127.0.0.1";
@@ -316,9 +303,7 @@ int main(int argc, char **argv)
         return bad_usage("--baud one of 9600 19200 38400 57600 115200, --id 1..255");
     if (B.udp && n_allowed == 0)
         return bad_usage("--udp: give each robot's address with --robot ID=ADDR[:PORT]");
-    char sender[16];
-    sender_name(sender, sizeof sender);
-    if (bus_auth_start(sender, "serial-bridge"))
+    if (bus_auth_start("BRIDGE", "serial-bridge"))
         return 2;
     B.fd = B.udp ? open_udp(port, bind_addr) : serial_line_open("serial-bridge", device, B.baud);
     if (B.fd < 0)

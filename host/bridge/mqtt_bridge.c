@@ -39,6 +39,7 @@
 
 #include <lcm/lcm.h>
 
+#include "bus_auth.h"
 #include "avr_frame.h"
 #include "bus.h"
 #include "bus_filter.h"
@@ -186,9 +187,10 @@ static void on_message(struct mosquitto *m, void *u, const struct mosquitto_mess
         r->bad[kind]++;
         return;
     }
-    char name[24];
+    char name[24], robot[8];
     snprintf(name, sizeof name, "%s%02d", kind == T_STATUS ? "STATUS_R" : "RADIO_R", id);
-    lcm_publish(B.lcm, name, p.buf, p.len);
+    snprintf(robot, sizeof robot, "R%02d", id);
+    bus_auth_publish_as(B.lcm, name, p.buf, p.len, robot);   /* signed as the robot it carries */
     r->msgs[kind]++;
 }
 
@@ -275,6 +277,8 @@ int main(int argc, char **argv)
     }
     snprintf(B.root, sizeof B.root, "%s", root);
     B.root_len = (int)strlen(B.root);
+    if (bus_auth_start("MQTT_BRIDGE", "mqtt-bridge"))
+        return 2;
     B.lcm = lcm_create(url);
     if (!B.lcm) {
         fprintf(stderr, "mqtt-bridge: cannot open LCM at %s\n", url ? url : "(default)");

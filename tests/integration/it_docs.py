@@ -35,7 +35,7 @@ def missing_paths(doc_files):
 def test_docs_generated():
     """docs/scenario_keys.md is what the loader gives today (make docs); a stale copy is caught, naming the doc."""
     p = subprocess.run([sys.executable, GEN, "--check"], capture_output=True, text=True, timeout=120)
-    check(p.returncode == 0, "gen_docs --check: the committed scenario_keys.md is current (exit %d) %s"
+    check(p.returncode == 0, "gen_docs --check: the committed docs/scenario_keys.md is current (exit %d) %s"
           % (p.returncode, (p.stdout + p.stderr).strip()[-300:]))
     doc = open(os.path.join(ROOT, "docs/scenario_keys.md"), encoding="utf-8").read()
     # the limits come from the loader: tick_ms 1..100 default 10 (common/scenario_load.c)
@@ -57,7 +57,7 @@ def test_docs_generated():
         f.write(doc.replace("| `tick_ms` |", "| `tick_msec` |"))
     p = subprocess.run([sys.executable, os.path.join(scratch, "tools", "docs", "gen_docs.py"), "--check"],
                        capture_output=True, text=True, timeout=120)
-    check(p.returncode == 1 and "scenario_keys.md is stale" in p.stderr and "tick_ms" in p.stderr,
+    check(p.returncode == 1 and "docs/scenario_keys.md is stale" in p.stderr and "tick_ms" in p.stderr,
           "a stale doc fails the check naming it and the line (exit %d): %s" % (p.returncode, p.stderr.strip()[-160:]))
 
 
@@ -68,7 +68,7 @@ def test_docs_paths_exist():
     miss = missing_paths(docs)
     check(not miss, "every path named in %d documents exists: %s" % (len(docs), miss[:8] or "all found"))
     # the check itself finds a path that is not there
-    probe = os.path.join(RUNS, "docs-probe.md")
+    probe = os.path.join(RUNS, "docs-probe.txt")
     with open(probe, "w") as f:
         f.write("see `firmware/port/robot_loop.c` and `firmware/shell/robot_loop.c`\n")
     got = missing_paths([probe])

@@ -12,7 +12,7 @@ kind, required, limits, default) while it reads every scenario under
 scenarios/ and tests/integration/scenarios/, by build/bin/scenario-check
 --keys. A key no scenario file reaches is not listed: add a scenario that
 uses its section. The channel and message table is proto/msggen.py's
-(docs/channels.md, make channels-doc).
+(make channels-doc).
 """
 import argparse
 import collections
@@ -24,7 +24,7 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CHECK = os.path.join(ROOT, "build", "bin", "scenario-check")
-DOC = os.path.join(ROOT, "docs", "scenario_keys.md")
+DOC = os.path.join(ROOT, "docs/scenario_keys.md")
 KIND_WORDS = {"number": "number", "integer": "integer", "bool": "true / false", "pair": "[a, b]",
               "range": "[min, max]", "mapping": "mapping", "list": "list", "scalar": "text", "key": "(see below)"}
 

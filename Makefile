@@ -125,8 +125,9 @@ help: ## list every target and variable
 	    "VIEW=1" "make sim also serves the browser viewer on 127.0.0.1:8765" \
 	    "LOG=<file>" "log for replay and export (runs/<run>/bus.lcmlog)" \
 	    "RUN=runs/<run>" "run whose bus make spy or make view watches (spy: default the newest live one)" \
-	    "TARGET=atmega16" "firmware target: atmega16, atmega328p, esp8266" \
-	    "BOARD=generic" "AVR board profile (boards/): generic, sparkv, uno" \
+	    "TARGET=atmega16" "firmware target: esp8266, or a chip of boards/chips.h: $(AVR_CHIPS)" \
+	    "BOARD=generic" "AVR board (boards/<board>.h): $(AVR_BOARDS)" \
+	    "V=1" "make firmware: the compiler's commands, not one line per file" \
 	    "ROBOT_ID=1" "robot number of the firmware image (build/avr/<board>/r<n>/)" \
 	    "LF=1" "make firmware: the ATmega328P image with the leader-follower mode instead of paper 000's" \
 	    "KIN=1" "make exp-001 / exp-004: sim-lf (kinematic) instead of the ODE arena" \

@@ -67,10 +67,10 @@ enum { SCN_LINK_DIRECT = 0, SCN_LINK_MQTT = 1 };
 typedef struct {
     int id;                /* 1..SCN_MAX_ROBOT_ID: channel suffix Rnn */
     double x_mm, y_mm, theta_rad;        /* start pose, axle centre, world frame */
-    /* firmware: "" = the host build (build/bin/robot); "atmega16" or
-     * "atmega328p" = its AVR image under simavr (build/bin/avr-robot), on
-     * board (boards/<board>.h; "" = the chip's default
-     * board, which tools/launch/run.py picks and checks) */
+    /* firmware: "" = the host build (build/bin/robot); a chip of
+     * boards/chips.h ("atmega16", ...) = its AVR image under simavr
+     * (build/bin/avr-robot), on board (boards/<board>.h): either key names
+     * the other (a chip's default board, a board's chip) */
     char firmware[SCN_FIRMWARE_LEN], board[SCN_FIRMWARE_LEN];
     /* link: how its UART reaches the bus; SCN_LINK_MQTT = through an
      * ESP8266 relay (build/bin/relay) and the run's Mosquitto broker to

@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <yaml.h>
 
+#include "board.h"
 #include "grid.h"
 #include "yamlcheck.h"
 
@@ -200,36 +201,55 @@ static int check_grid_tasks(yc_t *L, const scenario_t *s, const scn_robot_t *r, 
     return 0;
 }
 
-/* firmware: atmega16 | atmega328p, board: a name (a-z, 0-9, _),
- * link: direct | mqtt (the AVR's UART behind an ESP8266 relay and a broker) */
+/* firmware: a chip of boards/chips.h, board: a board of boards/ (the
+ * registry, common/board.h); either names the other: a board alone runs on
+ * its chip, a chip alone on its row's default board. link: direct | mqtt
+ * (the AVR's UART behind an ESP8266 relay and a broker) */
 static int load_robot_firmware(yc_t *L, const yaml_node_t *rn, const char *path, scn_robot_t *r)
 {
     static const char *const keys[] = { "firmware", "board", "link" };
     char link[SCN_FIRMWARE_LEN];
     char *out[] = { r->firmware, r->board, link };
-    char fp[YC_PATH_LEN];
+    yaml_node_t *node[3];
+    char fp[3][YC_PATH_LEN], names[1024];
     for (int k = 0; k < 3; k++) {
-        yaml_node_t *n = yc_map_get(L, rn, keys[k]);
+        yaml_node_t *n = node[k] = yc_map_get(L, rn, keys[k]);
         out[k][0] = 0;
+        yc_join(fp[k], path, keys[k]);
         if (!n)
             continue;
-        yc_join(fp, path, keys[k]);
         const char *v = yc_scalar(n);
         size_t len = v ? strlen(v) : 0;
         if (!v || len == 0 || len >= SCN_FIRMWARE_LEN || strspn(v, "abcdefghijklmnopqrstuvwxyz0123456789_") != len)
-            return yc_fail(L, n, fp, "expected a name (a-z, 0-9, _; at most %d characters)", SCN_FIRMWARE_LEN - 1);
-        if (k == 0 && strcmp(v, "atmega16") != 0 && strcmp(v, "atmega328p") != 0)
-            return yc_fail(L, n, fp, "'%s' is not a firmware target (atmega16, atmega328p)", v);
+            return yc_fail(L, n, fp[k], "expected a name (a-z, 0-9, _; at most %d characters)", SCN_FIRMWARE_LEN - 1);
+        if (k == 0 && !avr_chip_find(v)) {
+            avr_chip_names(names, sizeof names);
+            return yc_fail(L, n, fp[k], "'%s' is not a firmware target (a chip of boards/chips.h: %s)", v, names);
+        }
+        if (k == 1 && avr_board_find(v) < 0) {
+            avr_board_names(names, sizeof names);
+            return yc_fail(L, n, fp[k], "'%s' is not a board (boards/%s.h does not exist; boards: %s)", v, v, names);
+        }
         if (k == 2 && strcmp(v, "direct") != 0 && strcmp(v, "mqtt") != 0)
-            return yc_fail(L, n, fp, "'%s' is not a link (direct, mqtt)", v);
+            return yc_fail(L, n, fp[k], "'%s' is not a link (direct, mqtt)", v);
         memcpy(out[k], v, len + 1);
     }
-    if (r->board[0] && !r->firmware[0])
-        return yc_fail(L, yc_map_get(L, rn, "board"), path, "board without firmware (atmega16 or atmega328p)");
+    if (r->board[0]) {
+        const char *mcu = avr_board_mcu(avr_board_find(r->board));
+        if (r->firmware[0] && strcmp(mcu, r->firmware) != 0)
+            return yc_fail(L, node[1], fp[1], "board %s is an %s (boards/%s.h: BOARD_MCU), not %s (firmware)",
+                           r->board, mcu, r->board, r->firmware);
+        snprintf(r->firmware, SCN_FIRMWARE_LEN, "%s", mcu);
+    } else if (r->firmware[0]) {
+        const avr_chip_t *c = avr_chip_find(r->firmware);
+        if (!c->board[0])
+            return yc_fail(L, node[0], fp[0], "%s has no default board (boards/chips.h): name one with board:",
+                           r->firmware);
+        snprintf(r->board, SCN_FIRMWARE_LEN, "%s", c->board);
+    }
     r->link = strcmp(link, "mqtt") == 0 ? SCN_LINK_MQTT : SCN_LINK_DIRECT;
     if (r->link == SCN_LINK_MQTT && !r->firmware[0])
-        return yc_fail(L, yc_map_get(L, rn, "link"), path,
-                       "link: mqtt without firmware (atmega16 or atmega328p): the relay carries an AVR's UART");
+        return yc_fail(L, node[2], path, "link: mqtt without firmware or board: the relay carries an AVR's UART");
     return 0;
 }
 

@@ -1,32 +1,39 @@
 # ATmega firmware build (avr-gcc, avr-libc). Included by the top-level Makefile,
 # which defines BUILD, LCM_STAMP and CORE_SRC.
 #
-#   make firmware [BOARD=generic|sparkv|uno] [TARGET=atmega16|atmega328p] [ROBOT_ID=n]
+#   make firmware [BOARD=<board>] [TARGET=<chip>] [ROBOT_ID=n] [V=1]
 #        build/avr/<board>/r<n>/robot.elf, .hex, sizes and the budget
 #   make firmware-check     every board, the budgets, the images in simavr
+#   make new-board NAME=<name> MCU=<chip>   a board file to fill in
 #
-# A board profile is one header, boards/<board>.h: pins,
-# clock, encoder kind, fuses. This file reads its BOARD_MCU, BOARD_F_CPU
-# and BOARD_FUSES lines; the C code includes it whole (AVR_BOARD_H).
-# Objects are built per board (build/avr/<board>/obj/), the robot number
-# and periods only into main_avr.o and the image (build/avr/<board>/r<n>/).
+# The board registry is boards/: boards/chips.h, one row per chip (the one
+# list of chips: -mmcu, flash, RAM, timers, interrupts and USARTs with their
+# pins, avrdude's part), and one header per board, boards/<board>.h (its
+# chip, clock, PWM timer and channels, direction pins, encoder interrupts,
+# kind and edge, USART, tick timer, fuses). This file reads the chip rows
+# with mk/chips.awk and a board's BOARD_MCU, BOARD_F_CPU and BOARD_FUSES
+# lines; board-check (tools/launch/board_check.c) checks the board against
+# its chip and writes build/avr/<board>/board.h, which the C code includes
+# (AVR_BOARD_H). Objects are built per board (build/avr/<board>/obj/), the
+# robot number and periods only into main_avr.o and the image
+# (build/avr/<board>/r<n>/).
 #
 # The build proves the firmware rules of docs/architecture.md section 5: it
 # fails if a firmware/core object references the heap, stdio or OS calls, or
 # has mutable static data (.data/.bss/common symbols).
 
-AVR_TARGETS := atmega16 atmega328p
-AVR_BOARDS  := $(sort $(patsubst boards/%.h,%,$(wildcard boards/*.h)))
-# the board of a TARGET given alone
-AVR_BOARD_atmega16   := generic
-AVR_BOARD_atmega328p := uno
+AVR_CHIPS   := $(shell awk -v field=1 -f mk/chips.awk boards/chips.h)
+AVR_BOARDS  := $(sort $(filter-out chips,$(patsubst boards/%.h,%,$(wildcard boards/*.h))))
+# field n of chip $(1)'s row (mk/chips.awk): 2 mmcu, 3 simavr, 4 flash, 5 RAM, 7 part, 8 signature, 13 board
+avr_chip_field = $(shell awk -v chip=$(1) -v field=$(2) -f mk/chips.awk boards/chips.h)
 # one "#define BOARD_<field> value" line of a board header
-avr_board_field = $(shell sed -n 's/^.define BOARD_$(2)  *//p' boards/$(1).h 2>/dev/null)
+avr_board_field = $(shell sed -n '/^.define BOARD_$(2) /{s/^.define BOARD_$(2)  *//;s/[ \t]*\/\*.*//;p;}' boards/$(1).h 2>/dev/null)
 ifdef BOARD
 TARGET ?= $(call avr_board_field,$(BOARD),MCU)
 else
 TARGET ?= atmega16
-BOARD  := $(AVR_BOARD_$(TARGET))
+# the board of a TARGET given alone: its chip's row
+BOARD  := $(call avr_chip_field,$(TARGET),13)
 endif
 # make firmware F_CPU=... ROBOT_ID=... STATUS_MS=... RADIO_MS=...: the
 # clock [Hz] (default: the board's), the robot number nn this image is, its
@@ -50,31 +57,30 @@ comma := ,
 AVR_ROBOT_D = -DAVR_ROBOT_ID=$(ROBOT_ID) -DAVR_STATUS_MS=$(STATUS_MS) -DAVR_RADIO_MS=$(RADIO_MS) \
               $(if $(strip $(GRID)),-DAVR_GRID=$(call avr_csv,$(GRID))) $(if $(strip $(START)),-DAVR_START=$(call avr_csv,$(START)))
 
-# per target: -mmcu, flash and RAM of the chip [bytes]
-AVR_MCU_atmega16     := atmega16a
-AVR_FLASH_atmega16   := 16384
-AVR_RAM_atmega16     := 1024
-AVR_MCU_atmega328p   := atmega328p
-AVR_FLASH_atmega328p := 32768
-AVR_RAM_atmega328p   := 2048
-# atmega16 budget checked by firmware-check [bytes]; over it is an error,
-# or only a warning with AVR_BUDGET_STRICT=0. History: the foundation
-# (odometry, speed control, motion, task queue, radio) had 8192 / 512 and
-# used 8116 / 476; the tag map, A2 rectification, A6 trigger and paper 003's
-# grid (issue 3) took it to about 10.3 KB / 526 B; the headfix extension and
-# camera position fixes (issue 4, with a held frame per radio channel) to
-# about 12.4 KB / 626 B. The robot-to-robot radio (issue 9: the state
-# broadcast, peers' messages, a 2-peer neighbour table, input checks, a TX
-# ring a status fits, frames parsed in the RX interrupt) to 13.5 KB / 689 B.
-# The budget keeps 2 KB of the chip's 16 KB flash free, and 320 B of its
-# 1 KB RAM for the stack, of which avr-sim-check measured 284 B in use
-# (ISRs included) on the deepest path it drives (a grid command, a peer's
-# message, a position fix, status and broadcast).
-# The ATmega328P's budget keeps the same 2 KB flash and 320 B RAM free.
-AVR_BUDGET_FLASH_atmega16   := 14336
-AVR_BUDGET_RAM_atmega16     := 704
-AVR_BUDGET_FLASH_atmega328p := 30720
-AVR_BUDGET_RAM_atmega328p   := 1728
+# the chip of this build (boards/chips.h): -mmcu, flash and RAM [bytes]
+ifneq ($(filter esp8266,$(TARGET)),esp8266)
+AVR_MMCU  := $(call avr_chip_field,$(TARGET),2)
+AVR_FLASH := $(call avr_chip_field,$(TARGET),4)
+AVR_RAM   := $(call avr_chip_field,$(TARGET),5)
+AVR_PART  := $(call avr_chip_field,$(TARGET),7)
+AVR_SIG   := $(call avr_chip_field,$(TARGET),8)
+endif
+# The budget checked by firmware-check [bytes], on every chip: 2 KB of the
+# flash and 320 B of the RAM (the stack) kept free; over it is an error,
+# or only a warning with AVR_BUDGET_STRICT=0. On the ATmega16 that is
+# 14336 / 704 B. History: the foundation (odometry, speed control, motion,
+# task queue, radio) had 8192 / 512 and used 8116 / 476; the tag map, A2
+# rectification, A6 trigger and paper 003's grid (issue 3) took it to about
+# 10.3 KB / 526 B; the headfix extension and camera position fixes (issue
+# 4, with a held frame per radio channel) to about 12.4 KB / 626 B. The
+# robot-to-robot radio (issue 9: the state broadcast, peers' messages, a
+# 2-peer neighbour table, input checks, a TX ring a status fits, frames
+# parsed in the RX interrupt) to 13.5 KB / 689 B. avr-sim-check measured
+# 284 B of the ATmega16's stack in use (ISRs included) on the deepest path
+# it drives (a grid command, a peer's message, a position fix, status and
+# broadcast).
+AVR_BUDGET_FLASH = $(shell echo $$(( $(AVR_FLASH) - 2048 )))
+AVR_BUDGET_RAM   = $(shell echo $$(( $(AVR_RAM) - 320 )))
 AVR_BUDGET_STRICT ?= 1
 
 # Table sizes of firmware/core set smaller for the ATmega16's 1 KB of RAM:
@@ -90,8 +96,8 @@ AVR_BUDGET_STRICT ?= 1
 # "Memory").
 AVR_MODES_atmega16   := -DNEIGH_MAX=2 -DROBOT_COORD=0
 AVR_MODES_atmega328p := -DNEIGH_MAX=5 -DROBOT_COORD=1 -DCOORD_TRAIL_LEN=32
-# the boards whose image has it (ATmega328P): avr-sim-check runs them as a follower too
-AVR_COORD_BOARDS = $(foreach b,$(AVR_BOARDS),$(if $(filter atmega328p,$(call avr_board_field,$(b),MCU)),$(b)))
+# the boards whose image has it (chips beyond 16 KB): avr-sim-check runs them as a follower too
+AVR_COORD_BOARDS = $(foreach b,$(AVR_BOARDS),$(if $(filter-out 16384,$(call avr_chip_field,$(call avr_board_field,$(b),MCU),4)),$(b)))
 # LF=1 (make firmware BOARD=uno LF=1, into build/avr/<board>-lf/): the
 # leader-follower mode of papers 001/004 (ROBOT_LF, robot.h) instead of
 # paper 000's, with 8 range sensors, a 16-point trail, 4 followers and 4
@@ -106,7 +112,9 @@ AVR_LF_D := -DROBOT_LF=1 -DROBOT_MAX_RANGES=8
 else
 AVR_LF_D := -DROBOT_LF=0 -DROBOT_MAX_RANGES=1
 endif
-AVR_SIZES_D = -DROBOT_RADIO_RX_MAX=1 $(AVR_LF_D) -DROBOT_I002=0 $(AVR_MODES_$(TARGET))
+# a chip of 16 KB flash carries the ATmega16's modes, a larger one the ATmega328P's
+AVR_MODES_OF = $(if $(filter 16384,$(AVR_FLASH)),atmega16,atmega328p)
+AVR_SIZES_D = -DROBOT_RADIO_RX_MAX=1 $(AVR_LF_D) -DROBOT_I002=0 $(AVR_MODES_$(AVR_MODES_OF))
 
 AVR_CC      := avr-gcc
 AVR_OBJCOPY := avr-objcopy
@@ -114,6 +122,10 @@ AVR_NM      := avr-nm
 AVR_SIZE    := avr-size
 
 AVR_BOARD_DIR := $(BUILD)/avr/$(BOARD)$(if $(filter 1,$(LF)),-lf)
+AVR_BOARD_H   := $(AVR_BOARD_DIR)/board.h
+# V=1: the commands as they run; else one line per file
+Q        := $(if $(filter 1,$(V)),,@)
+AVR_SAY  := $(if $(filter 1,$(V)),@true ,@)
 # r<n>, and -s<status>-b<broadcast> for other periods than the defaults
 # (a scenario's robot), so each image has a folder of its own
 AVR_DIR   := $(AVR_BOARD_DIR)/r$(ROBOT_ID)$(if $(filter-out 100/100,$(STATUS_MS)/$(RADIO_MS)),-s$(STATUS_MS)-b$(RADIO_MS))$(if $(strip $(GRID)),-g$(subst $(eval) ,_,$(strip $(GRID))))$(if $(strip $(START)),-p$(subst $(eval) ,_,$(strip $(START))))
@@ -132,12 +144,12 @@ AVR_LCMC  := $(BUILD)/lcmtypes/c-nopubsub
 AVR_OPT = -Os -flto -ffat-lto-objects -mstrict-X \
           -fno-split-wide-types -fno-inline-small-functions -fno-move-loop-invariants \
           -fno-tree-loop-ivcanon -fno-tree-scev-cprop
-AVR_CFLAGS_BASE = -mmcu=$(AVR_MCU_$(TARGET)) -DF_CPU=$(F_CPU) -DAVR_BOARD_H='"$(BOARD).h"' -Iboards $(AVR_OPT) -std=c99 \
+AVR_CFLAGS_BASE = -mmcu=$(AVR_MMCU) -DF_CPU=$(F_CPU) -DAVR_BOARD_H='"$(AVR_BOARD_H)"' $(AVR_OPT) -std=c99 \
                   -ffunction-sections -fdata-sections -mcall-prologues -mrelax \
-                  -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr \
+                  -iquote . -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr \
                   -isystem $(AVR_INC) $(AVR_SIZES_D)
 AVR_CFLAGS  = $(AVR_CFLAGS_BASE) -Wall -Wextra -Werror
-AVR_LDFLAGS = -mmcu=$(AVR_MCU_$(TARGET)) $(AVR_OPT) -mcall-prologues -mrelax -Wl,--gc-sections
+AVR_LDFLAGS = -mmcu=$(AVR_MMCU) $(AVR_OPT) -mcall-prologues -mrelax -Wl,--gc-sections
 
 # Symbols no firmware/core object may reference (heap, stdio, OS, process).
 AVR_FORBIDDEN := malloc calloc realloc free strdup \
@@ -157,25 +169,46 @@ AVR_ALL_OBJ   := $(AVR_CORE_OBJ) $(call AVR_OBJ,$(AVR_PORT_SRC) $(AVR_LOOP_SRC))
 
 .PHONY: firmware avr-firmware firmware-check avr-target-ok avr-print-image
 
-# the image, board header and chip signature these variables make (for
+# board-check (tools/launch/board_check.c over common/board.c): a host
+# program of its own, without LCM, so make firmware needs no host build.
+# build/gen/board_list.h lists the boards (name, MCU) for the host's
+# scenario loader; rewritten only when a board or its MCU changes.
+BOARD_CHECK   := $(BUILD)/bin/board-check
+BOARD_LIST_H  := $(BUILD)/gen/board_list.h
+$(BOARD_LIST_H): avr-flags-check
+	$(call avr_write_stamp,$(foreach b,$(AVR_BOARDS),AVR_BOARD_ROW("$(b)", "$(call avr_board_field,$(b),MCU)")))
+$(BOARD_CHECK): tools/launch/board_check.c common/board.c common/board.h boards/chips.h $(BOARD_LIST_H)
+	@mkdir -p $(dir $@)
+	$(CC) -std=c99 -O1 -g -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Icommon -I$(BUILD)/gen \
+	    tools/launch/board_check.c common/board.c -o $@
+$(call OBJ,common/board.c): $(BOARD_LIST_H)
+HOST_CFLAGS += -I$(BUILD)/gen
+HOST_BINS += $(BOARD_CHECK)
+
+# the image, board file and chip signature these variables make (for
 # tools/launch/run.py and flash-check)
 avr-print-image: avr-target-ok
-	@echo $(AVR_DIR)/robot.elf boards/$(BOARD).h $(AVR_SIG_$(TARGET))
+	@echo $(AVR_DIR)/robot.elf boards/$(BOARD).h $(AVR_SIG)
 
-avr-target-ok:
-	@case " $(AVR_BOARDS) " in *" $(BOARD) "*) ;; \
+# The board and the chip, before anything is built: a clear error (exit 2)
+# for an unknown one, a board of another chip, or a board the chip cannot
+# support (board-check names the file, line and field).
+avr-target-ok: $(BOARD_CHECK)
+	@test -z "$(BOARD)" || case " $(AVR_BOARDS) " in *" $(BOARD) "*) ;; \
 	 *) echo "firmware: unknown BOARD '$(BOARD)' (no boards/$(BOARD).h); boards: $(AVR_BOARDS)" >&2; exit 2;; esac
-	@case " $(AVR_TARGETS) " in *" $(TARGET) "*) ;; \
-	 *) echo "firmware: unknown TARGET '$(TARGET)'; valid targets: $(AVR_TARGETS)" >&2; exit 2;; esac
+	@case " $(AVR_CHIPS) " in *" $(TARGET) "*) ;; \
+	 *) echo "firmware: unknown TARGET '$(TARGET)' (not a row of boards/chips.h); chips: $(AVR_CHIPS)" >&2; exit 2;; esac
+	@test -n "$(BOARD)" || { echo "firmware: TARGET=$(TARGET) has no default board (boards/chips.h): name one with BOARD=, or write one with make new-board NAME=<name> MCU=$(TARGET)" >&2; exit 2; }
 	@test "$(call avr_board_field,$(BOARD),MCU)" = "$(TARGET)" || { echo "firmware: BOARD=$(BOARD) is an $(call avr_board_field,$(BOARD),MCU) (boards/$(BOARD).h: BOARD_MCU), not TARGET=$(TARGET)" >&2; exit 2; }
+	@$(BOARD_CHECK) boards/$(BOARD).h >/dev/null
 	@case "$(ROBOT_ID)" in [1-9]|[1-9][0-9]) ;; *) echo "firmware: ROBOT_ID '$(ROBOT_ID)' is not a robot number 1..99" >&2; exit 2;; esac
 	@command -v $(AVR_CC) >/dev/null || { echo "firmware: $(AVR_CC) not found (apt-get install gcc-avr avr-libc)" >&2; exit 2; }
 
-firmware: $(if $(filter esp8266,$(TARGET)),esp8266-firmware,avr-firmware) ## build the robot image: BOARD=generic|sparkv|uno (or TARGET=atmega16|atmega328p) ROBOT_ID=n: build/avr/<board>/r<n>/robot.hex; TARGET=esp8266 (mk/esp8266.mk)
+firmware: $(if $(filter esp8266,$(TARGET)),esp8266-firmware,avr-firmware) ## build the robot image: BOARD=<board> (make help lists them; or TARGET=<chip>) ROBOT_ID=n [V=1]: build/avr/<board>/r<n>/robot.hex; TARGET=esp8266 (mk/esp8266.mk)
 
 avr-firmware: avr-target-ok
 	@$(MAKE) --no-print-directory $(AVR_DIR)/robot.hex
-	@$(MAKE) --no-print-directory avr-size-report avr-budget
+	@$(MAKE) --no-print-directory avr-budget avr-size-report
 
 firmware-check: ## build the firmware for every board and the ESP8266; check core rules and each budget, run every AVR image in simavr, flash-check
 	@set -e; for b in $(AVR_BOARDS); do $(MAKE) --no-print-directory firmware BOARD=$$b ROBOT_ID=1 STATUS_MS=100 RADIO_MS=100; done
@@ -189,16 +222,17 @@ firmware-check: ## build the firmware for every board and the ESP8266; check cor
 AVR_SIM_CHECK := $(BUILD)/avr/avr_sim_check
 AVR_SIM_LCM_C := $(addprefix $(AVR_LCMC)/,ftb_task_t.c ftb_radio_msg_t.c ftb_robot_status_t.c ftb_pose_fix_t.c \
                  ftb_formation_cmd_t.c)
-$(AVR_SIM_CHECK): tests/avr/avr_sim_check.c sim/avrsim/avrsim.c sim/avrsim/avrsim.h \
+$(AVR_SIM_CHECK): tests/avr/avr_sim_check.c sim/avrsim/avrsim.c sim/avrsim/avrsim.h common/board.c $(BOARD_LIST_H) \
                   proto/avr_frame.c proto/avr_frame.h $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -DAVR_FRAME_MAX_PAYLOAD=255 -Wall -Wextra -Werror \
-	    -I/usr/include/simavr -Isim/avrsim -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) \
+	    -I/usr/include/simavr -Isim/avrsim -Icommon -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) \
 	    -c tests/avr/avr_sim_check.c -o $@.o
-	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -I/usr/include/simavr \
+	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -I/usr/include/simavr -Icommon \
 	    -c sim/avrsim/avrsim.c -o $@-avrsim.o
+	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Icommon -I$(BUILD)/gen -c common/board.c -o $@-board.o
 	$(CC) -std=c99 -O1 -DAVR_FRAME_MAX_PAYLOAD=255 -w -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core \
-	    -I$(AVR_LCMC) $@.o $@-avrsim.o proto/avr_frame.c $(AVR_SIM_LCM_C) -lsimavr -o $@
+	    -I$(AVR_LCMC) $@.o $@-avrsim.o $@-board.o proto/avr_frame.c $(AVR_SIM_LCM_C) -lsimavr -o $@
 
 .PHONY: avr-sim-check
 avr-sim-check: $(AVR_SIM_CHECK)
@@ -236,12 +270,20 @@ $(AVR_ID_STAMP): avr-flags-check
 .PHONY: avr-flags-check
 avr-flags-check:
 
-$(AVR_BOARD_DIR)/obj/%.o: %.c $(AVR_FLAGS_STAMP) | $(AVR_HASHES_H)
+$(AVR_BOARD_DIR)/obj/%.o: %.c $(AVR_FLAGS_STAMP) $(AVR_BOARD_H) | $(AVR_HASHES_H)
 	@mkdir -p $(dir $@)
-	$(AVR_CC) $(AVR_CFLAGS) -MMD -MP -c $< -o $@
-$(AVR_ID_OBJ): firmware/port/avr/main_avr.c $(AVR_ID_STAMP) | $(AVR_HASHES_H)
+	$(AVR_SAY)echo "  avr-gcc  $<"
+	$(Q)$(AVR_CC) $(AVR_CFLAGS) -MMD -MP -c $< -o $@
+$(AVR_ID_OBJ): firmware/port/avr/main_avr.c $(AVR_ID_STAMP) $(AVR_BOARD_H) | $(AVR_HASHES_H)
 	@mkdir -p $(dir $@)
-	$(AVR_CC) $(AVR_CFLAGS) $(AVR_ROBOT_D) -MMD -MP -c $< -o $@
+	$(AVR_SAY)echo "  avr-gcc  $< (robot $(ROBOT_ID))"
+	$(Q)$(AVR_CC) $(AVR_CFLAGS) $(AVR_ROBOT_D) -MMD -MP -c $< -o $@
+
+# the board checked against its chip, and the header the C code includes
+$(AVR_BOARD_H): boards/$(BOARD).h boards/chips.h $(BOARD_CHECK)
+	@mkdir -p $(dir $@)
+	$(AVR_SAY)echo "  board    boards/$(BOARD).h ($(TARGET))"
+	$(Q)$(BOARD_CHECK) boards/$(BOARD).h --header $@ >/dev/null
 
 # firmware/core rules, checked on the AVR objects
 $(AVR_BOARD_DIR)/core-check.ok: $(AVR_CORE_OBJ)
@@ -257,10 +299,12 @@ $(AVR_BOARD_DIR)/core-check.ok: $(AVR_CORE_OBJ)
 	@touch $@
 
 $(AVR_DIR)/robot.elf: $(AVR_ALL_OBJ) $(AVR_BOARD_DIR)/core-check.ok $(AVR_ID_STAMP)
-	$(AVR_CC) $(AVR_LDFLAGS) $(AVR_ALL_OBJ) -lm -Wl,-Map,$(AVR_DIR)/robot.map -o $@
+	$(AVR_SAY)echo "  link     $@"
+	$(Q)$(AVR_CC) $(AVR_LDFLAGS) $(AVR_ALL_OBJ) -lm -Wl,-Map,$(AVR_DIR)/robot.map -o $@
 
 $(AVR_DIR)/robot.hex: $(AVR_DIR)/robot.elf
-	$(AVR_OBJCOPY) -O ihex -R .eeprom $< $@
+	$(AVR_SAY)echo "  hex      $@"
+	$(Q)$(AVR_OBJCOPY) -O ihex -R .eeprom $< $@
 
 # flash = .text + .data (initial values); static RAM = .data + .bss + .noinit
 AVR_SIZES = $(AVR_SIZE) -A $(AVR_DIR)/robot.elf | \
@@ -268,20 +312,18 @@ AVR_SIZES = $(AVR_SIZE) -A $(AVR_DIR)/robot.elf | \
        END{print t+d, d+b+n}'
 
 .PHONY: avr-size-report avr-budget
+# the last line of make firmware: the image, its flash and RAM against the chip's
 avr-size-report:
-	@$(AVR_SIZE) $(AVR_DIR)/robot.elf
 	@set -- $$($(AVR_SIZES)); \
-	 awk -v b=$(BOARD) -v id=$(ROBOT_ID) -v m=$(AVR_MCU_$(TARGET)) -v c=$(F_CPU) -v f=$$1 -v r=$$2 \
-	     -v F=$(AVR_FLASH_$(TARGET)) -v R=$(AVR_RAM_$(TARGET)) 'BEGIN{ \
-	   printf "%s R%02d (%s, %.4f MHz): flash %d / %d B (%.1f %%), static RAM %d / %d B (%.1f %%; the stack uses the rest)\n", \
-	          b, id, m, c / 1e6, f, F, 100*f/F, r, R, 100*r/R }'
+	 awk -v img=$(AVR_DIR)/robot.hex -v f=$$1 -v r=$$2 -v F=$(AVR_FLASH) -v R=$(AVR_RAM) 'BEGIN{ \
+	   printf "image: %s  flash %d / %d B (%.1f %%)  RAM %d / %d B\n", img, f, F, 100*f/F, r, R }'
 
 avr-budget:
 	@set -- $$($(AVR_SIZES)); \
-	 if [ $$1 -gt $(AVR_BUDGET_FLASH_$(TARGET)) ] || [ $$2 -gt $(AVR_BUDGET_RAM_$(TARGET)) ]; then \
-	   echo "firmware: $(BOARD) ($(TARGET)) over budget: flash $$1 B (max $(AVR_BUDGET_FLASH_$(TARGET))), static RAM $$2 B (max $(AVR_BUDGET_RAM_$(TARGET)))" >&2; \
+	 if [ $$1 -gt $(AVR_BUDGET_FLASH) ] || [ $$2 -gt $(AVR_BUDGET_RAM) ]; then \
+	   echo "firmware: $(BOARD) ($(TARGET)) over budget: flash $$1 B (max $(AVR_BUDGET_FLASH)), static RAM $$2 B (max $(AVR_BUDGET_RAM): the chip's less 2048 B flash, 320 B RAM)" >&2; \
 	   test "$(AVR_BUDGET_STRICT)" != 1; \
-	 else echo "$(BOARD) ($(TARGET)) within budget: flash $$1 <= $(AVR_BUDGET_FLASH_$(TARGET)) B, static RAM $$2 <= $(AVR_BUDGET_RAM_$(TARGET)) B"; fi
+	 else echo "$(BOARD) R$(ROBOT_ID) ($(AVR_MMCU), $(F_CPU:UL=) Hz) within budget: flash $$1 <= $(AVR_BUDGET_FLASH) B, static RAM $$2 <= $(AVR_BUDGET_RAM) B"; fi
 
 -include $(shell find $(BUILD)/avr -name '*.d' 2>/dev/null)
 
@@ -314,11 +356,7 @@ PROGRAMMER ?= usbasp
 PORT       ?= usb
 BAUD       ?=
 FUSES      ?= 0
-AVR_PART_atmega16   := m16
-AVR_PART_atmega328p := m328p
-AVR_SIG_atmega16    := 1e9403
-AVR_SIG_atmega328p  := 1e950f
-AVRDUDE_ARGS = -p $(AVR_PART_$(TARGET)) -c $(PROGRAMMER) -P $(PORT) $(if $(BAUD),-b $(BAUD)) \
+AVRDUDE_ARGS = -p $(AVR_PART) -c $(PROGRAMMER) -P $(PORT) $(if $(BAUD),-b $(BAUD)) \
                -U flash:w:$(AVR_DIR)/robot.hex:i $(if $(filter 1,$(FUSES)),$(subst ",,$(call avr_board_field,$(BOARD),FUSES)))
 
 .PHONY: flash flash-check

@@ -8,12 +8,12 @@ FUZZ_SMOKE_RUNS ?= 3000
 FUZZ_CFLAGS := -std=c99 -O1 -g -D_DEFAULT_SOURCE -fsanitize=address,undefined -fno-sanitize-recover=all \
                -Wall -Wextra -Werror -Wno-format-truncation \
                -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr -Icommon \
-               -I$(BUILD)/lcmtypes/c -I$(BUILD)/proto
+               -I$(BUILD)/lcmtypes/c -I$(BUILD)/proto -I$(BUILD)/gen
 FUZZ_LCM_C := $(LCM_C)
 FUZZ_CORE  := $(CORE_SRC)
 
 FUZZ_LOADER_SRC := $(filter-out common/participant.c common/bus_filter.c common/transport.c common/bus_auth.c,$(COMMON_SRC))   # the LCM-free part of common/
-$(FUZZ_DIR)/fuzz_scenario: tests/fuzz/fuzz_scenario.c tests/fuzz/driver.c $(FUZZ_LOADER_SRC) $(FUZZ_CORE) $(LCM_STAMP)
+$(FUZZ_DIR)/fuzz_scenario: tests/fuzz/fuzz_scenario.c tests/fuzz/driver.c $(FUZZ_LOADER_SRC) $(FUZZ_CORE) $(LCM_STAMP) $(BOARD_LIST_H)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) -lyaml -lm -o $@
 $(FUZZ_DIR)/fuzz_radio: tests/fuzz/fuzz_radio.c tests/fuzz/driver.c $(SHELL_SRC) $(FUZZ_CORE) $(LCM_STAMP)
@@ -28,7 +28,7 @@ $(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c prot
 # the command center's bus handlers (host/cc), on the in-process transport (common/transport.h)
 FUZZ_CC_SRC := $(filter-out host/cc/main.c,$(wildcard host/cc/*.c))
 $(FUZZ_DIR)/fuzz_cc: tests/fuzz/fuzz_cc.c tests/fuzz/driver.c $(FUZZ_CC_SRC) $(COMMON_SRC) $(PROTO_SRC) $(PLANNER_SRC) $(FUZZ_CORE) \
-                     $(LCM_STAMP)
+                     $(LCM_STAMP) $(BOARD_LIST_H)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Ihost/cc -Ihost/planner $(filter %.c,$^) $(LCM_C) -w -llcm -lsodium -lyaml -lm -o $@
 $(FUZZ_DIR)/seeds/relay.bin: tests/fuzz/relay_seed.py $(LCM_STAMP)

@@ -1,9 +1,11 @@
 /* avrsim: see avrsim.h. */
 #include "avrsim.h"
+#include "board.h"
 
 #include <stdio.h>
 #include <string.h>
 
+#include <avr_ioport.h>
 #include <avr_timer.h>
 #include <avr_uart.h>
 #include <sim_cycle_timers.h>
@@ -18,7 +20,8 @@
 
 int avrsim_fix_model(avr_t *avr, const char *mcu)
 {
-    if (strcmp(mcu, "atmega16") != 0)
+    const avr_chip_t *c = avr_chip_find(mcu);
+    if (!c || strcmp(c->regs, "m16") != 0)   /* the ATmega16/32 layout: TCCR0 at 0x53 */
         return 0;
     for (avr_io_t *io = avr->io_port; io; io = io->next) {
         if (strcmp(io->kind, "timer") != 0)
@@ -49,17 +52,20 @@ int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_h
     elf_firmware_t fw;
     memset(s, 0, sizeof *s);
     memset(&fw, 0, sizeof fw);
-    if (strcmp(mcu, "atmega16") != 0 && strcmp(mcu, "atmega328p") != 0) {
-        snprintf(err, (size_t)err_len, "unknown MCU '%s' (atmega16, atmega328p)", mcu);
+    const avr_chip_t *chip = avr_chip_find(mcu);
+    if (!chip) {
+        char names[512];
+        avr_chip_names(names, sizeof names);
+        snprintf(err, (size_t)err_len, "unknown MCU '%s' (boards/chips.h: %s)", mcu, names);
         return -1;
     }
     if (elf_read_firmware(elf_path, &fw) != 0) {
         snprintf(err, (size_t)err_len, "%s: cannot read the ELF image", elf_path);
         return -1;
     }
-    s->avr = avr_make_mcu_by_name(mcu);
+    s->avr = avr_make_mcu_by_name(chip->simavr);
     if (!s->avr || avr_init(s->avr) != 0) {
-        snprintf(err, (size_t)err_len, "simavr has no %s", mcu);
+        snprintf(err, (size_t)err_len, "simavr has no %s (the core of %s)", chip->simavr, mcu);
         return -1;
     }
     s->avr->log = 0;
@@ -69,7 +75,7 @@ int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_h
     avr_load_firmware(s->avr, &fw);
     s->avr->frequency = f_hz;
     s->f_hz = f_hz;
-    s->ram_start = strcmp(mcu, "atmega16") == 0 ? 0x60 : 0x100;
+    s->ram_start = s->avr->ioend + 1;   /* the first SRAM address: 0x60 (m16) .. 0x200 (m2560) */
     s->static_end = s->ram_start + (int)(fw.datasize + fw.bsssize);
     for (uint32_t i = 0; i < fw.symbolcount; i++)
         if (strcmp(fw.symbol[i]->symbol, "robot_step") == 0)
@@ -188,4 +194,34 @@ void avrsim_cycles_text(const avrsim_t *s, char *out, int len)
              s->step.n, (unsigned long long)s->busy.max, 100.0 * s->busy.max / tick,
              (unsigned long long)s->tick_cycles, s->busy.n ? (double)s->busy.sum / s->busy.n : 0.0,
              s->busy.n ? 100.0 * s->busy.sum / s->busy.n / tick : 0.0);
+}
+
+static avr_io_t *avrsim_io(const avrsim_t *s, const char *kind, char name)
+{
+    for (avr_io_t *io = s->avr->io_port; io; io = io->next) {
+        if (strcmp(io->kind, kind) != 0)
+            continue;
+        if (strcmp(kind, "port") == 0 ? ((avr_ioport_t *)io)->name == name : ((avr_timer_t *)io)->name == name)
+            return io;
+    }
+    return NULL;
+}
+
+int avrsim_port_addr(const avrsim_t *s, char port)
+{
+    avr_ioport_t *p = (avr_ioport_t *)avrsim_io(s, "port", port);
+    return p ? (int)p->r_port : -1;
+}
+
+int avrsim_timer_addrs(const avrsim_t *s, int timer, char ch_left, char ch_right, int *ocr_left,
+                       int *ocr_right, int *icr)
+{
+    avr_timer_t *t = (avr_timer_t *)avrsim_io(s, "timer", (char)('0' + timer));
+    if (!t || !t->r_icr || ch_left < 'A' || ch_left > 'C' || ch_right < 'A' || ch_right > 'C' ||
+        !t->comp[ch_left - 'A'].r_ocr || !t->comp[ch_right - 'A'].r_ocr)
+        return -1;
+    *ocr_left = t->comp[ch_left - 'A'].r_ocr;
+    *ocr_right = t->comp[ch_right - 'A'].r_ocr;
+    *icr = t->r_icr;
+    return 0;
 }

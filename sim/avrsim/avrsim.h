@@ -43,7 +43,8 @@ typedef struct {
     struct avr_uart_t *uart0;   /* simavr's UART 0 (its receive FIFO: avrsim_uart_rx_full) */
 } avrsim_t;
 
-/* mcu: "atmega16" or "atmega328p". 0, or -1 with a message in err. */
+/* mcu: a chip of boards/chips.h ("atmega16", "atmega2560", ...; simavr's
+ * core is its row's). 0, or -1 with a message in err. */
 int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_hz,
                 char *err, int err_len);
 
@@ -55,7 +56,8 @@ int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_h
  * CTC, TOP = OCR0) and simavr upstream (commit 8d8e833, in 1.8, issue
  * #538) agree; this puts the two bits and the CTC and fast-PWM modes into
  * the loaded model. Returns 1 if it repaired the model, 0 if the model
- * already had them (a fixed simavr) or the chip is not an ATmega16. */
+ * already had them (a fixed simavr) or the chip is not of the ATmega16/32
+ * layout (boards/chips.h regs m16: TCCR0 at the same address). */
 int avrsim_fix_model(avr_t *avr, const char *mcu);
 
 /* 1 if simavr's receive FIFO of UART 0 is full: a byte raised on its
@@ -69,6 +71,13 @@ int avrsim_fix_model(avr_t *avr, const char *mcu);
  * in its payload for bytes that never came, until the next frame, which
  * failed its checksum). On the chip the UART takes each byte as it comes. */
 int avrsim_uart_rx_full(const avrsim_t *s);
+
+/* simavr's data-space addresses of PORTx, and of OCRnx (left, right
+ * channels 'A'..'C') and ICRn of 16-bit timer n: -1 if the model has no
+ * such port or timer. */
+int avrsim_port_addr(const avrsim_t *s, char port);
+int avrsim_timer_addrs(const avrsim_t *s, int timer, char ch_left, char ch_right, int *ocr_left,
+                       int *ocr_right, int *icr);
 
 /* Stack used so far [bytes]: from the top of RAM down to the lowest byte
  * above the static data that is no longer the paint (ISRs included). */

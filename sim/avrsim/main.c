@@ -1,13 +1,13 @@
 /* avr-robot: one robot's real AVR image (robot.elf) under libsimavr, as a
  * lockstep participant of a simulated run (tools/launch/run.py starts it for a
- * scenario robot with `firmware: atmega16` or `atmega328p`).
+ * scenario robot with `firmware: <chip>` or `board: <board>`).
  *
  * Per SIM_TICK k (tick T, the chip's clock F): the AVR runs exactly F x T
  * cycles, from k*T - LEAD to (k+1)*T - LEAD, so simulated AVR time is the
  * run's time and the run stays deterministic (no wall clock anywhere):
- *   - the arena's encoder counters of tick k become pin edges on INT0 /
- *     INT1 (and the B channel's level before each edge on a quadrature
- *     board), spread over the first 80 % of the LEAD before the AVR's own
+ *   - the arena's encoder counters of tick k become pin edges on the
+ *     board's encoder interrupt pins (and the B channel's level before
+ *     each edge on a quadrature board), spread over the first 80 % of the LEAD before the AVR's own
  *     timer tick at k*T reads them, as a wheel turning would have made them;
  *   - TASK_Rnn / POSE_FIX_Rnn / FORMATION_CMD sent before tick k and the radio deliveries of
  *     tick k become frames (avr_frame.h) on the AVR's UART RX at 38400 baud,
@@ -17,8 +17,9 @@
  *   - the frames the AVR's UART sends during the slice are published on
  *     STATUS_Rnn / RADIO_Rnn before the ack;
  *   - the ack carries the motor command the AVR holds at the end of the
- *     slice: Timer1's duty (OCR1A / OCR1B over ICR1 + 1) signed by the
- *     board's direction pins (boards/<board>.h).
+ *     slice: the PWM timer's duty (OCRnx over ICRn + 1) signed by the
+ *     board's direction pins (boards/<board>.h, checked against its chip
+ *     by common/board.c; the addresses from simavr's model).
  * Pins are read from the registers (the PORT latch, OCR1x), not sampled as
  * waveforms.
  *
@@ -60,6 +61,7 @@
 #include "bus_auth.h"
 #include "avr_frame.h"
 #include "avrsim.h"
+#include "board.h"
 #include "bus.h"
 #include "bus_filter.h"
 #include "cli.h"
@@ -77,11 +79,11 @@ static const char USAGE[] =
     "usage: avr-robot --scenario FILE --id N --elf ROBOT.ELF --board BOARD.H [--uart-pty FILE [--motor-line FIFO]]\n"
     "                 [--lcm URL] [--quiet]\n"
     "One robot's AVR image under simavr, in lockstep with the arena over LCM (started by\n"
-    "tools/launch/run.py for a scenario robot with firmware: atmega16 | atmega328p).\n"
+    "tools/launch/run.py for a scenario robot with firmware: <chip> or board: <board>).\n"
     "  --scenario FILE   scenario of the run (YAML)\n"
     "  --id N            the robot this image is (its ROBOT_ID)\n"
     "  --elf FILE        the image, build/avr/<board>/r<nn>/robot.elf\n"
-    "  --board FILE      its board profile, boards/<board>.h (pins, clock)\n"
+    "  --board FILE      its board file, boards/<board>.h (chip, clock, pins)\n"
     "  --uart-pty FILE   the UART on a pty (its path written to FILE) for serial-bridge,\n"
     "                    instead of the frames to and from the bus in this process\n"
     "  --motor-line FIFO the relay's motor-enable line: a FIFO made here; the last byte written,\n"
@@ -90,85 +92,6 @@ static const char USAGE[] =
     "  --quiet           accepted (the one summary line at the end goes to stderr anyway)\n"
     "Exit status: 0 the arena ended the run, 2 bad arguments or files, 3 lost the arena or LCM,\n"
     "10 the AVR crashed.\n";
-
-/* ---- the board profile: the #define BOARD_* lines of boards/<board>.h ---- */
-
-typedef struct {
-    char mcu[16];
-    uint32_t f_hz;
-    int two_in, quadrature, rising, enc_left_int;
-    char motor_port;
-    int lf, lr, rf, rr;       /* direction bits: left / right forward / reverse */
-    int b_left, b_right;      /* quadrature B bits on port D */
-} board_t;
-
-static int board_load(board_t *b, const char *path)
-{
-    static const char *const need[] = { "MCU", "F_CPU", "DRIVE_TWO_IN", "MOTOR_PORT", "LEFT_FWD_BIT",
-                                        "RIGHT_FWD_BIT", "ENC_LEFT_INT", "ENC_QUADRATURE", "ENC_RISING" };
-    char line[256], key[64], val[64];
-    unsigned seen = 0;
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        fprintf(stderr, "avr-robot: --board %s: cannot open\n", path);
-        return -1;
-    }
-    memset(b, 0, sizeof *b);
-    b->lr = b->rr = -1;
-    b->b_left = b->b_right = -1;
-    while (fgets(line, sizeof line, f)) {
-        if (sscanf(line, "#define BOARD_%63s %63s", key, val) != 2)
-            continue;
-        long v = val[0] == '\'' ? (long)val[1] : strtol(val, NULL, 10);
-        for (unsigned i = 0; i < sizeof need / sizeof need[0]; i++)
-            if (strcmp(key, need[i]) == 0)
-                seen |= 1u << i;
-        if (strcmp(key, "MCU") == 0)
-            snprintf(b->mcu, sizeof b->mcu, "%s", val);
-        else if (strcmp(key, "F_CPU") == 0)
-            b->f_hz = (uint32_t)strtoul(val, NULL, 10);
-        else if (strcmp(key, "DRIVE_TWO_IN") == 0)
-            b->two_in = (int)v;
-        else if (strcmp(key, "MOTOR_PORT") == 0)
-            b->motor_port = (char)v;
-        else if (strcmp(key, "LEFT_FWD_BIT") == 0)
-            b->lf = (int)v;
-        else if (strcmp(key, "LEFT_REV_BIT") == 0)
-            b->lr = (int)v;
-        else if (strcmp(key, "RIGHT_FWD_BIT") == 0)
-            b->rf = (int)v;
-        else if (strcmp(key, "RIGHT_REV_BIT") == 0)
-            b->rr = (int)v;
-        else if (strcmp(key, "ENC_LEFT_INT") == 0)
-            b->enc_left_int = (int)v;
-        else if (strcmp(key, "ENC_QUADRATURE") == 0)
-            b->quadrature = (int)v;
-        else if (strcmp(key, "ENC_B_LEFT_BIT") == 0)
-            b->b_left = (int)v;
-        else if (strcmp(key, "ENC_B_RIGHT_BIT") == 0)
-            b->b_right = (int)v;
-        else if (strcmp(key, "ENC_RISING") == 0)
-            b->rising = (int)v;
-    }
-    fclose(f);
-    for (unsigned i = 0; i < sizeof need / sizeof need[0]; i++)
-        if (!(seen & (1u << i))) {
-            fprintf(stderr, "avr-robot: --board %s: no '#define BOARD_%s' line\n", path, need[i]);
-            return -1;
-        }
-    if ((b->two_in && (b->lr < 0 || b->rr < 0)) || (b->quadrature && (b->b_left < 0 || b->b_right < 0)) ||
-        b->f_hz < 1000000u || !strchr("BCD", b->motor_port)) {
-        fprintf(stderr, "avr-robot: --board %s: incomplete pins (reverse bits for two inputs, B bits for "
-                "quadrature, MOTOR_PORT B/C/D, F_CPU >= 1 MHz)\n", path);
-        return -1;
-    }
-    return 0;
-}
-
-/* data-space addresses of the registers read (avr-libc's iom16.h, iom328p.h) */
-typedef struct { uint16_t port_b, port_c, port_d, ocr1a, ocr1b, icr1; } regs_t;
-static const regs_t REGS_M16 = { 0x38, 0x35, 0x32, 0x4A, 0x48, 0x46 };
-static const regs_t REGS_M328P = { 0x25, 0x28, 0x2B, 0x88, 0x8A, 0x86 };
 
 /* ---- the process ---- */
 
@@ -180,19 +103,20 @@ typedef struct {
 
 typedef struct {
     avr_cycle_count_t cycle;
-    uint8_t pin;              /* port D bit */
+    uint8_t pin;              /* PIN_* */
     uint8_t level;
 } edge_t;
+enum { PIN_A_LEFT, PIN_A_RIGHT, PIN_B_LEFT, PIN_B_RIGHT, PIN_COUNT };   /* the encoder inputs */
 
 static struct {
     int id;
     char name[8];
     char ch[HAL_CH_COUNT][16];            /* TASK_Rnn, ... (radio_table.h) */
-    board_t board;
-    regs_t regs;
+    avr_board_t board;
+    int port_motor, ocr_left, ocr_right, icr;   /* data-space addresses (simavr's model) */
     avrsim_t sim;
     lcm_t *lcm;
-    avr_irq_t *uart_in, *pin_d[8];
+    avr_irq_t *uart_in, *pin[PIN_COUNT];
     avr_frame_parser_t tx_parser;         /* the AVR's UART output */
     uint8_t rx[RX_QUEUE_B];               /* the AVR's UART input, bytes */
     uint8_t rx_end[RX_QUEUE_B];           /* 1: the last byte of a frame */
@@ -388,10 +312,9 @@ static int wheel_edges(edge_t *e, int n, int a_pin, int b_pin, avr_cycle_count_t
 static int16_t wheel_duty(uint16_t ocr_addr, int fwd_bit, int rev_bit)
 {
     const uint8_t *d = R.sim.avr->data;
-    uint8_t port = d[R.board.motor_port == 'B' ? R.regs.port_b : R.board.motor_port == 'C' ? R.regs.port_c
-                                                                                          : R.regs.port_d];
+    uint8_t port = d[R.port_motor];
     unsigned ocr = d[ocr_addr] | (unsigned)d[ocr_addr + 1] << 8;
-    unsigned top = (d[R.regs.icr1] | (unsigned)d[R.regs.icr1 + 1] << 8) + 1u;
+    unsigned top = (d[R.icr] | (unsigned)d[R.icr + 1] << 8) + 1u;
     long mag = lround(1000.0 * (ocr > top ? top : ocr) / top);
     int fwd = (port >> fwd_bit) & 1;
     if (R.board.two_in) {   /* L293D: one input high = that way; both low = stop */
@@ -418,7 +341,7 @@ static int run_slice(avr_cycle_count_t end, const edge_t *e, int n_e)
         if (st)
             return st;
         for (; i < n_e && e[i].cycle <= avr->cycle; i++)
-            avr_raise_irq(R.pin_d[e[i].pin], e[i].level);
+            avr_raise_irq(R.pin[e[i].pin], e[i].level);
         if (R.rx_count && avr->cycle >= R.rx_next && avrsim_uart_rx_full(&R.sim)) {
             R.rx_next = avr->cycle + byte_cycles;   /* simavr's FIFO is full: the byte would be lost */
         } else if (R.rx_count && avr->cycle >= R.rx_next) {
@@ -430,7 +353,7 @@ static int run_slice(avr_cycle_count_t end, const edge_t *e, int n_e)
         }
     }
     for (; i < n_e; i++)
-        avr_raise_irq(R.pin_d[e[i].pin], e[i].level);
+        avr_raise_irq(R.pin[e[i].pin], e[i].level);
     return 0;
 }
 
@@ -478,25 +401,47 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: %s: tick_ms %d: the AVR image ticks every 10 ms\n", R.name, scn.file, scn.tick_ms);
         return 2;
     }
-    if (board_load(&R.board, board_path))
+    char err[640];
+    if (avr_board_load(&R.board, board_path, err, sizeof err)) {
+        fprintf(stderr, "avr-robot: --board %s\n", err);
         return 2;
-    R.regs = strcmp(R.board.mcu, "atmega16") == 0 ? REGS_M16 : REGS_M328P;
-    char err[256];
+    }
     fflush(stdout);   /* simavr's ELF loader says "Loaded ..." on stdout: not ours to pass on */
     if (!freopen("/dev/null", "w", stdout))
         return 3;
-    if (avrsim_open(&R.sim, elf, R.board.mcu, R.board.f_hz, err, sizeof err)) {
+    if (avrsim_open(&R.sim, elf, R.board.chip->name, R.board.f_hz, err, sizeof err)) {
         fprintf(stderr, "%s: %s\n", R.name, err);
         return 2;
     }
     avr_t *avr = R.sim.avr;
-    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), on_uart_out, NULL);
-    R.uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
-    for (int b = 0; b < 8; b++)
-        R.pin_d[b] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), b);
+    /* the board's registers and pins in simavr's model of its chip */
+    const avr_board_t *B = &R.board;
+    R.port_motor = avrsim_port_addr(&R.sim, B->motor_port);
+    if (R.port_motor < 0 || avrsim_timer_addrs(&R.sim, B->pwm_timer, B->pwm_left, B->pwm_right, &R.ocr_left,
+                                               &R.ocr_right, &R.icr)) {
+        fprintf(stderr, "%s: simavr's %s has no port %c or no Timer%d with OC%d%c / OC%d%c (%s)\n", R.name,
+                B->chip->simavr, B->motor_port, B->pwm_timer, B->pwm_timer, B->pwm_left, B->pwm_timer,
+                B->pwm_right, board_path);
+        return 2;
+    }
+    char uart = (char)('0' + B->uart);
+    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ(uart), UART_IRQ_OUTPUT), on_uart_out, NULL);
+    R.uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ(uart), UART_IRQ_INPUT);
+    R.pin[PIN_A_LEFT] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ(B->enc_left_port), B->enc_left_bit);
+    R.pin[PIN_A_RIGHT] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ(B->enc_right_port), B->enc_right_bit);
+    if (B->quadrature) {
+        R.pin[PIN_B_LEFT] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ(B->b_port), B->b_left);
+        R.pin[PIN_B_RIGHT] = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ(B->b_port), B->b_right);
+    }
+    for (int k = 0; k < PIN_COUNT; k++)
+        if (!R.pin[k] && (k < PIN_B_LEFT || B->quadrature)) {
+            fprintf(stderr, "%s: simavr's %s has no pin for encoder input %d (%s)\n", R.name, B->chip->simavr,
+                    k, board_path);
+            return 2;
+        }
     /* the encoder lines idle high (the pull-ups), so a falling edge is a pulse too */
-    for (int b = 2; b <= 3; b++)
-        avr_raise_irq(R.pin_d[b], R.board.rising ? 0 : 1);
+    avr_raise_irq(R.pin[PIN_A_LEFT], R.board.rising ? 0 : 1);
+    avr_raise_irq(R.pin[PIN_A_RIGHT], R.board.rising ? 0 : 1);
     avr_frame_parser_init(&R.tx_parser);
 
     R.pty = -1;
@@ -536,7 +481,6 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: cannot subscribe to SIM_TICK\n", R.name);
         return 3;
     }
-    int a_left = R.board.enc_left_int == 0 ? 2 : 3, a_right = 5 - a_left;   /* INT0 = PD2, INT1 = PD3 */
     const avr_cycle_count_t tick_cyc = (avr_cycle_count_t)R.board.f_hz * (avr_cycle_count_t)scn.tick_ms / 1000u;
     const avr_cycle_count_t lead_cyc = (avr_cycle_count_t)R.board.f_hz / 1000000u * LEAD_US;
     static int16_t ack_ids[1];
@@ -561,8 +505,8 @@ int main(int argc, char **argv)
                     dr = dr > 128 ? 128 : dr < -128 ? -128 : dr;
                 }
                 avr_cycle_count_t start = avr->cycle, window = lead_cyc * 8u / 10u;
-                n_e += wheel_edges(e + n_e, dl, a_left, R.board.quadrature ? R.board.b_left : -1, start, window);
-                n_e += wheel_edges(e + n_e, dr, a_right, R.board.quadrature ? R.board.b_right : -1, start, window);
+                n_e += wheel_edges(e + n_e, dl, PIN_A_LEFT, R.board.quadrature ? PIN_B_LEFT : -1, start, window);
+                n_e += wheel_edges(e + n_e, dr, PIN_A_RIGHT, R.board.quadrature ? PIN_B_RIGHT : -1, start, window);
                 qsort(e, (size_t)n_e, sizeof e[0], cmp_edge);
             }
             R.enc_left = l;
@@ -583,8 +527,8 @@ int main(int argc, char **argv)
             break;
         }
         ack_motor[0].utime = t->utime;
-        ack_motor[0].duty_left_permille = wheel_duty(R.regs.ocr1a, R.board.lf, R.board.lr);
-        ack_motor[0].duty_right_permille = wheel_duty(R.regs.ocr1b, R.board.rf, R.board.rr);
+        ack_motor[0].duty_left_permille = wheel_duty((uint16_t)R.ocr_left, R.board.lf, R.board.lr);
+        ack_motor[0].duty_right_permille = wheel_duty((uint16_t)R.ocr_right, R.board.rf, R.board.rr);
         if (R.motor_line >= 0) {
             take_motor_line();
             if (!R.motor_on) {   /* the driver's enables cut: no drive, whatever the PWM */
@@ -606,7 +550,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: the relay's motor line held the wheels in %ld ticks the AVR drove them\n", R.name,
                 R.motor_cuts);
     fprintf(stderr, "%s: AVR %s (%s) %.2f s simulated: %ld statuses, %ld broadcasts, %ld bad frames, "
-                "%ld frames not queued; stack %d of %d B; %s\n", R.name, R.board.mcu, board_path,
+                "%ld frames not queued; stack %d of %d B; %s\n", R.name, R.board.chip->name, board_path,
                 (double)avr->cycle / R.board.f_hz, R.statuses, R.broadcasts, R.bad_frames, R.rx_dropped,
                 avrsim_stack_used(&R.sim), avrsim_stack_room(&R.sim), cycles);
     participant_done(&part);

@@ -40,7 +40,9 @@
  * the motors driven, its broadcasts slot 0 and role follower; the stack
  * and robot_step()'s time are then the formation mode's.
  *
- * usage: avr_sim_check ROBOT.ELF atmega16|atmega328p F_CPU_HZ [BOARD [formation]]
+ * usage: avr_sim_check ROBOT.ELF CHIP F_CPU_HZ [BOARD [formation]]
+ * (CHIP a row of boards/chips.h; BOARD a board name: its boards/<BOARD>.h
+ * gives the USART the radio link is on, else USART0)
  * exit 0 if every check holds, 1 naming the one that failed, 2 bad usage.
  */
 #include <stdio.h>
@@ -52,6 +54,7 @@
 
 #include "avr_frame.h"
 #include "avrsim.h"
+#include "board.h"
 #include "ftb_formation_cmd_t.h"
 #include "ftb_pose_fix_t.h"
 #include "ftb_radio_msg_t.h"
@@ -124,7 +127,8 @@ static int frame(uint8_t ch, const uint8_t *msg, int len, uint8_t *out)
 
 int main(int argc, char **argv)
 {
-    const char *usage = "usage: avr_sim_check ROBOT.ELF atmega16|atmega328p F_CPU_HZ [BOARD [formation]]\n";
+    const char *usage = "usage: avr_sim_check ROBOT.ELF CHIP F_CPU_HZ [BOARD [formation]]\n"
+                        "  CHIP: a chip of boards/chips.h; BOARD: a board name (boards/BOARD.h)\n";
     if (argc == 2 && strcmp(argv[1], "--help") == 0) {
         printf("%s", usage);
         return 0;
@@ -133,7 +137,7 @@ int main(int argc, char **argv)
     unsigned long f_arg = argc >= 4 ? strtoul(argv[3], &end, 10) : 0;
     formation = argc == 6 && strcmp(argv[5], "formation") == 0;
     if (argc < 4 || argc > 6 || (argc == 6 && !formation) ||
-        (strcmp(argv[2], "atmega16") != 0 && strcmp(argv[2], "atmega328p") != 0) ||
+        !avr_chip_find(argv[2]) ||
         f_arg < 1000000ul || f_arg > 20000000ul || (*end && strcmp(end, "UL") != 0)) {
         fprintf(stderr, "%s", usage);
         return 2;
@@ -149,9 +153,14 @@ int main(int argc, char **argv)
     }
     avr_t *avr = sim.avr;
     the_avr = avr;
-    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
+    char uart = '0', board_path[300];
+    static avr_board_t board;
+    snprintf(board_path, sizeof board_path, "boards/%s.h", name);
+    if (argc >= 5 && avr_board_load(&board, board_path, err, sizeof err) == 0)
+        uart = (char)('0' + board.uart);
+    avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ(uart), UART_IRQ_OUTPUT),
                             on_uart_out, NULL);
-    avr_irq_t *uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+    avr_irq_t *uart_in = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ(uart), UART_IRQ_INPUT);
     avr_frame_parser_init(&parser);
 
     /* what the robot is sent: channels are hal_channel_t (radio_table.h order) */
@@ -201,7 +210,7 @@ int main(int argc, char **argv)
            last_status.rejected, last_status.last_error, last_status.duty_left_permille,
            last_status.duty_right_permille, last_state.formation, last_state.slot, last_state.role, stack_b, free_b, sim.static_end - sim.ram_start,
            free_b - stack_b, lag_us / 1000.0, CLOCK_LAG_MAX_US / 1000.0,
-           sim.model_fixed ? "; simavr's ATmega16 Timer0 model repaired (no CTC)" : "", cycles);
+           sim.model_fixed ? "; simavr's ATmega16/32 Timer0 model repaired (no CTC)" : "", cycles);
     const char *fail = NULL;
     if (state == cpu_Crashed)
         fail = "the AVR crashed";

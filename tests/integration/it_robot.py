@@ -67,6 +67,16 @@ def test_avr_square_sparkv():
     check_avr_run("sparkv", avr_variant("avr_square_sparkv", ["firmware: atmega16", "board: sparkv"]))
 
 
+def test_avr_square_mega2560():
+    """The same on the Arduino Mega 2560 board (boards/mega2560.h): PWM on Timer4 (OC4A/OC4B, PH3/PH4), encoders on INT4/INT5 (PE4/PE5), B channels and direction pins on port A."""
+    check_avr_run("mega2560", avr_variant("avr_square_mega2560", ["board: mega2560"]))
+
+
+def test_avr_square_m32dev():
+    """The same on the ATmega32 board (boards/m32dev.h): 16 MHz, an L298N's two inputs per motor on port A, B channels on port C."""
+    check_avr_run("m32dev", avr_variant("avr_square_m32dev", ["firmware: atmega32", "board: m32dev"]))
+
+
 def test_avr_grid():
     """Paper 003's grid commands on the simulated atmega16 (built with the scenario's grid and its start cell), beside a host robot: both end in their planned cells within 2 cm / 2 deg, R01's last status names its cell."""
     rc, out, err, run_dir, s = run(scn("avr_grid"), timeout=600)
@@ -87,11 +97,17 @@ def test_avr_grid():
 
 
 def test_avr_board_mismatch():
-    """A board for the other chip: the launcher refuses the scenario, naming the robot, before any run."""
-    path = avr_variant("avr_bad_board", ["firmware: atmega16", "board: uno"])
-    rc, out, err, run_dir, s = run(path, timeout=300)
-    check(rc == 2 and "robot 1 (firmware: atmega16, board: uno)" in err and "BOARD=uno is an atmega328p" in err,
-          "firmware: atmega16 with board: uno: exit %d, %s" % (rc, err.strip().splitlines()[-1:] if err else ""))
+    """A board for the other chip, or one that is not there: the scenario is refused by file:line: field before any run."""
+    for name, lines, want in (
+            ("avr_bad_board", ["firmware: atmega16", "board: uno"],
+             ":28: robots[0].board: board uno is an atmega328p (boards/uno.h: BOARD_MCU), not atmega16 (firmware)"),
+            ("avr_no_board", ["board: nosuch"], ":27: robots[0].board: 'nosuch' is not a board (boards/nosuch.h does not exist"),
+            ("avr_no_chip", ["firmware: atmega8"], ":27: robots[0].firmware: 'atmega8' is not a firmware target (a chip of "
+                                                 "boards/chips.h: atmega16, atmega16a, atmega32,")):
+        path = avr_variant(name, lines)
+        rc, out, err, run_dir, s = run(path, timeout=300)
+        check(rc == 2 and (path + want) in err and run_dir is None,
+              "%s: exit %d, %s" % (" + ".join(lines), rc, err.strip().splitlines()[-1:] if err else ""))
 
 
 def test_avr_square_serial():
@@ -196,7 +212,7 @@ def test_avr_tools_bad_input():
     cases = [
         ([avr, "--scenario", scn("avr_square"), "--id", "1", "--board", bad_board], 2, "--elf, --board and one --id are required"),
         ([avr, "--scenario", scn("avr_square"), "--id", "1", "--elf", elf, "--board", bad_board], 2,
-         "board_no_mcu.h: no '#define BOARD_MCU' line"),
+         "board_no_mcu.h: BOARD_MCU: missing: a line '#define BOARD_MCU atmega16'"),
         ([avr, "--scenario", scn("avr_square"), "--id", "1", "--elf", "/nonexistent.elf", "--board",
           os.path.join(ROOT, "boards", "sparkv.h")], 2, "/nonexistent.elf: cannot read the ELF image"),
         ([bridge, "--device", "/dev/nonexistent-tty", "--baud", "38400", "--id", "1"], 3,
@@ -214,10 +230,71 @@ def test_avr_tools_bad_input():
                                                   p.stderr.strip().splitlines()[0] if p.stderr.strip() else ""))
 
 
-TESTS = [test_avr_square_atmega16, test_avr_square_atmega328p, test_avr_square_sparkv, test_avr_grid, test_avr_board_mismatch,
-         test_avr_square_serial, test_udp_bridge, test_cc_wall_clock, test_avr_tools_bad_input]
+def test_board_check_bad_input():
+    """A board the chip cannot support is refused before anything is built: board-check (make firmware runs it first) names file:line: BOARD_FIELD and why, exit 2; an unknown board or a chip without a default board: make firmware exits 2 naming it."""
+    import subprocess
+    check_bin = os.path.join(ROOT, "build", "bin", "board-check")
+
+    def variant(base, name, edits):
+        with open(os.path.join(ROOT, "boards", base + ".h")) as f:
+            text = f.read()
+        for old, new in edits:
+            check(re.search(old, text, re.M) is not None, "board variant %s: '%s' is in boards/%s.h" % (name, old, base))
+            text = re.sub(old, new, text, flags=re.M)
+        path = os.path.join(RUNS, name + ".h")
+        with open(path, "w") as f:
+            f.write(text)
+        line = next(i + 1 for i, l in enumerate(text.splitlines()) if new.split("\n")[0] in l)
+        return path, line
+
+    cases = [
+        ("uno", "no_timer4", [(r"^#define BOARD_PWM_TIMER 1", "#define BOARD_PWM_TIMER 4")],
+         "BOARD_PWM_TIMER: the atmega328p has no 16-bit Timer4 (its 16-bit timers: 1)"),
+        ("generic", "no_oc1c", [(r"^#define BOARD_PWM_LEFT A", "#define BOARD_PWM_LEFT C")],
+         "BOARD_PWM_LEFT: Timer1 of the atmega16 has no channel C (OC1C)"),
+        ("uno", "no_int4", [(r"^#define BOARD_ENC_LEFT_INT 0", "#define BOARD_ENC_LEFT_INT 4")],
+         "BOARD_ENC_LEFT_INT: the atmega328p has no INT4 (its external interrupts: 0, 1)"),
+        ("uno", "no_port_a", [(r"^#define BOARD_MOTOR_PORT C", "#define BOARD_MOTOR_PORT A")],
+         "BOARD_MOTOR_PORT: the atmega328p has no port A (its ports: BCD)"),
+        ("uno", "no_pc7", [(r"^#define BOARD_FAULT_PORT B", "#define BOARD_FAULT_PORT C"),
+                           (r"^#define BOARD_FAULT_BIT 5", "#define BOARD_FAULT_BIT 7")],
+         "BOARD_FAULT_BIT: PC7 (the fault output) does not exist on the atmega328p (PC0..PC5; PC6 is RESET)"),
+        ("generic", "pin_twice", [(r"^#define BOARD_ENC_B_LEFT_BIT 6", "#define BOARD_ENC_B_LEFT_BIT 5")],
+         "BOARD_ENC_B_LEFT_BIT: PD5 (the left encoder's B) is also the left PWM (BOARD_PWM_LEFT)"),
+        ("mega2560", "no_usart4", [(r"^#define BOARD_UART 0", "#define BOARD_UART 4")],
+         "BOARD_UART: the atmega2560 has no USART4 (its USARTs: 0, 1, 2, 3)"),
+        ("mega2560", "uart_pins", [(r"^#define BOARD_ENC_LEFT_INT 4", "#define BOARD_ENC_LEFT_INT 2"),
+                                   (r"^#define BOARD_UART 0", "#define BOARD_UART 1")],
+         "BOARD_UART: PD2 (the USART's RXD) is also the left encoder's A (BOARD_ENC_LEFT_INT)"),
+        ("generic", "no_chip", [(r"^#define BOARD_MCU atmega16", "#define BOARD_MCU atmega8")],
+         "BOARD_MCU: 'atmega8' is not a chip of boards/chips.h (atmega16, atmega16a,"),
+        ("generic", "typo", [(r"^#define BOARD_PWM_TIMER 1", "#define BOARD_PWM_TIMR 1")],
+         "BOARD_PWM_TIMR: not a board field"),
+        ("generic", "clock", [(r"^#define BOARD_F_CPU 8000000UL", "#define BOARD_F_CPU 12000000UL")],
+         "BOARD_F_CPU: 12000000 Hz gives no exact 10 ms tick on Timer0"),
+        ("generic", "bit9", [(r"^#define BOARD_LEFT_FWD_BIT 0", "#define BOARD_LEFT_FWD_BIT 9")],
+         "BOARD_LEFT_FWD_BIT: '9' is not a number 0..7"),
+    ]
+    for base, name, edits, want in cases:
+        path, line = variant(base, name, edits)
+        p = subprocess.run([check_bin, path], capture_output=True, text=True, timeout=30)
+        check(p.returncode == 2 and ("%s:%d: %s" % (path, line, want)) in p.stderr,
+              "%s: exit %d, %s" % (name, p.returncode, p.stderr.strip()))
+    for args, want in ((["BOARD=nosuch"], "firmware: unknown BOARD 'nosuch' (no boards/nosuch.h); boards: generic"),
+                       (["TARGET=atmega644p"], "firmware: TARGET=atmega644p has no default board (boards/chips.h): name one"),
+                       (["TARGET=atmega8"], "firmware: unknown TARGET 'atmega8' (not a row of boards/chips.h)")):
+        p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware"] + args, capture_output=True,
+                           text=True, timeout=120)
+        check(p.returncode == 2 and want in p.stderr,
+              "make firmware %s: exit %d, %s" % (" ".join(args), p.returncode, p.stderr.strip().splitlines()[:1]))
+
+
+TESTS = [test_avr_square_atmega16, test_avr_square_atmega328p, test_avr_square_sparkv, test_avr_square_mega2560,
+         test_avr_square_m32dev, test_avr_grid, test_avr_board_mismatch,
+         test_avr_square_serial, test_udp_bridge, test_cc_wall_clock, test_avr_tools_bad_input, test_board_check_bad_input]
 
 if __name__ == "__main__":
     print("usage: it_robot is a module of tests/integration/run_all.py: "
-          "run_all.py avr_square_atmega16 avr_square_atmega328p avr_square_sparkv avr_board_mismatch "
-          "avr_square_serial udp_bridge cc_wall_clock avr_tools_bad_input")
+          "run_all.py avr_square_atmega16 avr_square_atmega328p avr_square_sparkv avr_square_mega2560 "
+          "avr_square_m32dev avr_board_mismatch "
+          "avr_square_serial udp_bridge cc_wall_clock avr_tools_bad_input board_check_bad_input")

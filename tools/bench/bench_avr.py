@@ -28,7 +28,7 @@ def board_mcu(board):
 
 def main():
     boards = sorted(f[:-2] for f in os.listdir(os.path.join(ROOT, "boards"))
-                    if f.endswith(".h"))
+                    if f.endswith(".h") and f != "chips.h")
     ap = argparse.ArgumentParser(description="the AVR images in the default square: cycles per tick, stack")
     ap.add_argument("--boards", default=",".join(boards), help="comma list (default: every board profile)")
     a = ap.parse_args()

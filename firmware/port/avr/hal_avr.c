@@ -1,27 +1,31 @@
-/* hal_avr: hal.h on ATmega16A and ATmega328P registers, for the board
- * profile the build includes (AVR_BOARD_H: boards/<board>.h, its pins,
- * clock and encoder kind).
+/* hal_avr: hal.h on ATmega registers, for the board the build includes
+ * (AVR_BOARD_H: build/avr/<board>/board.h, which board-check wrote from
+ * boards/<board>.h and its chip's row of boards/chips.h). Register names
+ * come from avr-libc, so one source serves every chip of boards/chips.h:
+ * the ATmega16/32 layout (TCCR0, MCUCR/GICR, UDR) and the megaAVR 48..2560
+ * layout (TCCR0A/B, EICRA/B + EIMSK, UDRn).
  *
- * Resources (the same on every board):
- *   Timer0   CTC; AVR_T0_PER_TICK compare interrupts a tick of AVR_TICK_MS
- *            (exact: 10 x 1 ms at 8 and 16 MHz, 1 x 10 ms with /1024 at
- *            7.3728 MHz); the robot clock counts ticks:
+ * Resources (the board's fields, BOARD_*):
+ *   Timer0   (BOARD_TICK_TIMER) CTC; AVR_T0_PER_TICK compare interrupts a
+ *            tick of AVR_TICK_MS (exact: 10 x 1 ms at 8 and 16 MHz, 1 x 10
+ *            ms with /1024 at 7.3728 MHz); the robot clock counts ticks:
  *            hal_time_ms() = AVR_TICK_MS * ticks
- *   Timer1   fast PWM (mode 14, TOP = ICR1), 20 kHz, non-inverting:
- *            OC1A = left motor PWM (m16: PD5, m328p: PB1),
- *            OC1B = right motor PWM (m16: PD4, m328p: PB2).
+ *   TimerN   (BOARD_PWM_TIMER, a 16-bit timer) fast PWM (mode 14, TOP =
+ *            ICRn), 20 kHz, non-inverting: OCNx = left motor PWM
+ *            (BOARD_PWM_LEFT), OCNy = right (BOARD_PWM_RIGHT); the pins are
+ *            the chip's (AVR_PWM_PINS of board.h).
  *   Motor direction: BOARD_DRIVE_TWO_IN 0: one pin per motor (1 = forward),
  *            duty 0 holds the PWM low (a PWM+DIR bridge brakes); 1: two
  *            inputs per motor (L293D): forward / reverse pin high, duty 0
  *            = both low with the PWM high (the L293D's hard stop).
- *   INT0 PD2 / INT1 PD3  encoder pulses (BOARD_ENC_LEFT_INT says which is
- *            left), on the board's edge. Quadrature: B low at the edge =
- *            forward (+1), high = -1; single channel: the sign of the last
- *            commanded duty (a wheel coasting through a reversal counts a
- *            few pulses the wrong way). One count per pulse (x1).
- *   USART    38400 8N1 (U2X; 0.2 % error at 8 and 16 MHz, exact at 7.3728);
- *            frames as in avr_frame.h, parsed in the RX interrupt, sent
- *            from a TX ring.
+ *   INTn / INTm (BOARD_ENC_LEFT_INT / _RIGHT_INT) encoder pulses, on the
+ *            board's edge. Quadrature: B (BOARD_ENC_B_PORT) low at the edge
+ *            = forward (+1), high = -1; single channel: the sign of the
+ *            last commanded duty (a wheel coasting through a reversal
+ *            counts a few pulses the wrong way). One count per pulse (x1).
+ *   USARTn   (BOARD_UART) 38400 8N1 (U2X; 0.2 % error at 8 and 16 MHz,
+ *            exact at 7.3728); frames as in avr_frame.h, parsed in the RX
+ *            interrupt, sent from a TX ring.
  *   Fault    BOARD_FAULT_PORT / _BIT (an LED or the buzzer), set by hal_fault().
  * All mutable state here is file-scope statics: allowed in port/, this is
  * the one robot on this chip.
@@ -36,7 +40,7 @@
 #include "avr_frame.h"
 
 #ifndef AVR_BOARD_H
-#error "AVR_BOARD_H (the board profile, boards/<board>.h) must be set by the build"
+#error "AVR_BOARD_H (build/avr/<board>/board.h, from boards/<board>.h) must be set by the build"
 #endif
 #include AVR_BOARD_H
 
@@ -71,31 +75,59 @@
 #define AVR_TX_RING 80u
 typedef char avr_tx_ring_fits[AVR_TX_RING - 1u >= AVR_FRAME_OVERHEAD + 61u ? 1 : -1];
 
-#if defined(__AVR_ATmega16A__) || defined(__AVR_ATmega16__)
+#define AVR_CAT_(a, b) a##b
+#define AVR_CAT(a, b) AVR_CAT_(a, b)
+#define AVR_CAT3_(a, b, c) a##b##c
+#define AVR_CAT3(a, b, c) AVR_CAT3_(a, b, c)
+#define AVR_CAT4_(a, b, c, d) a##b##c##d
+#define AVR_CAT4(a, b, c, d) AVR_CAT4_(a, b, c, d)
+
+/* Timer0, the tick: the m48 layout's TCCR0A/B and OCR0A, or the m16's TCCR0 */
+#ifdef TCCR0A
+#define AVR_T0_VECT TIMER0_COMPA_vect
+#else
 #define AVR_T0_VECT TIMER0_COMP_vect
+#endif
+
+/* the USART of the radio link: the m16 layout's one (UDR, URSEL), or USARTn */
+#ifdef URSEL
+#define AVR_USART_M16 1
+#if BOARD_UART != 0
+#error "this chip has one USART: BOARD_UART 0"
+#endif
 #define AVR_RX_VECT USART_RXC_vect
 #define AVR_UDRE_VECT USART_UDRE_vect
 #define AVR_UDR UDR
 #define AVR_UCSRB UCSRB
 #define AVR_UDRIE UDRIE
-#define AVR_PWM_DDR DDRD
-#define AVR_PWM_BITS ((1u << PD5) | (1u << PD4))
-#elif defined(__AVR_ATmega328P__)
-#define AVR_T0_VECT TIMER0_COMPA_vect
+#else
+#define AVR_USART_M16 0
+#define AVR_U(r) AVR_CAT(r, BOARD_UART)            /* UDR -> UDR0 */
+#define AVR_UB(r, b) AVR_CAT3(r, BOARD_UART, b)    /* UCSZ, 1 -> UCSZ01 */
+#if BOARD_UART == 0 && !defined(USART0_RX_vect)    /* the 48/88/168/328: USART_RX_vect */
 #define AVR_RX_VECT USART_RX_vect
 #define AVR_UDRE_VECT USART_UDRE_vect
-#define AVR_UDR UDR0
-#define AVR_UCSRB UCSR0B
-#define AVR_UDRIE UDRIE0
-#define AVR_PWM_DDR DDRB
-#define AVR_PWM_BITS ((1u << PB1) | (1u << PB2))
 #else
-#error "hal_avr supports ATmega16A and ATmega328P"
+#define AVR_RX_VECT AVR_CAT3(USART, BOARD_UART, _RX_vect)
+#define AVR_UDRE_VECT AVR_CAT3(USART, BOARD_UART, _UDRE_vect)
+#endif
+#define AVR_UDR AVR_U(UDR)
+#define AVR_UCSRB AVR_UB(UCSR, B)
+#define AVR_UDRIE AVR_U(UDRIE)
 #endif
 
-/* the board's port letters as registers */
-#define AVR_PORT(c) (*((c) == 'B' ? &PORTB : (c) == 'C' ? &PORTC : &PORTD))
-#define AVR_DDR(c) (*((c) == 'B' ? &DDRB : (c) == 'C' ? &DDRC : &DDRD))
+/* the PWM timer's registers: TCCRnA, OCRnx, ... */
+#define AVR_PT(r) AVR_CAT(r, BOARD_PWM_TIMER)                       /* ICR -> ICR1 */
+#define AVR_PTB(r, b) AVR_CAT3(r, BOARD_PWM_TIMER, b)               /* TCCR, A -> TCCR1A */
+#define AVR_OCR_L AVR_PTB(OCR, BOARD_PWM_LEFT)
+#define AVR_OCR_R AVR_PTB(OCR, BOARD_PWM_RIGHT)
+#define AVR_COM_L AVR_CAT4(COM, BOARD_PWM_TIMER, BOARD_PWM_LEFT, 1)
+#define AVR_COM_R AVR_CAT4(COM, BOARD_PWM_TIMER, BOARD_PWM_RIGHT, 1)
+
+/* the board's port letters as registers: PORT, C -> PORTC */
+#define AVR_PORT(c) AVR_CAT(PORT, c)
+#define AVR_DDR(c) AVR_CAT(DDR, c)
+#define AVR_PIN(c) AVR_CAT(PIN, c)
 #define AVR_MOTOR_PORT AVR_PORT(BOARD_MOTOR_PORT)
 #define AVR_L_FWD (1u << BOARD_LEFT_FWD_BIT)
 #define AVR_R_FWD (1u << BOARD_RIGHT_FWD_BIT)
@@ -108,22 +140,19 @@ typedef char avr_tx_ring_fits[AVR_TX_RING - 1u >= AVR_FRAME_OVERHEAD + 61u ? 1 :
 #endif
 #define AVR_MOTOR_BITS (AVR_L_FWD | AVR_L_REV | AVR_R_FWD | AVR_R_REV)
 #define AVR_FAULT_BIT (1u << BOARD_FAULT_BIT)
-#if BOARD_ENC_LEFT_INT == 0
-#define AVR_ENC_LEFT_VECT INT0_vect
-#define AVR_ENC_RIGHT_VECT INT1_vect
-#else
-#define AVR_ENC_LEFT_VECT INT1_vect
-#define AVR_ENC_RIGHT_VECT INT0_vect
-#endif
-/* external interrupt sense bits of INT0 and INT1 (same bits on both chips):
- * ISCx1 = falling edge, ISCx1 + ISCx0 = rising */
-#define AVR_ISC ((1u << ISC01) | (1u << ISC11) | \
-                 (BOARD_ENC_RISING ? (1u << ISC00) | (1u << ISC10) : 0u))
-#if BOARD_ENC_QUADRATURE      /* INT0, INT1 and the B channels: inputs, pull-ups */
-#define AVR_ENC_PULLUPS ((1u << PD2) | (1u << PD3) | (1u << BOARD_ENC_B_LEFT_BIT) | (1u << BOARD_ENC_B_RIGHT_BIT))
-#else
-#define AVR_ENC_PULLUPS ((1u << PD2) | (1u << PD3))
-#endif
+#define AVR_ENC_LEFT_VECT AVR_CAT3(INT, BOARD_ENC_LEFT_INT, _vect)
+#define AVR_ENC_RIGHT_VECT AVR_CAT3(INT, BOARD_ENC_RIGHT_INT, _vect)
+/* external interrupt sense bits of INTn: ISCn1 = falling edge, ISCn1 +
+ * ISCn0 = rising; in MCUCR (m16 layout, INT0/1), EICRA (INT0-3) or EICRB
+ * (INT4-7); the enable bit INTn in GICR (m16) or EIMSK */
+#define AVR_ISC_N(n) ((1u << (2u * ((n) & 3u) + 1u)) | (BOARD_ENC_RISING ? (1u << (2u * ((n) & 3u))) : 0u))
+#define AVR_ISC_IN(n, lo) (((n) < 4) == (lo) ? AVR_ISC_N(n) : 0u)
+#define AVR_ISC_LO (AVR_ISC_IN(BOARD_ENC_LEFT_INT, 1) | AVR_ISC_IN(BOARD_ENC_RIGHT_INT, 1))
+#define AVR_ISC_HI (AVR_ISC_IN(BOARD_ENC_LEFT_INT, 0) | AVR_ISC_IN(BOARD_ENC_RIGHT_INT, 0))
+#define AVR_INT_MASK ((1u << AVR_CAT(INT, BOARD_ENC_LEFT_INT)) | (1u << AVR_CAT(INT, BOARD_ENC_RIGHT_INT)))
+/* per port of a pin set, X(port, mask) (board.h): outputs; inputs with pull-ups */
+#define AVR_OUTPUT(p, m) AVR_DDR(p) |= (uint8_t)(m);
+#define AVR_PULL_UP(p, m) AVR_DDR(p) &= (uint8_t)~(m); AVR_PORT(p) |= (uint8_t)(m);
 
 static volatile uint8_t avr_tick_pending;   /* ticks elapsed not yet taken */
 static uint8_t avr_tick_div;                /* ms into the current tick (Timer0 ISR only) */
@@ -161,8 +190,8 @@ ISR(AVR_T0_VECT)
 
 /* backwards: the B channel high at the edge, or the wheel commanded back */
 #if BOARD_ENC_QUADRATURE
-#define AVR_ENC_BACK_LEFT (PIND & (1u << BOARD_ENC_B_LEFT_BIT))
-#define AVR_ENC_BACK_RIGHT (PIND & (1u << BOARD_ENC_B_RIGHT_BIT))
+#define AVR_ENC_BACK_LEFT (AVR_PIN(BOARD_ENC_B_PORT) & (1u << BOARD_ENC_B_LEFT_BIT))
+#define AVR_ENC_BACK_RIGHT (AVR_PIN(BOARD_ENC_B_PORT) & (1u << BOARD_ENC_B_RIGHT_BIT))
 #else
 #define AVR_ENC_BACK_LEFT (avr_rev & AVR_L_REV)
 #define AVR_ENC_BACK_RIGHT (avr_rev & AVR_R_REV)
@@ -222,44 +251,53 @@ int hal_init(void)
 {
     cli();
     /* motors: PWM pins and direction pins out, low */
-    AVR_PWM_DDR |= AVR_PWM_BITS;
+    AVR_PWM_PINS(AVR_OUTPUT)
     AVR_DDR(BOARD_MOTOR_PORT) |= AVR_MOTOR_BITS;
     AVR_MOTOR_PORT &= (uint8_t)~AVR_MOTOR_BITS;
     AVR_DDR(BOARD_FAULT_PORT) |= AVR_FAULT_BIT;
     AVR_PORT(BOARD_FAULT_PORT) &= (uint8_t)~AVR_FAULT_BIT;
-    ICR1 = AVR_PWM_TOP;
-    OCR1A = 0;
-    OCR1B = 0;
-    TCCR1A = (1u << COM1A1) | (1u << COM1B1) | (1u << WGM11);
-    TCCR1B = (1u << WGM13) | (1u << WGM12) | (1u << CS10);
-    /* encoders: INT0/INT1 (and the B channels) inputs with pull-ups */
-    DDRD &= (uint8_t)~AVR_ENC_PULLUPS;
-    PORTD |= (uint8_t)AVR_ENC_PULLUPS;
-#if defined(__AVR_ATmega328P__)
-    EICRA = AVR_ISC;
-    EIMSK = (1u << INT0) | (1u << INT1);
+    AVR_PT(ICR) = AVR_PWM_TOP;
+    AVR_OCR_L = 0;
+    AVR_OCR_R = 0;
+    AVR_PTB(TCCR, A) = (1u << AVR_COM_L) | (1u << AVR_COM_R) | (1u << AVR_PTB(WGM, 1));
+    AVR_PTB(TCCR, B) = (1u << AVR_PTB(WGM, 3)) | (1u << AVR_PTB(WGM, 2)) | (1u << AVR_PTB(CS, 0));
+    /* encoders: the interrupt pins (and the B channels) inputs with pull-ups */
+    AVR_ENC_IN_PINS(AVR_PULL_UP)
+#ifdef EICRA
+#if AVR_ISC_LO
+    EICRA = AVR_ISC_LO;
+#endif
+#if AVR_ISC_HI
+    EICRB = AVR_ISC_HI;
+#endif
+    EIMSK = AVR_INT_MASK;
+#else
+    MCUCR |= AVR_ISC_LO;
+    GICR |= AVR_INT_MASK;
+#endif
+#ifdef TCCR0A
     /* Timer0: CTC (mode 2), AVR_T0_PER_TICK compare matches a tick */
     TCCR0A = (1u << WGM01);
     TCCR0B = AVR_T0_CS;
     OCR0A = AVR_T0_OCR;
     TIMSK0 = (1u << OCIE0A);
-    /* USART0 */
-    UBRR0H = (uint8_t)(AVR_UBRR >> 8);
-    UBRR0L = (uint8_t)AVR_UBRR;
-    UCSR0A = (1u << U2X0);
-    UCSR0C = (1u << UCSZ01) | (1u << UCSZ00);
-    UCSR0B = (1u << RXEN0) | (1u << TXEN0) | (1u << RXCIE0);
 #else
-    MCUCR |= AVR_ISC;
-    GICR |= (1u << INT0) | (1u << INT1);
     TCCR0 = (1u << WGM01) | AVR_T0_CS;    /* CTC (WGM01 = bit 3), as above */
     OCR0 = AVR_T0_OCR;
     TIMSK |= (1u << OCIE0);
+#endif
+#if AVR_USART_M16
     UBRRH = (uint8_t)(AVR_UBRR >> 8);
     UBRRL = (uint8_t)AVR_UBRR;
     UCSRA = (1u << U2X);
     UCSRC = (1u << URSEL) | (1u << UCSZ1) | (1u << UCSZ0);
     UCSRB = (1u << RXEN) | (1u << TXEN) | (1u << RXCIE);
+#else
+    AVR_UB(UBRR, H) = (uint8_t)(AVR_UBRR >> 8);
+    AVR_UB(UBRR, L) = (uint8_t)AVR_UBRR;
+    AVR_UB(UCSR, A) = (1u << AVR_U(U2X));
+    AVR_UB(UCSR, C) = (1u << AVR_UB(UCSZ, 1)) | (1u << AVR_UB(UCSZ, 0));
+    AVR_UB(UCSR, B) = (1u << AVR_U(RXEN)) | (1u << AVR_U(TXEN)) | (1u << AVR_U(RXCIE));
 #endif
     avr_frame_parser_init(&avr_parser);
     set_sleep_mode(SLEEP_MODE_IDLE);
@@ -305,7 +343,7 @@ void hal_read_inputs(robot_input_t *in)
     }
 }
 
-/* OCR1x per permille of duty, Q16: (TOP + 1) / 1000 * 65536, rounded up so
+/* OCRnx per permille of duty, Q16: (TOP + 1) / 1000 * 65536, rounded up so
  * that 1000 permille gives exactly TOP + 1 (always high). Exact for every
  * duty at 8 and 16 MHz ((TOP + 1) / 1000 is 0.4 or 0.8, so the true
  * product's fraction is a multiple of 0.2 and the Q16 excess, < 0.01,
@@ -344,9 +382,9 @@ void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
     avr_rev = (uint8_t)((duty_left_permille < 0 ? AVR_L_REV : 0u) |
                         (duty_right_permille < 0 ? AVR_R_REV : 0u));
 #endif
-    /* 16-bit writes through Timer1's TEMP register: safe, no ISR uses it */
-    OCR1A = AVR_STOP_OCR(duty_left_permille, avr_duty_to_ocr(duty_left_permille));
-    OCR1B = AVR_STOP_OCR(duty_right_permille, avr_duty_to_ocr(duty_right_permille));
+    /* 16-bit writes through the timer's TEMP register: safe, no ISR uses it */
+    AVR_OCR_L = AVR_STOP_OCR(duty_left_permille, avr_duty_to_ocr(duty_left_permille));
+    AVR_OCR_R = AVR_STOP_OCR(duty_right_permille, avr_duty_to_ocr(duty_right_permille));
 }
 
 /* A held frame for another channel than the one asked for waits until

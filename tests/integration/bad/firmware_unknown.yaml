@@ -1,4 +1,4 @@
-# expect: :8: robots[0].firmware: 'atmega8' is not a firmware target (atmega16, atmega328p)
+# expect: :8: robots[0].firmware: 'atmega8' is not a firmware target (a chip of boards/chips.h: atmega16,
 name: bad
 seed: 1
 duration_s: 10

@@ -1,4 +1,4 @@
-# expect: :8: robots[0]: link: mqtt without firmware (atmega16 or atmega328p): the relay carries an AVR's UART
+# expect: :8: robots[0]: link: mqtt without firmware or board: the relay carries an AVR's UART
 name: bad
 seed: 1
 duration_s: 10

@@ -3,6 +3,10 @@ SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
 BUILD    ?= build
+# V=1: the commands as they run; else one line per generated file (and per
+# compiled file in make firmware, mk/avr.mk)
+Q   := $(if $(filter 1,$(V)),,@)
+SAY := $(if $(filter 1,$(V)),@true ,@)
 VENV     := $(BUILD)/venv
 
 # ---- first run: packages before anything reads them ----
@@ -58,13 +62,15 @@ RADIO_TABLE := proto/radio_table.h
 # every side shares; proto/msg.h)
 $(LCM_STAMP): $(LCM_SRC) proto/msggen.py $(RADIO_TABLE)
 	@mkdir -p $(BUILD)/proto
-	python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --out $(BUILD)/proto
+	$(SAY)echo "  msggen   lcmtypes/*.lcm + $(RADIO_TABLE) -> $(BUILD)/proto/"
+	$(Q)python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --out $(BUILD)/proto
 	@mkdir -p $(BUILD)/lcmtypes/c $(BUILD)/lcmtypes/c-nopubsub $(BUILD)/lcmtypes/java
-	lcm-gen -c --c-cpath $(BUILD)/lcmtypes/c --c-hpath $(BUILD)/lcmtypes/c $(LCM_SRC)
-	lcm-gen -c --c-no-pubsub --c-cpath $(BUILD)/lcmtypes/c-nopubsub \
+	$(SAY)echo "  lcm-gen  lcmtypes/*.lcm -> $(BUILD)/lcmtypes/ (C, Java, Python)"
+	$(Q)lcm-gen -c --c-cpath $(BUILD)/lcmtypes/c --c-hpath $(BUILD)/lcmtypes/c $(LCM_SRC)
+	$(Q)lcm-gen -c --c-no-pubsub --c-cpath $(BUILD)/lcmtypes/c-nopubsub \
 	        --c-hpath $(BUILD)/lcmtypes/c-nopubsub $(LCM_SRC)
-	lcm-gen -j --jpath $(BUILD)/lcmtypes/java $(LCM_SRC)
-	lcm-gen -p --ppath $(BUILD)/lcmtypes/python $(LCM_SRC)
+	$(Q)lcm-gen -j --jpath $(BUILD)/lcmtypes/java $(LCM_SRC)
+	$(Q)lcm-gen -p --ppath $(BUILD)/lcmtypes/python $(LCM_SRC)
 	@touch $@
 $(LCM_C): $(LCM_STAMP)
 

@@ -445,3 +445,94 @@ int avr_board_write_header(const avr_board_t *b, const char *board_include, cons
     int rc = fclose(f);
     return rc || rename(tmp, out_path) ? -1 : 0;
 }
+
+/* ---- a new board file ---- */
+
+/* pins a new board should not take: the crystal (PB6/PB7 on the 28-pin
+ * chips), JTAG (PC2-PC5 on the 40-pin ones, until the fuse turns it off),
+ * RESET (PC6) */
+static int pin_avoided(const avr_chip_t *c, char port, int bit)
+{
+    if (strcmp(c->ports, "BCD") == 0)
+        return (port == 'B' && bit >= 6) || (port == 'C' && bit >= 6);
+    if (strcmp(c->ports, "ABCD") == 0)
+        return port == 'C' && bit >= 2 && bit <= 5;
+    return 0;
+}
+
+int avr_board_template(const avr_chip_t *c, const char *name, FILE *out)
+{
+    char used[26][8] = { { 0 } };
+    char p, l_port, r_port, ports[2];
+    int bit, l_bit, r_bit, timer = (int)strtol(c->timers16, NULL, 10), ints[2], n = 0;
+    if (avr_chip_oc_pin(c, timer, 'A', &l_port, &l_bit) || avr_chip_oc_pin(c, timer, 'B', &r_port, &r_bit))
+        return -1;
+    used[l_port - 'A'][l_bit] = used[r_port - 'A'][r_bit] = 1;
+    /* the first two external interrupts the HAL takes */
+    for (int k = 0; k < 8 && n < 2; k++)
+        if (avr_chip_int_pin(c, k, &p, &bit) == 0 && !(strcmp(c->regs, "m16") == 0 && k > 1)) {
+            ints[n++] = k;
+            used[p - 'A'][bit] = 1;
+        }
+    if (n < 2)
+        return -1;
+    for (int w = 0; w < 2; w++)
+        if (avr_chip_uart_pin(c, 0, w, &p, &bit) == 0)
+            used[p - 'A'][bit] = 1;
+    /* two free pins on one port for the directions, two for the B channels, one for the fault LED */
+    static const int need_of[3] = { 2, 2, 1 };
+    int pick[5][2], np = 0;
+    for (int want = 0; want < 3; want++) {
+        int need = need_of[want], done = 0;
+        for (const char *q = c->ports; *q && !done; q++) {
+            int got[2], g = 0;
+            for (int b2 = 0; b2 < 8 && g < need; b2++)
+                if (!used[*q - 'A'][b2] && !pin_avoided(c, *q, b2))
+                    got[g++] = b2;
+            if (g < need)
+                continue;
+            for (int i = 0; i < need; i++) {
+                pick[np][0] = *q;
+                pick[np++][1] = got[i];
+                used[*q - 'A'][got[i]] = 1;
+            }
+            done = 1;
+        }
+        if (!done)
+            return -1;
+    }
+    ports[0] = (char)pick[0][0];
+    ports[1] = (char)pick[2][0];
+    fprintf(out,
+            "/* board %s: an %s. Written by make new-board from the chip's row of\n"
+            " * boards/chips.h: every pin below is one the chip has and no other field\n"
+            " * takes; change them to your board's wiring (docs/porting.md), then\n"
+            " *     build/bin/board-check boards/%s.h      (each field against the chip)\n"
+            " *     make firmware BOARD=%s                 (the image and its size)\n"
+            " * The fields: boards/generic.h and docs/hardware.md section 1.\n"
+            " */\n"
+            "#define BOARD_MCU %s\n"
+            "#define BOARD_F_CPU 16000000UL      /* the clock [Hz]: 8 or 16 MHz, 7.3728 MHz, ... */\n"
+            "#define BOARD_FUSES \"\"              /* avrdude -U options for make flash FUSES=1 */\n\n"
+            "#define BOARD_PWM_TIMER %d           /* a 16-bit timer: fast PWM at 20 kHz */\n"
+            "#define BOARD_PWM_LEFT A            /* OC%dA (P%c%d): the left motor's PWM */\n"
+            "#define BOARD_PWM_RIGHT B           /* OC%dB (P%c%d): the right's */\n"
+            "#define BOARD_DRIVE_TWO_IN 0        /* 0: one direction pin per motor (PWM + DIR); 1: two (L293D) */\n"
+            "#define BOARD_MOTOR_PORT %c\n"
+            "#define BOARD_LEFT_FWD_BIT %d        /* 1 = forward */\n"
+            "#define BOARD_RIGHT_FWD_BIT %d\n\n"
+            "#define BOARD_ENC_LEFT_INT %d        /* the left encoder's A channel on INT%d */\n"
+            "#define BOARD_ENC_RIGHT_INT %d\n"
+            "#define BOARD_ENC_QUADRATURE 1      /* 0: single channel (the sign from the commanded direction) */\n"
+            "#define BOARD_ENC_B_PORT %c          /* the B channels: low at A's edge = forward */\n"
+            "#define BOARD_ENC_B_LEFT_BIT %d\n"
+            "#define BOARD_ENC_B_RIGHT_BIT %d\n"
+            "#define BOARD_ENC_RISING 1          /* count rising edges (0: falling) */\n\n"
+            "#define BOARD_UART 0                /* the radio link, 38400 8N1 */\n"
+            "#define BOARD_TICK_TIMER 0          /* Timer0, CTC: the 10 ms control tick */\n\n"
+            "#define BOARD_FAULT_PORT %c\n"
+            "#define BOARD_FAULT_BIT %d           /* an LED, set by hal_fault() */\n",
+            name, c->name, name, name, c->name, timer, timer, l_port, l_bit, timer, r_port, r_bit, ports[0], pick[0][1],
+            pick[1][1], ints[0], ints[0], ints[1], ports[1], pick[2][1], pick[3][1], (char)pick[4][0], pick[4][1]);
+    return 0;
+}

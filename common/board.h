@@ -16,6 +16,7 @@
 #define BOARD_H
 
 #include <stdint.h>
+#include <stdio.h>
 
 typedef struct {
     const char *name;       /* firmware: / TARGET= name, "atmega16" */
@@ -85,5 +86,11 @@ int avr_board_load(avr_board_t *b, const char *path, char *err, int err_len);
  * board file itself, then what its chip's row gives (the ports and masks
  * of the PWM and encoder input pins). 0, or -1 if it cannot write it. */
 int avr_board_write_header(const avr_board_t *b, const char *board_include, const char *out_path);
+
+/* A board file for chip c to fill in (make new-board): the first 16-bit
+ * timer's A/B channels, the first two external interrupts, USART0, and
+ * free pins (not the crystal's, JTAG's or RESET) for the rest, which pass
+ * avr_board_load. 0, or -1 if the chip has not the resources. */
+int avr_board_template(const avr_chip_t *c, const char *name, FILE *out);
 
 #endif

@@ -130,6 +130,11 @@ int scenario_load(scenario_t *s, const char *path, char *err, int err_len);
 int scenario_load_noting(scenario_t *s, const char *path, char *err, int err_len,
                          void (*note)(void *ctx, const yc_note_t *n), void *note_ctx);
 
+/* Load a robot model file (one mapping of robot_model fields, e.g.
+ * scenarios/models/p3dx.yaml: a robot profile) into m, over the default
+ * robot. 0, or -1 with "file:line: field: what is wrong" in err. */
+int scenario_load_model(scn_robot_model_t *m, const char *path, char *err, int err_len);
+
 /* Index of robot id in s->robots, or -1. */
 int scenario_robot_index(const scenario_t *s, int id);
 

@@ -15,9 +15,36 @@
 
 #include "board.h"
 #include "grid.h"
+#include "robot_profile.h"
 #include "yamlcheck.h"
 
 static int load_model_map(yc_t *L, const yaml_node_t *root, int named, scn_robot_model_t *m);
+
+/* A model file (one mapping of robot_model fields) over m; its errors name
+ * that file. f is open, and closed here. */
+static int load_model_file(FILE *f, const char *path, char *err, int err_len, scn_robot_model_t *m)
+{
+    yaml_parser_t parser;
+    yaml_document_t doc;
+    yc_t M = { path, &doc, err, err_len, NULL, NULL };   /* its keys are robot_model's, noted there */
+    int rc = -1;
+    yaml_parser_initialize(&parser);
+    yaml_parser_set_input_file(&parser, f);
+    if (!yaml_parser_load(&parser, &doc)) {
+        snprintf(err, (size_t)err_len, "%s:%lu: (yaml): %s", path, (unsigned long)parser.problem_mark.line + 1,
+                 parser.problem ? parser.problem : "syntax error");
+    } else {
+        yaml_node_t *root = yaml_document_get_root_node(&doc);
+        if (!root || root->type != YAML_MAPPING_NODE)
+            rc = yc_fail(&M, root, "robot_model", "a model file is one mapping of robot_model fields");
+        else
+            rc = load_model_map(&M, root, 1, m);
+        yaml_document_delete(&doc);
+    }
+    yaml_parser_delete(&parser);
+    fclose(f);
+    return rc;
+}
 
 /* robot_model: NAME -> the mapping of models/NAME.yaml next to the scenario
  * file (e.g. scenarios/models/p3dx.yaml); its errors name that file. */
@@ -36,44 +63,50 @@ static int load_named_model(yc_t *L, const yaml_node_t *name_node, scn_robot_mod
     FILE *f = fopen(path, "rb");
     if (!f)
         return yc_fail(L, name_node, "robot_model", "no model '%s' (%s: %s)", name, path, strerror(errno));
-    yaml_parser_t parser;
-    yaml_document_t doc;
-    yc_t M = { path, &doc, L->err, L->err_len, NULL, NULL };   /* its keys are robot_model's, noted there */
-    int rc = -1;
-    yaml_parser_initialize(&parser);
-    yaml_parser_set_input_file(&parser, f);
-    if (!yaml_parser_load(&parser, &doc)) {
-        snprintf(L->err, (size_t)L->err_len, "%s:%lu: (yaml): %s", path,
-                 (unsigned long)parser.problem_mark.line + 1, parser.problem ? parser.problem : "syntax error");
-    } else {
-        yaml_node_t *root = yaml_document_get_root_node(&doc);
-        if (!root || root->type != YAML_MAPPING_NODE)
-            rc = yc_fail(&M, root, "robot_model", "a model file is one mapping of robot_model fields");
-        else
-            rc = load_model_map(&M, root, 1, m);
-        yaml_document_delete(&doc);
-    }
-    yaml_parser_delete(&parser);
-    fclose(f);
-    return rc;
+    return load_model_file(f, path, L->err, L->err_len, m);
 }
 
+/* the default robot (firmware/core/robot_profile.h) and the physics'
+ * defaults of the fields the firmware does not know */
+static void model_defaults(scn_robot_model_t *m)
+{
+    *m = (scn_robot_model_t){
+        .wheel_radius_mm = ROBOT_P_WHEEL_RADIUS_MM, .wheel_base_mm = ROBOT_P_WHEEL_BASE_MM, .wheel_width_mm = 10,
+        .chassis_length_mm = 150, .chassis_width_mm = 100, .chassis_height_mm = 40, .mass_kg = 0.5,
+        .no_load_speed_mm_s = ROBOT_P_NO_LOAD_SPEED_MM_S, .stall_torque_mNm = 25, .wheel_mu = 1.0,
+        .ticks_per_rev = ROBOT_P_TICKS_PER_REV, .cruise_speed_mm_s = ROBOT_P_CRUISE_MM_S,
+    };
+}
+
+/* robot_model: absent (the default robot, firmware/core/robot_profile.h),
+ * NAME (a profile: models/NAME.yaml next to the scenario), or a mapping of
+ * fields, over the default robot or, with profile: NAME, over that
+ * profile. */
 static int load_model(yc_t *L, const yaml_node_t *root, scn_robot_model_t *m)
 {
     yaml_node_t *n = yc_map_get(L, root, "robot_model");
+    model_defaults(m);
     if (n && n->type == YAML_SCALAR_NODE)
         return load_named_model(L, n, m);
+    yaml_node_t *prof = n && n->type == YAML_MAPPING_NODE ? yc_map_get(L, n, "profile") : NULL;
+    if (prof) {
+        if (prof->type != YAML_SCALAR_NODE)
+            return yc_fail(L, prof, "robot_model.profile", "expected a profile name, got %s", yc_node_kind(prof));
+        if (load_named_model(L, prof, m))
+            return -1;
+    }
     return load_model_map(L, root, 0, m);
 }
 
-/* root's robot_model mapping, or (named) root itself as the model's mapping */
+/* root's robot_model mapping, or (named) root itself as the model's mapping;
+ * a field not given keeps its value in m */
 static int load_model_map(yc_t *L, const yaml_node_t *root, int named, scn_robot_model_t *m)
 {
     static const char *const keys[] = {
         "wheel_radius_mm", "wheel_base_mm", "wheel_width_mm", "chassis_length_mm",
         "chassis_width_mm", "chassis_height_mm", "mass_kg", "no_load_speed_mm_s",
         "stall_torque_mNm", "wheel_mu", "ticks_per_rev", "cruise_speed_mm_s", "range_sensors",
-        NULL };
+        "profile", NULL };
     yaml_node_t *n = (yaml_node_t *)root;
     const char *p = "robot_model";
     if (!named && yc_get_node(L, root, "", p, 0, YAML_MAPPING_NODE, &n))
@@ -83,22 +116,24 @@ static int load_model_map(yc_t *L, const yaml_node_t *root, int named, scn_robot
         n = &empty;
     else if (yc_check_keys(L, n, p, keys))
         return -1;
+    if (named && yc_map_get(L, n, "profile"))
+        return yc_fail(L, yc_map_get(L, n, "profile"), "robot_model.profile", "a profile cannot name another");
     double tpr;
-    if (yc_get_num(L, n, p, "wheel_radius_mm", 0, 30, 5, 500, &m->wheel_radius_mm) ||
-        yc_get_num(L, n, p, "wheel_base_mm", 0, 120, 20, 2000, &m->wheel_base_mm) ||
-        yc_get_num(L, n, p, "wheel_width_mm", 0, 10, 1, 200, &m->wheel_width_mm) ||
-        yc_get_num(L, n, p, "chassis_length_mm", 0, 150, 20, 2000, &m->chassis_length_mm) ||
-        yc_get_num(L, n, p, "chassis_width_mm", 0, 100, 20, 2000, &m->chassis_width_mm) ||
-        yc_get_num(L, n, p, "chassis_height_mm", 0, 40, 5, 1000, &m->chassis_height_mm) ||
-        yc_get_num(L, n, p, "mass_kg", 0, 0.5, 0.01, 100, &m->mass_kg) ||
-        yc_get_num(L, n, p, "no_load_speed_mm_s", 0, 160, 10, 5000, &m->no_load_speed_mm_s) ||
-        yc_get_num(L, n, p, "stall_torque_mNm", 0, 25, 1, 1e5, &m->stall_torque_mNm) ||
-        yc_get_num(L, n, p, "wheel_mu", 0, 1.0, 0.05, 5, &m->wheel_mu) ||
-        yc_get_int(L, n, p, "ticks_per_rev", 0, 1440, 4, 65535, &tpr) ||
-        yc_get_num(L, n, p, "cruise_speed_mm_s", 0, 120, 5, 5000, &m->cruise_speed_mm_s))
+    if (yc_get_num(L, n, p, "wheel_radius_mm", 0, m->wheel_radius_mm, 5, 500, &m->wheel_radius_mm) ||
+        yc_get_num(L, n, p, "wheel_base_mm", 0, m->wheel_base_mm, 20, 2000, &m->wheel_base_mm) ||
+        yc_get_num(L, n, p, "wheel_width_mm", 0, m->wheel_width_mm, 1, 200, &m->wheel_width_mm) ||
+        yc_get_num(L, n, p, "chassis_length_mm", 0, m->chassis_length_mm, 20, 2000, &m->chassis_length_mm) ||
+        yc_get_num(L, n, p, "chassis_width_mm", 0, m->chassis_width_mm, 20, 2000, &m->chassis_width_mm) ||
+        yc_get_num(L, n, p, "chassis_height_mm", 0, m->chassis_height_mm, 5, 1000, &m->chassis_height_mm) ||
+        yc_get_num(L, n, p, "mass_kg", 0, m->mass_kg, 0.01, 100, &m->mass_kg) ||
+        yc_get_num(L, n, p, "no_load_speed_mm_s", 0, m->no_load_speed_mm_s, 10, 5000, &m->no_load_speed_mm_s) ||
+        yc_get_num(L, n, p, "stall_torque_mNm", 0, m->stall_torque_mNm, 1, 1e5, &m->stall_torque_mNm) ||
+        yc_get_num(L, n, p, "wheel_mu", 0, m->wheel_mu, 0.05, 5, &m->wheel_mu) ||
+        yc_get_int(L, n, p, "ticks_per_rev", 0, m->ticks_per_rev, 4, 65535, &tpr) ||
+        yc_get_num(L, n, p, "cruise_speed_mm_s", 0, m->cruise_speed_mm_s, 5, 5000, &m->cruise_speed_mm_s))
         return -1;
     m->ticks_per_rev = (int)tpr;
-    if (scenario_load_ranges(L, n, p, m->ranges, &m->n_ranges))
+    if (yc_map_get(L, n, "range_sensors") && scenario_load_ranges(L, n, p, m->ranges, &m->n_ranges))
         return -1;
     if (m->cruise_speed_mm_s > m->no_load_speed_mm_s)
         return yc_fail(L, yc_map_get(L, n, "cruise_speed_mm_s"), "robot_model.cruise_speed_mm_s",
@@ -362,6 +397,51 @@ static int load_physics(yc_t *L, const yaml_node_t *root, scenario_t *s)
     return 0;
 }
 
+/* A robot on a real image (firmware:) is built from this scenario's
+ * robot_model and calibration (tools/launch/run.py: make firmware PROFILE=, the
+ * header robot-profile writes, firmware/core/robot_profile.h), so its
+ * geometry, encoders and motor are the scenario's. What an AVR image
+ * cannot carry is refused here, naming the field, rather than run as a
+ * robot other than the scenario says: the AVR HAL reads no RFID tag and no
+ * range sensor (firmware/port/avr/hal_avr.c), its images carry neither
+ * the leader-follower mode nor paper 002's (mk/avr.mk), and a 16 KB chip's
+ * image not paper 000's formation mode either. */
+static int check_avr_robots(yc_t *L, const yaml_node_t *root, const scenario_t *s)
+{
+    for (int i = 0; i < s->n_robots; i++) {
+        const scn_robot_t *r = &s->robots[i];
+        if (!r->firmware[0])
+            continue;
+        const avr_chip_t *c = avr_chip_find(r->firmware);
+        yaml_node_t *m = yc_map_get(L, root, "robot_model");
+        int in_lf = s->lf.enabled && r->id == s->lf.leader_id;
+        for (int k = 0; s->lf.enabled && k < s->lf.n_followers; k++)
+            in_lf |= s->lf.followers[k].id == r->id;
+        const char *field = NULL, *why = NULL;
+        const yaml_node_t *at = NULL;
+        if (s->rfid.enabled) {
+            field = "rfid", at = yc_map_get(L, root, "rfid");
+            why = "the AVR HAL reads no RFID tag (firmware/port/avr/hal_avr.c)";
+        } else if (s->model.n_ranges > 0) {
+            field = "robot_model.range_sensors", at = m && m->type == YAML_MAPPING_NODE ? yc_map_get(L, m, "range_sensors") : m;
+            why = "the AVR HAL reads no range sensor (firmware/port/avr/hal_avr.c)";
+        } else if (in_lf) {
+            field = "leader_follower", at = yc_map_get(L, root, "leader_follower");
+            why = "AVR images carry no leader-follower mode (mk/avr.mk, ROBOT_LF=0)";
+        } else if (s->init002.enabled) {
+            field = "init002", at = yc_map_get(L, root, "init002");
+            why = "AVR images carry no paper 002 mode (mk/avr.mk, ROBOT_I002=0)";
+        } else if (s->formation.enabled && c && c->flash_b <= 16384) {
+            field = "formation", at = yc_map_get(L, root, "formation");
+            why = "a 16 KB chip's image carries no formation mode (mk/avr.mk: ROBOT_COORD only beyond 16 KB)";
+        }
+        if (field)
+            return yc_fail(L, at ? at : root, field, "robot %d runs its %s image (robots[%d].firmware), but %s: "
+                           "it would not be the robot this scenario describes", r->id, r->firmware, i, why);
+    }
+    return 0;
+}
+
 static int load_root(yc_t *L, yaml_node_t *root, scenario_t *s)
 {
     static const char *const keys[] = { "name", "seed", "duration_s", "tick_ms", "status_period_ms",
@@ -450,7 +530,9 @@ static int load_root(yc_t *L, yaml_node_t *root, scenario_t *s)
     }
     if (scenario_load_formation(L, root, s) || scenario_load_init002(L, root, s) || scenario_load_lf(L, root, s))
         return -1;
-    return scenario_load_camera(L, root, s) || scenario_load_drill(L, root, s) ? -1 : 0;
+    if (scenario_load_camera(L, root, s) || scenario_load_drill(L, root, s))
+        return -1;
+    return check_avr_robots(L, root, s);
 }
 
 /* Bounds on what the loader reads: a scenario is a small hand-written file. */
@@ -583,3 +665,14 @@ out_parser:
     return rc;
 }
 
+
+int scenario_load_model(scn_robot_model_t *m, const char *path, char *err, int err_len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, (size_t)err_len, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    model_defaults(m);
+    return load_model_file(f, path, err, err_len, m);
+}

@@ -52,6 +52,12 @@ RADIO_MS  ?= 100
 # 7 x 7 grid of 170 mm cells at (0, 0) and the frame (0, 0, 0) until a fix.
 GRID  ?=
 START ?=
+# PROFILE=<scenario or robot model file>: the robot this image is, its
+# geometry, encoders and motor (robot_model) and its odometry's calibration,
+# as the header build/bin/robot-profile writes (firmware/core/robot_profile.h;
+# tools/launch/run.py passes the scenario of the run); empty: robot_profile.h's
+# default robot
+PROFILE ?=
 avr_csv = $(subst $(eval) ,$(comma),$(strip $(1)))
 comma := ,
 AVR_ROBOT_D = -DAVR_ROBOT_ID=$(ROBOT_ID) -DAVR_STATUS_MS=$(STATUS_MS) -DAVR_RADIO_MS=$(RADIO_MS) \
@@ -123,12 +129,12 @@ AVR_SIZE    := avr-size
 
 AVR_BOARD_DIR := $(BUILD)/avr/$(BOARD)$(if $(filter 1,$(LF)),-lf)
 AVR_BOARD_H   := $(AVR_BOARD_DIR)/board.h
-# V=1: the commands as they run; else one line per file
-Q        := $(if $(filter 1,$(V)),,@)
-AVR_SAY  := $(if $(filter 1,$(V)),@true ,@)
+# V=1: the commands as they run; else one line per file (Q, SAY: Makefile)
+AVR_SAY  := $(SAY)
 # r<n>, and -s<status>-b<broadcast> for other periods than the defaults
 # (a scenario's robot), so each image has a folder of its own
-AVR_DIR   := $(AVR_BOARD_DIR)/r$(ROBOT_ID)$(if $(filter-out 100/100,$(STATUS_MS)/$(RADIO_MS)),-s$(STATUS_MS)-b$(RADIO_MS))$(if $(strip $(GRID)),-g$(subst $(eval) ,_,$(strip $(GRID))))$(if $(strip $(START)),-p$(subst $(eval) ,_,$(strip $(START))))
+AVR_DIR   := $(AVR_BOARD_DIR)/r$(ROBOT_ID)$(if $(filter-out 100/100,$(STATUS_MS)/$(RADIO_MS)),-s$(STATUS_MS)-b$(RADIO_MS))$(if $(strip $(GRID)),-g$(subst $(eval) ,_,$(strip $(GRID))))$(if $(strip $(START)),-p$(subst $(eval) ,_,$(strip $(START))))$(if $(PROFILE),-m$(shell cksum < $(PROFILE) 2>/dev/null | cut -d' ' -f1))
+AVR_PROFILE_H := $(if $(PROFILE),$(AVR_DIR)/robot_profile.h)
 AVR_INC   := $(BUILD)/avr-include
 AVR_LCMC  := $(BUILD)/lcmtypes/c-nopubsub
 # Size: -Os plus link-time optimisation. The objects are fat (-ffat-lto-objects:
@@ -179,7 +185,8 @@ $(BOARD_LIST_H): avr-flags-check
 	$(call avr_write_stamp,$(foreach b,$(AVR_BOARDS),AVR_BOARD_ROW("$(b)", "$(call avr_board_field,$(b),MCU)")))
 $(BOARD_CHECK): tools/launch/board_check.c common/board.c common/board.h boards/chips.h $(BOARD_LIST_H)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -g -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Icommon -I$(BUILD)/gen \
+	$(AVR_SAY)echo "  cc       $@"
+	$(Q)$(CC) -std=c99 -O1 -g -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Icommon -I$(BUILD)/gen \
 	    tools/launch/board_check.c common/board.c -o $@
 $(call OBJ,common/board.c): $(BOARD_LIST_H)
 HOST_CFLAGS += -I$(BUILD)/gen
@@ -202,6 +209,9 @@ avr-target-ok: $(BOARD_CHECK)
 	@test "$(call avr_board_field,$(BOARD),MCU)" = "$(TARGET)" || { echo "firmware: BOARD=$(BOARD) is an $(call avr_board_field,$(BOARD),MCU) (boards/$(BOARD).h: BOARD_MCU), not TARGET=$(TARGET)" >&2; exit 2; }
 	@$(BOARD_CHECK) boards/$(BOARD).h >/dev/null
 	@case "$(ROBOT_ID)" in [1-9]|[1-9][0-9]) ;; *) echo "firmware: ROBOT_ID '$(ROBOT_ID)' is not a robot number 1..99" >&2; exit 2;; esac
+	@test -z "$(PROFILE)" || test -r "$(PROFILE)" || { echo "firmware: PROFILE=$(PROFILE): no such file (a scenario or a robot model file)" >&2; exit 2; }
+	@test -z "$(PROFILE)" || $(MAKE) --no-print-directory -s $(BIN)/robot-profile
+	@test -z "$(PROFILE)" || $(BIN)/robot-profile $(PROFILE) >/dev/null
 	@command -v $(AVR_CC) >/dev/null || { echo "firmware: $(AVR_CC) not found (apt-get install gcc-avr avr-libc)" >&2; exit 2; }
 
 firmware: $(if $(filter esp8266,$(TARGET)),esp8266-firmware,avr-firmware) ## build the robot image: BOARD=<board> (make help lists them; or TARGET=<chip>) ROBOT_ID=n [V=1]: build/avr/<board>/r<n>/robot.hex; TARGET=esp8266 (mk/esp8266.mk)
@@ -209,6 +219,17 @@ firmware: $(if $(filter esp8266,$(TARGET)),esp8266-firmware,avr-firmware) ## bui
 avr-firmware: avr-target-ok
 	@$(MAKE) --no-print-directory $(AVR_DIR)/robot.hex
 	@$(MAKE) --no-print-directory avr-budget avr-size-report
+
+# make new-board NAME=<name> MCU=<chip>: boards/<name>.h to fill in (board-check --new
+# picks the chip's first 16-bit timer, two interrupts, USART0 and free pins), checked at once
+.PHONY: new-board
+new-board: $(BOARD_CHECK) ## write boards/NAME.h for MCU=<chip> to fill in (docs/porting.md): make new-board NAME=myrobot MCU=atmega1284p
+	@test -n "$(NAME)" -a -n "$(MCU)" || { echo "new-board: give NAME=<name> MCU=<chip> (chips: $(AVR_CHIPS))" >&2; exit 2; }
+	@test ! -e boards/$(NAME).h || { echo "new-board: boards/$(NAME).h exists; edit it, or choose another NAME" >&2; exit 2; }
+	@$(BOARD_CHECK) --new $(NAME) $(MCU) > boards/$(NAME).h.tmp || { rm -f boards/$(NAME).h.tmp; exit 2; }
+	@mv boards/$(NAME).h.tmp boards/$(NAME).h
+	@$(BOARD_CHECK) boards/$(NAME).h
+	@echo "new-board: wrote boards/$(NAME).h: set its clock, fuses and pins to your board (docs/porting.md), then make firmware BOARD=$(NAME)"
 
 firmware-check: ## build the firmware for every board and the ESP8266; check core rules and each budget, run every AVR image in simavr, flash-check
 	@set -e; for b in $(AVR_BOARDS); do $(MAKE) --no-print-directory firmware BOARD=$$b ROBOT_ID=1 STATUS_MS=100 RADIO_MS=100; done
@@ -251,9 +272,10 @@ avr-sim-check: $(AVR_SIM_CHECK)
 AVR_HASHES_H := $(AVR_INC)/ftb_hashes.h
 $(AVR_HASHES_H): proto/hashgen_host.c proto/radio_table.h $(LCM_STAMP)
 	@mkdir -p $(dir $@) $(BUILD)/avr/hashgen
-	$(CC) -std=c99 -O1 -w -Iproto -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) $< \
+	$(AVR_SAY)echo "  hashgen  $@ (the radio types' LCM hashes)"
+	$(Q)$(CC) -std=c99 -O1 -w -Iproto -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) $< \
 	    $(patsubst lcmtypes/%.lcm,$(AVR_LCMC)/ftb_%.c,$(LCM_SRC)) -o $(BUILD)/avr/hashgen/hashgen
-	$(BUILD)/avr/hashgen/hashgen > $@.tmp && mv $@.tmp $@
+	$(Q)$(BUILD)/avr/hashgen/hashgen > $@.tmp && mv $@.tmp $@
 
 # The flags of this board's build and of this robot's, each rewritten only
 # when it changes (a make variable such as F_CPU or ROBOT_ID): the objects
@@ -274,10 +296,16 @@ $(AVR_BOARD_DIR)/obj/%.o: %.c $(AVR_FLAGS_STAMP) $(AVR_BOARD_H) | $(AVR_HASHES_H
 	@mkdir -p $(dir $@)
 	$(AVR_SAY)echo "  avr-gcc  $<"
 	$(Q)$(AVR_CC) $(AVR_CFLAGS) -MMD -MP -c $< -o $@
-$(AVR_ID_OBJ): firmware/port/avr/main_avr.c $(AVR_ID_STAMP) $(AVR_BOARD_H) | $(AVR_HASHES_H)
+$(AVR_ID_OBJ): firmware/port/avr/main_avr.c $(AVR_ID_STAMP) $(AVR_BOARD_H) $(AVR_PROFILE_H) | $(AVR_HASHES_H)
 	@mkdir -p $(dir $@)
 	$(AVR_SAY)echo "  avr-gcc  $< (robot $(ROBOT_ID))"
-	$(Q)$(AVR_CC) $(AVR_CFLAGS) $(AVR_ROBOT_D) -MMD -MP -c $< -o $@
+	$(Q)$(AVR_CC) $(AVR_CFLAGS) $(AVR_ROBOT_D) $(if $(AVR_PROFILE_H),-include $(AVR_PROFILE_H)) -MMD -MP -c $< -o $@
+
+# the robot of PROFILE (robot-profile checks the file with the scenario loader)
+$(AVR_DIR)/robot_profile.h: $(PROFILE) $(BIN)/robot-profile
+	@mkdir -p $(dir $@)
+	$(AVR_SAY)echo "  profile  $(PROFILE)"
+	$(Q)$(BIN)/robot-profile $(PROFILE) --header $@ >/dev/null
 
 # the board checked against its chip, and the header the C code includes
 $(AVR_BOARD_H): boards/$(BOARD).h boards/chips.h $(BOARD_CHECK)
@@ -362,7 +390,8 @@ AVRDUDE_ARGS = -p $(AVR_PART) -c $(PROGRAMMER) -P $(PORT) $(if $(BAUD),-b $(BAUD
 .PHONY: flash flash-check
 flash: avr-firmware ## write the image with avrdude: BOARD= ROBOT_ID= PROGRAMMER=usbasp PORT=usb [BAUD=] [FUSES=1] (docs/hardware.md)
 	@command -v avrdude >/dev/null || { echo "flash: avrdude not found (tools/launch/deps.sh installs it)" >&2; exit 2; }
-	avrdude $(AVRDUDE_ARGS)
+	@echo "avrdude $(AVRDUDE_ARGS)"
+	@avrdude $(AVRDUDE_ARGS) || { echo "flash: no $(TARGET) answered on PORT=$(PORT) with PROGRAMMER=$(PROGRAMMER): check the cable and the board's power, that you may open the port (ls -l $(if $(filter usb,$(PORT)),/dev/bus/usb/*/*,$(PORT)); the dialout or plugdev group: sudo usermod -aG dialout \$$USER, then log in again), and that make flash-check passes (the same make flash against a pretend board)" >&2; exit 1; }
 
 # Debian's avrdude 7.1 has no dryrun programmer: flash-check runs make flash
 # to the end with the arduino programmer (STK500 v1) over a pty against

@@ -2,13 +2,17 @@
 # SDK). Included by the top-level Makefile, which defines BUILD, CORE_SRC and
 # ROBOT_ID; the radio hash constants come from mk/avr.mk's ftb_hashes.h.
 #
-#   make firmware TARGET=esp8266 [ROBOT_ID=n]   build/esp8266/robot.elf and its size
+#   make firmware TARGET=esp8266 [ROBOT_ID=n]   build/esp8266/robot.elf, its size, and
+#        build/esp8266/robot.bin, the flashable image (esptool.py write_flash 0x0 robot.bin)
 #
 # It proves that the portable core and the shell compile and link for the
 # lx106 with the chip's memory map (firmware/port/esp8266/esp8266.ld); the
 # same core rules as the AVR build are checked on its objects. The image is
-# not run here (no emulator of the chip is packaged): flash it with
-# esptool.py elf2image / write_flash (firmware/port/esp8266/README.md).
+# not run here (no emulator of the chip is packaged). esptool (PyPI, in
+# build/venv: tools/requirements.txt) makes the flash image from the ELF:
+# elf2image (version 1: IRAM + DRAM at flash 0x0, IROM at 0x10000, as
+# esp8266.ld links it), the two parts merged into one robot.bin to write at
+# 0x0 (firmware/port/esp8266/README.md).
 
 ESP_CC   := xtensa-lx106-elf-gcc
 ESP_SIZE := xtensa-lx106-elf-size
@@ -34,13 +38,15 @@ esp8266-ok:
 	@command -v $(ESP_CC) >/dev/null && test -f $(ESP_SPECS) || { echo "firmware: $(ESP_CC) or picolibc \
 	not found (tools/launch/deps.sh installs gcc-xtensa-lx106 picolibc-xtensa-lx106-elf)" >&2; exit 2; }
 
-esp8266-firmware: $(DEPS_STAMP) esp8266-ok
-	@$(MAKE) --no-print-directory $(ESP_DIR)/robot.elf
+ESPTOOL := $(VENV)/bin/esptool.py
+esp8266-firmware: $(DEPS_STAMP) esp8266-ok $(VENV)/.ok
+	@$(MAKE) --no-print-directory $(ESP_DIR)/robot.elf $(ESP_DIR)/robot.bin
 	@$(ESP_SIZE) -A $(ESP_DIR)/robot.elf | awk '$$1 ~ /^\.(text|irom0\.text|data|bss)$$/'
 	@$(ESP_SIZE) -A $(ESP_DIR)/robot.elf | awk -v I=$(ESP_IROM_MAX) -v D=$(ESP_DRAM_MAX) \
 	  '$$1==".text"{t=$$2} $$1==".irom0.text"{r=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} END{ \
 	   printf "esp8266 (lx106): flash %d B (IRAM %d + IROM %d + data %d; IROM %.1f %% of %d), RAM %d / %d B (%.1f %%; data %d + bss %d)\n", \
 	          t+r+d, t, r, d, 100*r/I, I, d+b, D, 100*(d+b)/D, d, b; if (r > I || d+b > D) exit 1 }'
+	@echo "image: $(ESP_DIR)/robot.bin  $$(stat -c %s $(ESP_DIR)/robot.bin) B to write at 0x0 (esptool.py --port /dev/ttyUSB0 write_flash 0x0 $(ESP_DIR)/robot.bin)"
 
 # the objects are checked for the core's rules, as on the AVR (mk/avr.mk)
 $(ESP_DIR)/robot.elf: $(ESP_OBJ) firmware/port/esp8266/esp8266.ld
@@ -48,14 +54,34 @@ $(ESP_DIR)/robot.elf: $(ESP_OBJ) firmware/port/esp8266/esp8266.ld
 	  for s in $$($(ESP_NM) -u $$o | awk '{print $$NF}'); do \
 	    case " $(AVR_FORBIDDEN) " in *" $$s "*) echo "firmware: $$o references '$$s'" >&2; bad=1;; esac; done; \
 	done; test $$bad = 0
-	$(ESP_CC) $(ESP_LDFLAGS) $(ESP_OBJ) -Wl,--start-group -lm -lc -lgcc -Wl,--end-group -o $@
+	$(AVR_SAY)echo "  link     $@"
+	$(Q)$(ESP_CC) $(ESP_LDFLAGS) $(ESP_OBJ) -Wl,--start-group -lm -lc -lgcc -Wl,--end-group -o $@
+
+# PROFILE=<scenario or robot model file> (mk/avr.mk): the robot of the image,
+# as robot-profile's header; none: firmware/core/robot_profile.h as it is.
+# Rewritten only when it changes, so main_esp8266.o rebuilds exactly then.
+ESP_PROFILE_H := $(ESP_DIR)/robot_profile.h
+$(ESP_PROFILE_H): avr-flags-check $(PROFILE) $(if $(PROFILE),$(BIN)/robot-profile)
+	@mkdir -p $(dir $@)
+	$(Q)$(if $(PROFILE),$(BIN)/robot-profile $(PROFILE) --header $@.new >/dev/null,echo "/* no PROFILE: the default robot of firmware/core/robot_profile.h */" > $@.new)
+	@if cmp -s $@.new $@; then rm $@.new; else mv $@.new $@; fi
+$(ESP_DIR)/obj/firmware/port/esp8266/main_esp8266.o: $(ESP_PROFILE_H)
+$(ESP_DIR)/obj/firmware/port/esp8266/main_esp8266.o: ESP_CFLAGS += -include $(ESP_PROFILE_H)
+
+# the flashable image: elf2image's two parts (0x00000: IRAM + DRAM, 0x10000: IROM) in one file
+$(ESP_DIR)/robot.bin: $(ESP_DIR)/robot.elf $(VENV)/.ok
+	@echo "  esptool  elf2image, merge_bin -> $@"
+	$(Q)$(ESPTOOL) --chip esp8266 elf2image --version 1 -o $(ESP_DIR)/robot- $< >/dev/null
+	$(Q)$(ESPTOOL) --chip esp8266 merge_bin -o $@ 0x0 $(ESP_DIR)/robot-0x00000.bin 0x10000 $(ESP_DIR)/robot-0x10000.bin >/dev/null
 
 $(ESP_DIR)/obj/%.o: %.c $(AVR_HASHES_H)
 	@mkdir -p $(dir $@)
-	$(ESP_CC) $(ESP_CFLAGS) -MMD -MP -c $< -o $@
+	$(AVR_SAY)echo "  xtensa   $<"
+	$(Q)$(ESP_CC) $(ESP_CFLAGS) -MMD -MP -c $< -o $@
 $(ESP_DIR)/obj/%.o: %.S
 	@mkdir -p $(dir $@)
-	$(ESP_CC) -c $< -o $@
+	$(AVR_SAY)echo "  xtensa   $<"
+	$(Q)$(ESP_CC) -c $< -o $@
 
 -include $(shell find $(ESP_DIR) -name '*.d' 2>/dev/null)
 

@@ -13,6 +13,7 @@ BATCH_SRC := sim/batch/main.c $(filter-out host/cc/main.c,$(wildcard host/cc/*.c
 $(call OBJ,sim/batch/main.c): HOST_CFLAGS += -Ihost/cc -Ihost/robot
 $(BIN)/batch: $(call OBJ,$(BATCH_SRC)) $(HOST_LIBS)
 $(BIN)/scenario-check: $(call OBJ,tools/launch/scenario_check.c tools/launch/scenario_json.c) $(HOST_LIBS)
+$(BIN)/robot-profile: $(call OBJ,tools/launch/robot_profile.c) $(HOST_LIBS)
 $(BIN)/bench-physics: $(call OBJ,tools/bench/bench_physics.c) $(HOST_LIBS)
 $(BIN)/bench-planner: $(call OBJ,tools/bench/bench_planner.c) $(HOST_LIBS)
 $(BIN)/sim002: $(call OBJ,tools/sim002.c) $(HOST_LIBS)
@@ -29,7 +30,7 @@ $(BUILD)/lib/liblogger_unbounded.so: tools/log/logger_unbounded.c
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC $< -o $@ -ldl -llcm
 
-HOST_BINS := $(BIN)/robot $(BIN)/arena $(BIN)/cc $(BIN)/batch $(BIN)/scenario-check \
+HOST_BINS := $(BIN)/robot $(BIN)/arena $(BIN)/cc $(BIN)/batch $(BIN)/scenario-check $(BIN)/robot-profile \
              $(BIN)/sim002 $(BIN)/sim000 $(BIN)/formation-cmd $(BUILD)/lib/liblogger_unbounded.so
 
 # ---- unit tests: tests/unit/test_<module>.c, one executable each ----

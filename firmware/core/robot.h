@@ -33,6 +33,7 @@
 #include "odom.h"
 #include "roles.h"
 #include "robot002.h"
+#include "robot_profile.h"
 #include "speedctl.h"
 #include "tagmap.h"
 #include "trigger.h"
@@ -216,9 +217,9 @@ typedef struct {
 #endif
 } robot_cfg_t;
 
-/* The robot of the default scenario (wheel radius 30 mm, wheel base 120 mm,
- * 1440 ticks/rev, no-load speed 160 mm/s, 10 ms tick) with the gains tuned
- * for it, paper 003's 7 x 7 grid of 170 mm cells from (0, 0), no tags, the
+/* The robot of robot_profile.h (by default the default scenario's: wheel
+ * radius 30 mm, wheel base 120 mm, 1440 ticks/rev, no-load speed 160 mm/s,
+ * 10 ms tick, with the gains tuned for it), paper 003's 7 x 7 grid of 170 mm cells from (0, 0), no tags, the
  * headfix extension off, position fixes taken, and (ROBOT_COORD) paper 000's
  * laws at their defaults (coord.h: T 1 s, v_max 125 mm/s, no range sensor
  * beyond 1 m). Every port and test starts from it: robot_cfg_t c =
@@ -234,15 +235,23 @@ typedef struct {
 #define ROBOT_CFG_GRID { .cols = 7, .rows = 7, .cell_mm = 170, .origin_x_mm = 0, .origin_y_mm = 0 }
 #endif
 #define ROBOT_CFG_DEFAULTS {                                                          \
-    .odom = { .wheel_radius_mm = 30.0f, .wheel_base_mm = 120.0f, .ticks_per_rev = 1440, \
+    .odom = { .wheel_radius_mm = ROBOT_P_WHEEL_RADIUS_MM, .wheel_base_mm = ROBOT_P_ODOM_WHEEL_BASE_MM, \
+              .ticks_per_rev = ROBOT_P_TICKS_PER_REV, .diameter_ratio = ROBOT_P_DIAMETER_RATIO, \
               .left_sign = 1, .right_sign = 1, .speed_window = 4 },                   \
-    .speed = { .kp_permille_per_mm_s = 2.0f, .ki_permille_per_mm = 50.0f, .ff = 1.0f,  \
-               .no_load_speed_mm_s = 160.0f, .duty_max_permille = 1000, .ref_lag_ms = 30 }, \
-    .motion = { .cruise_mm_s = 120.0f, .rotate_mm_s = 80.0f, .max_speed_mm_s = 140.0f, \
-                .accel_mm_s2 = 400.0f, .min_speed_mm_s = 10.0f, .kp_dist_1_s = 6.0f,    \
-                .kp_heading_mm_s_rad = 600.0f, .kp_lateral_rad_mm = 0.01f,             \
-                .max_steer_mm_s = 30.0f, .tol_dist_mm = 0.5f, .tol_angle_rad = 0.0015f, \
-                .settle_speed_mm_s = 5.0f },                                          \
+    .speed = { .kp_permille_per_mm_s = ROBOT_P_SPEED_KP, .ki_permille_per_mm = ROBOT_P_SPEED_KI, \
+               .ff = ROBOT_P_SPEED_FF, .no_load_speed_mm_s = ROBOT_P_NO_LOAD_SPEED_MM_S,  \
+               .duty_max_permille = ROBOT_P_DUTY_MAX, .ref_lag_ms = ROBOT_P_REF_LAG_MS }, \
+    .motion = { .cruise_mm_s = ROBOT_P_CRUISE_MM_S, .rotate_mm_s = ROBOT_P_ROTATE_MM_S, \
+                .max_speed_mm_s = ROBOT_P_MAX_SPEED_MM_S(ROBOT_P_NO_LOAD_SPEED_MM_S),  \
+                .accel_mm_s2 = ROBOT_P_ACCEL_MM_S2, .min_speed_mm_s = ROBOT_P_MIN_SPEED_MM_S, \
+                .kp_dist_1_s = ROBOT_P_KP_DIST_1_S, .kp_heading_mm_s_rad = ROBOT_P_KP_HEADING_MM_S_RAD, \
+                .kp_lateral_rad_mm = ROBOT_P_KP_LATERAL_RAD_MM, .max_steer_mm_s = ROBOT_P_MAX_STEER_MM_S, \
+                .tol_dist_mm = ROBOT_P_TOL_DIST_MM(ROBOT_P_MM_PER_TICK(ROBOT_P_WHEEL_RADIUS_MM, \
+                                                                       ROBOT_P_TICKS_PER_REV)), \
+                .tol_angle_rad = ROBOT_P_TOL_ANGLE_RAD(ROBOT_P_MM_PER_TICK(ROBOT_P_WHEEL_RADIUS_MM, \
+                                                                           ROBOT_P_TICKS_PER_REV), \
+                                                       ROBOT_P_WHEEL_BASE_MM),        \
+                .settle_speed_mm_s = ROBOT_P_SETTLE_SPEED_MM_S },                     \
     .trigger = { .period_mm = TRIGGER_DEFAULT_PERIOD_MM },                            \
     .grid = ROBOT_CFG_GRID,                                                           \
     .pose_fix_enabled = 1,                                                            \

@@ -1,6 +1,6 @@
-/* robot_cfg_host: see robot_cfg_host.h. Gains and limits tuned for the
- * simulated robot (DC motor with back-EMF, 10 ms control tick); geometry and
- * encoder resolution from the scenario's robot_model. */
+/* robot_cfg_host: see robot_cfg_host.h. Gains and limits of the robot
+ * profile (firmware/core/robot_profile.h, through ROBOT_CFG_DEFAULTS);
+ * geometry, encoder resolution and motor from the scenario's robot_model. */
 #include "robot_cfg_host.h"
 
 #include <math.h>
@@ -11,35 +11,26 @@ int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *st
                             const scenario_t *s)
 {
     const scn_robot_model_t *m = &s->model;
-    *cfg = (robot_cfg_t){
-        .odom = { .wheel_radius_mm = (float)m->wheel_radius_mm,
-                  .wheel_base_mm = (float)m->wheel_base_mm,
-                  .ticks_per_rev = (uint16_t)m->ticks_per_rev,
-                  .left_sign = 1, .right_sign = 1, .speed_window = 4,
-                  .diameter_ratio = 1.0f },
-        .speed = { .kp_permille_per_mm_s = 2.0f, .ki_permille_per_mm = 50.0f, .ff = 1.0f,
-                   .no_load_speed_mm_s = (float)m->no_load_speed_mm_s,
-                   .duty_max_permille = 1000, .ref_lag_ms = 30 },
-        .motion = { .cruise_mm_s = (float)m->cruise_speed_mm_s, .rotate_mm_s = 80.0f,
-                    .max_speed_mm_s = (float)(0.875 * m->no_load_speed_mm_s),
-                    .accel_mm_s2 = 400.0f, .min_speed_mm_s = 10.0f, .kp_dist_1_s = 6.0f,
-                    .kp_heading_mm_s_rad = 600.0f, .kp_lateral_rad_mm = 0.01f,
-                    .max_steer_mm_s = 30.0f, .tol_dist_mm = 0.5f, .tol_angle_rad = 0.0015f,
-                    .settle_speed_mm_s = 5.0f },
-        .trigger = { .period_mm = TRIGGER_DEFAULT_PERIOD_MM },
-        /* our heading-from-fixes extension (headfix.h), if the scenario asks */
-        .headfix = { .gain = s->rfid.heading_fix ? 0.5f : 0.0f, .min_chord_mm = 250.0f,
-                     .max_rad = 0.26f },
-        .reader_offset_mm = (float)s->rfid.reader_offset_mm,
-        .tag_entry_mm = s->rfid.fix_at_entry ? (float)s->rfid.radius_mm : 0.0f,
-        /* position fixes only in camera master mode (paper 003's PC as master) */
-        .pose_fix_enabled = s->camera.enabled && s->camera.master,
-    };
-    /* end tolerances no finer than one encoder tick can resolve, or a
-     * coarse encoder (paper 003's) would hunt for ever around the target */
+    /* the gains and limits of robot_profile.h (ROBOT_CFG_DEFAULTS), the
+     * geometry, encoders and motor of the scenario's robot_model */
+    *cfg = (robot_cfg_t)ROBOT_CFG_DEFAULTS;
+    cfg->odom.wheel_radius_mm = (float)m->wheel_radius_mm;
+    cfg->odom.wheel_base_mm = (float)m->wheel_base_mm;
+    cfg->odom.ticks_per_rev = (uint16_t)m->ticks_per_rev;
+    cfg->odom.diameter_ratio = 1.0f;
+    cfg->speed.no_load_speed_mm_s = (float)m->no_load_speed_mm_s;
+    cfg->motion.cruise_mm_s = (float)m->cruise_speed_mm_s;
+    cfg->motion.max_speed_mm_s = (float)(0.875 * m->no_load_speed_mm_s);   /* ROBOT_P_MAX_SPEED_MM_S, in double */
+    /* our heading-from-fixes extension (headfix.h), if the scenario asks */
+    cfg->headfix.gain = s->rfid.heading_fix ? 0.5f : 0.0f;
+    cfg->reader_offset_mm = (float)s->rfid.reader_offset_mm;
+    cfg->tag_entry_mm = s->rfid.fix_at_entry ? (float)s->rfid.radius_mm : 0.0f;
+    /* position fixes only in camera master mode (paper 003's PC as master) */
+    cfg->pose_fix_enabled = s->camera.enabled && s->camera.master;
+    /* end tolerances no finer than one encoder tick can resolve (robot_profile.h) */
     float mm_per_tick = (float)(2.0 * M_PI * m->wheel_radius_mm / m->ticks_per_rev);
-    cfg->motion.tol_dist_mm = fmaxf(cfg->motion.tol_dist_mm, 0.75f * mm_per_tick);
-    cfg->motion.tol_angle_rad = fmaxf(cfg->motion.tol_angle_rad, mm_per_tick / (float)m->wheel_base_mm);
+    cfg->motion.tol_dist_mm = ROBOT_P_TOL_DIST_MM(mm_per_tick);
+    cfg->motion.tol_angle_rad = ROBOT_P_TOL_ANGLE_RAD(mm_per_tick, (float)m->wheel_base_mm);
     if (s->calibration.enabled) {     /* what make calibrate fitted (UMBmark) */
         cfg->odom.wheel_base_mm = (float)s->calibration.wheel_base_mm;
         cfg->odom.diameter_ratio = (float)s->calibration.wheel_diameter_ratio;

@@ -77,6 +77,70 @@ def test_avr_square_m32dev():
     check_avr_run("m32dev", avr_variant("avr_square_m32dev", ["firmware: atmega32", "board: m32dev"]))
 
 
+def test_avr_profile_built_in():
+    """A scenario's robot_model is the AVR image's robot: with ticks_per_rev 360 (the default image has 1440) tools/launch/run.py builds R01's image from the scenario (make firmware PROFILE=, robot-profile's header), and R01 ends its square within 2 cm like the host robots (before: the 1440-tick image drove a third too far and the run said ok)."""
+    import glob
+    import time
+    t0 = time.time()
+    path = avr_variant("avr_square_tpr360", ["firmware: atmega16"])
+    with open(path) as f:
+        text = f.read()
+    with open(path, "w") as f:
+        f.write(text.replace("  ticks_per_rev: 1440\n", "  ticks_per_rev: 360\n"))
+    check_avr_run("ticks_per_rev 360", path)
+    headers = [h for h in glob.glob(os.path.join(ROOT, "build", "avr", "generic", "r1*-m*", "robot_profile.h"))
+               if os.path.getmtime(h) >= t0 - 1]
+    text = open(headers[0]).read() if headers else ""
+    check(len(headers) == 1 and "#define ROBOT_P_TICKS_PER_REV 360\n" in text and "avr_square_tpr360.yaml" in text,
+          "R01's image was built with the scenario's 360 ticks/rev: %s" % [os.path.relpath(h, ROOT) for h in headers])
+
+
+def test_avr_profile_refused():
+    """What an AVR image cannot be is refused before the run, by file:line: field (exit 2): RFID tags, range sensors (the AVR HAL reads neither); a robot profile file out of range is refused by make firmware PROFILE= (exit 2, file:line: field); robot_model: {profile: NAME, field: value} overrides the profile's field."""
+    import subprocess
+    for name, extra, want in (
+            ("avr_rfid", "rfid:\n  radius_mm: 30\n  tags: [{id: 1, x_mm: 1500, y_mm: 1500}]\n",
+             ": rfid: robot 1 runs its atmega16 image (robots[0].firmware), but the AVR HAL reads no RFID tag"),
+            ("avr_ranges", None,
+             ": robot_model.range_sensors: robot 1 runs its atmega16 image (robots[0].firmware), but the AVR HAL "
+             "reads no range sensor")):
+        path = avr_variant(name, ["firmware: atmega16"])
+        with open(path) as f:
+            text = f.read()
+        if extra:
+            text = text.replace("robots:\n", extra + "robots:\n")
+        else:
+            text = text.replace("  cruise_speed_mm_s: 120\n",
+                                "  cruise_speed_mm_s: 120\n  range_sensors: [{angle_deg: 0, max_range_mm: 1000}]\n")
+        with open(path, "w") as f:
+            f.write(text)
+        line = next(i + 1 for i, l in enumerate(text.splitlines())
+                    if l.startswith("rfid:" if extra else "  range_sensors:")) + (1 if extra else 0)   # a mapping: its first key
+        rc, out, err, run_dir, s = run(path, timeout=300)
+        check(rc == 2 and ("%s:%d%s" % (path, line, want)) in err and run_dir is None,
+              "%s: exit %d, %s" % (name, rc, err.strip().splitlines()[-1:] if err else ""))
+    bad = os.path.join(RUNS, "bad_profile.yaml")
+    with open(bad, "w") as f:
+        f.write("# a robot profile\nwheel_radius_mm: 30\nticks_per_rev: 2\n")
+    p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "BOARD=generic", "PROFILE=" + bad],
+                       capture_output=True, text=True, timeout=300)
+    check(p.returncode == 2 and (bad + ":3: robot_model.ticks_per_rev: 2 is out of range [4, 65535]") in p.stderr,
+          "make firmware PROFILE=bad_profile.yaml: exit %d, %s" % (p.returncode, p.stderr.strip().splitlines()[:1]))
+    over = os.path.join(RUNS, "models", "over.yaml")
+    os.makedirs(os.path.dirname(over), exist_ok=True)
+    with open(os.path.join(RUNS, "models", "myrobot.yaml"), "w") as f:
+        f.write("wheel_radius_mm: 40\nwheel_base_mm: 150\nticks_per_rev: 1000\n")
+    path = avr_variant("avr_profile_over", ["firmware: atmega16"])
+    with open(path) as f:
+        text = f.read()
+    text = re.sub(r"(?ms)^robot_model:.*?\n(?=\S)", "robot_model: {profile: myrobot, ticks_per_rev: 2000}\n", text)
+    with open(path, "w") as f:
+        f.write(text)
+    p = subprocess.run([os.path.join(ROOT, "build", "bin", "robot-profile"), path], capture_output=True, text=True)
+    check(p.returncode == 0 and "wheel radius 40 mm, wheel base 150 mm" in p.stdout and "2000 ticks/rev" in p.stdout,
+          "robot_model {profile: myrobot, ticks_per_rev: 2000}: %s" % (p.stdout + p.stderr).strip())
+
+
 def test_avr_grid():
     """Paper 003's grid commands on the simulated atmega16 (built with the scenario's grid and its start cell), beside a host robot: both end in their planned cells within 2 cm / 2 deg, R01's last status names its cell."""
     rc, out, err, run_dir, s = run(scn("avr_grid"), timeout=600)
@@ -289,12 +353,196 @@ def test_board_check_bad_input():
               "make firmware %s: exit %d, %s" % (" ".join(args), p.returncode, p.stderr.strip().splitlines()[:1]))
 
 
+def scratch_copy(name):
+    """A copy of the tree (the tracked files, and build/ without the venv) under RUNS/name, for tests that
+    add files to it; the build in it is up to date, so make rebuilds only what the change touches."""
+    import shutil
+    import subprocess
+    dst = os.path.join(RUNS, name)
+    shutil.rmtree(dst, ignore_errors=True)
+    files = subprocess.run(["git", "-C", ROOT, "ls-files", "-co", "--exclude-standard"], capture_output=True,
+                           text=True, check=True).stdout.split()
+    for f in files:
+        if os.path.isfile(os.path.join(ROOT, f)):
+            os.makedirs(os.path.dirname(os.path.join(dst, f)), exist_ok=True)
+            shutil.copy2(os.path.join(ROOT, f), os.path.join(dst, f))
+    shutil.copytree(os.path.join(ROOT, "build"), os.path.join(dst, "build"), symlinks=True,
+                    ignore=shutil.ignore_patterns("venv", "test-runs", "fuzz", "bench-avr"))
+    return dst
+
+
+def test_new_board_scratch():
+    """A new board is one file: in a scratch copy of the tree, make new-board NAME=scratchbot MCU=atmega1284p writes boards/scratchbot.h (the only file added), make builds it (board-check against the chip's row, the image) and the default square runs with R01 on it in the simavr loop, ending within 2 cm; a board file naming a timer its chip lacks is refused by make firmware, naming the field (exit 2)."""
+    import subprocess
+    dst = scratch_copy("scratch_board")
+    before = set(subprocess.run(["git", "-C", ROOT, "ls-files", "-co", "--exclude-standard"], capture_output=True,
+                                text=True).stdout.split())
+    p = subprocess.run(["make", "--no-print-directory", "-C", dst, "new-board", "NAME=scratchbot", "MCU=atmega1284p"],
+                       capture_output=True, text=True, timeout=300)
+    check(p.returncode == 0 and os.path.isfile(os.path.join(dst, "boards", "scratchbot.h")) and
+          "board scratchbot: atmega1284p at 16.0000 MHz" in p.stdout,
+          "make new-board NAME=scratchbot MCU=atmega1284p: exit %d, %s" % (p.returncode, (p.stdout + p.stderr).strip()[-300:]))
+    added = []
+    for d, _, fs in os.walk(dst):
+        if os.path.relpath(d, dst).split(os.sep)[0] in ("build", "runs"):
+            continue
+        added += [os.path.relpath(os.path.join(d, f), dst) for f in fs
+                  if os.path.relpath(os.path.join(d, f), dst) not in before]
+    check(added == ["boards/scratchbot.h"], "the only file the new board adds: %s" % added)
+    p = subprocess.run(["make", "--no-print-directory", "-C", dst, "-j2", "build"], capture_output=True, text=True,
+                       timeout=900)
+    check(p.returncode == 0, "make build in the scratch copy: exit %d, %s" % (p.returncode, p.stderr.strip()[-300:]))
+    p = subprocess.run(["make", "--no-print-directory", "-C", dst, "firmware", "BOARD=scratchbot"], capture_output=True,
+                       text=True, timeout=900)
+    last = p.stdout.strip().splitlines()[-1:] or [""]
+    check(p.returncode == 0 and re.match(r"image: build/avr/scratchbot/r1/robot.hex  flash \d+ / 131072 B \([\d.]+ %\)  "
+                                         r"RAM \d+ / 16384 B$", last[0]) is not None,
+          "make firmware BOARD=scratchbot: exit %d, last line '%s'" % (p.returncode, last[0]))
+    with open(scn("avr_square")) as f:
+        text = f.read()
+    text = re.sub(r"(?m)^    firmware: atmega16.*\n", "    board: scratchbot\n", text).replace("name: avr_square",
+                                                                                       "name: avr_scratchbot")
+    path = os.path.join(dst, "avr_scratchbot.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    p = subprocess.run([sys.executable, os.path.join(dst, "tools", "launch", "run.py"), path, "--speed", "max", "--quiet",
+                        "--no-plots", "--runs-dir", os.path.join(dst, "runs")], capture_output=True, text=True, timeout=900)
+    m = re.search(r"(?m)^run folder: (.*)$", p.stdout)
+    s = None
+    if m:
+        run_dir = m.group(1) if os.path.isabs(m.group(1)) else os.path.join(os.getcwd(), m.group(1))
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            s = __import__("json").load(f)
+    r1 = s and [r for r in s["robots"] if r["id"] == 1][0]
+    check(p.returncode == 0 and s and s["result"] == "ok" and r1["end_error_mm"] <= 20 and abs(r1["end_error_deg"]) <= 2,
+          "the square with R01 on scratchbot (atmega1284p) in the loop: exit %d, R01 %s mm / %s deg, %s"
+          % (p.returncode, r1 and r1["end_error_mm"], r1 and r1["end_error_deg"], p.stderr.strip()[-300:]))
+    # a board the chip cannot support, refused at build time naming the field
+    with open(os.path.join(dst, "boards", "scratchbot.h")) as f:
+        text = f.read()
+    with open(os.path.join(dst, "boards", "badbot.h"), "w") as f:
+        f.write(text.replace("#define BOARD_PWM_TIMER 1 ", "#define BOARD_PWM_TIMER 4 "))
+    line = next(i + 1 for i, l in enumerate(text.splitlines()) if l.startswith("#define BOARD_PWM_TIMER"))
+    p = subprocess.run(["make", "--no-print-directory", "-C", dst, "firmware", "BOARD=badbot"], capture_output=True,
+                       text=True, timeout=300)
+    check(p.returncode == 2 and ("boards/badbot.h:%d: BOARD_PWM_TIMER: the atmega1284p has no 16-bit Timer4 (its 16-bit "
+                                 "timers: 1, 3)" % line) in p.stderr and "avr-gcc" not in p.stdout,
+          "make firmware BOARD=badbot (Timer4 on an atmega1284p): exit %d, %s" % (p.returncode, p.stderr.strip()[-300:]))
+
+
+def test_every_chip():
+    """Every chip of boards/chips.h builds and runs: a board written by make new-board for each chip that has no shipped board (in a scratch copy), its image built and run by avr_sim_check under simavr (29 statuses and broadcasts, the clock within 10 ms, the stack's margin)."""
+    import subprocess
+    dst = scratch_copy("scratch_chips")
+    chips = subprocess.run(["awk", "-v", "field=1", "-f", "mk/chips.awk", "boards/chips.h"], cwd=ROOT,
+                           capture_output=True, text=True).stdout.split()
+    shipped = set(subprocess.run(["awk", "-v", "field=13", "-f", "mk/chips.awk", "boards/chips.h"], cwd=ROOT,
+                                 capture_output=True, text=True).stdout.split())
+    boards_mcu = {}
+    for f in os.listdir(os.path.join(ROOT, "boards")):
+        if f.endswith(".h") and f != "chips.h":
+            m = re.search(r"(?m)^#define BOARD_MCU (\S+)", open(os.path.join(ROOT, "boards", f)).read())
+            boards_mcu[m.group(1)] = f[:-2]
+    check(len(chips) >= 11 and shipped, "boards/chips.h lists %d chips: %s" % (len(chips), " ".join(chips)))
+    sim_check = os.path.join(dst, "build", "avr", "avr_sim_check")
+    subprocess.run(["make", "--no-print-directory", "-C", dst, sim_check], capture_output=True, timeout=300)
+    for chip in chips:
+        board = boards_mcu.get(chip)
+        if not board:
+            board = "t_" + chip
+            p = subprocess.run(["make", "--no-print-directory", "-C", dst, "new-board", "NAME=" + board, "MCU=" + chip],
+                               capture_output=True, text=True, timeout=300)
+            check(p.returncode == 0, "%s: make new-board: exit %d, %s" % (chip, p.returncode, p.stderr.strip()[-200:]))
+        p = subprocess.run(["make", "--no-print-directory", "-C", dst, "firmware", "BOARD=" + board], capture_output=True,
+                           text=True, timeout=900)
+        last = (p.stdout.strip().splitlines() or [""])[-1]
+        check(p.returncode == 0 and last.startswith("image: build/avr/%s/r1/robot.hex" % board),
+              "%s (%s): make firmware: exit %d, %s" % (chip, board, p.returncode, last or p.stderr.strip()[-200:]))
+        f_cpu = re.search(r"(?m)^#define BOARD_F_CPU (\d+)", open(os.path.join(dst, "boards", board + ".h")).read()).group(1)
+        p = subprocess.run([sim_check, os.path.join(dst, "build", "avr", board, "r1", "robot.elf"), chip, f_cpu, board],
+                           capture_output=True, text=True, timeout=300, cwd=dst)
+        out = (p.stdout + p.stderr).strip().splitlines()
+        check(p.returncode == 0 and "29 status frames, 29 state broadcasts" in p.stdout,
+              "%s (%s) in simavr: exit %d, %s" % (chip, board, p.returncode, out[-1][:200] if out else ""))
+
+
+def test_firmware_output():
+    """What a student reads: make firmware prints one line per file compiled and last the image with its flash and RAM (V=1: the compiler's commands); TARGET=esp8266 also writes a flashable robot.bin (esptool elf2image + merge_bin: a valid v1 image whose entry is the ELF's, the IROM at 0x10000); make flash with no board ends with the hint (cable, port permissions, make flash-check)."""
+    import subprocess
+    sparkv_main = os.path.join(ROOT, "build", "avr", "sparkv", "r7", "main_avr.o")
+    if os.path.exists(sparkv_main):
+        os.remove(sparkv_main)
+    p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "BOARD=sparkv", "ROBOT_ID=7"],
+                       capture_output=True, text=True, timeout=600)
+    lines = p.stdout.rstrip().splitlines()
+    long_lines = [l for l in lines if len(l) > 120]
+    check(p.returncode == 0 and "  avr-gcc  firmware/port/avr/main_avr.c (robot 7)" in lines and not long_lines and
+          re.match(r"image: build/avr/sparkv/r7/robot.hex  flash \d+ / 16384 B \([\d.]+ %\)  RAM \d+ / 1024 B$",
+                   lines[-1] if lines else "") is not None,
+          "make firmware BOARD=sparkv ROBOT_ID=7: exit %d, %d lines over 120 characters, last '%s'"
+          % (p.returncode, len(long_lines), lines[-1] if lines else ""))
+    os.remove(sparkv_main)
+    p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "BOARD=sparkv", "ROBOT_ID=7", "V=1"],
+                       capture_output=True, text=True, timeout=600)
+    check(p.returncode == 0 and re.search(r"(?m)^avr-gcc -mmcu=atmega16a .*-c firmware/port/avr/main_avr.c", p.stdout),
+          "V=1 shows the compiler's command for main_avr.c: exit %d" % p.returncode)
+    p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "TARGET=esp8266"], capture_output=True,
+                       text=True, timeout=900)
+    last = (p.stdout.strip().splitlines() or [""])[-1]
+    binf = os.path.join(ROOT, "build", "esp8266", "robot.bin")
+    check(p.returncode == 0 and last.startswith("image: build/esp8266/robot.bin  ") and os.path.isfile(binf),
+          "make firmware TARGET=esp8266: exit %d, last '%s'" % (p.returncode, last))
+    if os.path.isfile(binf):
+        info = subprocess.run([os.path.join(ROOT, "build", "venv", "bin", "esptool.py"), "--chip", "esp8266", "image_info",
+                               binf], capture_output=True, text=True, timeout=120).stdout
+        elf = subprocess.run(["xtensa-lx106-elf-readelf", "-h", os.path.join(ROOT, "build", "esp8266", "robot.elf")],
+                             capture_output=True, text=True).stdout
+        entry = re.search(r"Entry point address:\s+0x([0-9a-f]+)", elf)
+        subprocess.run(["xtensa-lx106-elf-objcopy", "-O", "binary", "-j", ".irom0.text",
+                        os.path.join(ROOT, "build", "esp8266", "robot.elf"), binf + ".irom"], check=True)
+        irom = open(binf + ".irom", "rb").read()
+        image = open(binf, "rb").read()
+        check("Checksum:" in info and "(valid)" in info and entry and ("Entry point: %s" % entry.group(1)) in info and
+              image[0x10000:0x10000 + len(irom)] == irom,
+              "robot.bin: %s, entry %s, the IROM (%d B) at flash 0x10000: %s"
+              % (re.findall(r"Checksum: .*", info), entry and entry.group(1), len(irom),
+                 image[0x10000:0x10000 + len(irom)] == irom))
+    p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "flash", "BOARD=generic", "PROGRAMMER=arduino",
+                        "PORT=/dev/ttyNOSUCH0", "BAUD=115200"], capture_output=True, text=True, timeout=300)
+    ours = [l for l in p.stderr.strip().splitlines() if not l.startswith("make")]
+    check(p.returncode != 0 and ours and ours[-1].startswith("flash: no atmega16 answered on PORT=/dev/ttyNOSUCH0") and
+          "cable" in ours[-1] and "ls -l /dev/ttyNOSUCH0" in ours[-1] and "dialout" in ours[-1] and
+          "make flash-check" in ours[-1],
+          "make flash with no board: exit %d, last line '%s'" % (p.returncode, ours[-1] if ours else ""))
+
+
+def test_spy_headless():
+    """make spy on a machine without a display: tools/launch/deps.sh installs xvfb, xvfb-run runs lcm-spy, and what the user sees has our 19 types found and no ClassDiscoverer trace (the missing commons-io jar of xmlgraphics-commons is on the class path)."""
+    import signal
+    import subprocess
+    import time
+    check(any(os.access(os.path.join(d, "xvfb-run"), os.X_OK) for d in os.environ.get("PATH", "").split(":")),
+          "xvfb-run is installed (tools/launch/deps.sh: xvfb)")
+    subprocess.run(["make", "--no-print-directory", "-C", ROOT, "build/ftb_types.jar"], capture_output=True, timeout=300)
+    env = dict(os.environ, LCM_DEFAULT_URL="udpm://239.255.76.98:7698?ttl=0")
+    p = subprocess.Popen(["xvfb-run", "-a", os.path.join(ROOT, "tools", "launch", "spy.sh"),
+                          os.path.join(ROOT, "build", "ftb_types.jar")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True, env=env, start_new_session=True)
+    time.sleep(12)
+    os.killpg(p.pid, signal.SIGTERM)
+    out = p.communicate(timeout=30)[0]
+    check("Found 19 LCM types" in out and "ClassDiscoverer" not in out and "spy: watching udpm://239.255.76.98:7698" in out,
+          "lcm-spy under xvfb-run: %s" % out.strip().replace("\n", " | ")[:400])
+
+
 TESTS = [test_avr_square_atmega16, test_avr_square_atmega328p, test_avr_square_sparkv, test_avr_square_mega2560,
-         test_avr_square_m32dev, test_avr_grid, test_avr_board_mismatch,
-         test_avr_square_serial, test_udp_bridge, test_cc_wall_clock, test_avr_tools_bad_input, test_board_check_bad_input]
+         test_avr_square_m32dev, test_avr_profile_built_in, test_avr_profile_refused, test_avr_grid, test_avr_board_mismatch,
+         test_avr_square_serial, test_udp_bridge, test_cc_wall_clock, test_avr_tools_bad_input, test_board_check_bad_input,
+         test_new_board_scratch, test_every_chip, test_firmware_output, test_spy_headless]
 
 if __name__ == "__main__":
     print("usage: it_robot is a module of tests/integration/run_all.py: "
           "run_all.py avr_square_atmega16 avr_square_atmega328p avr_square_sparkv avr_square_mega2560 "
-          "avr_square_m32dev avr_board_mismatch "
-          "avr_square_serial udp_bridge cc_wall_clock avr_tools_bad_input board_check_bad_input")
+          "avr_square_m32dev avr_profile_built_in avr_profile_refused avr_board_mismatch "
+          "avr_square_serial udp_bridge cc_wall_clock avr_tools_bad_input board_check_bad_input new_board_scratch "
+          "every_chip firmware_output spy_headless")

@@ -744,8 +744,8 @@ def test_firmware_rebuilds():
     build = os.path.join(RUNS, "fw-build")      # a build folder of its own: firmware-check may run beside us
     shutil.rmtree(build, ignore_errors=True)    # from scratch: a robot folder of an earlier run would be up to date
     def fw(*args):
-        p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "TARGET=atmega16", "BUILD=" + build]
-                           + list(args), capture_output=True, text=True, timeout=600)
+        p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "TARGET=atmega16", "BUILD=" + build,
+                            "V=1"] + list(args), capture_output=True, text=True, timeout=600)
         compiles = [l for l in p.stdout.splitlines() if l.startswith("avr-gcc") and " -c " in l]
         return p.returncode, compiles
     rc, first = fw()

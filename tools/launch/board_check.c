@@ -11,6 +11,7 @@
 static const char USAGE[] =
     "usage: board-check BOARD.H [--header OUT.H --include PATH]\n"
     "       board-check --chips | --boards\n"
+    "       board-check --new NAME CHIP   (print a board file for CHIP to fill in: make new-board)\n"
     "Checks a board file (boards/<name>.h) against its chip's row of boards/chips.h: the MCU is a\n"
     "known chip, the PWM timer and channels, the encoder interrupts, the USART and every pin exist\n"
     "on it, and no pin serves two fields. Prints one line naming the board, its chip and its pins.\n"
@@ -37,6 +38,27 @@ int main(int argc, char **argv)
         } else if (strcmp(argv[i], "--boards") == 0) {
             for (int k = 0; k < avr_board_count(); k++)
                 printf("%s %s\n", avr_board_name(k), avr_board_mcu(k));
+            return 0;
+        } else if (strcmp(argv[i], "--new") == 0 && i + 2 < argc) {
+            const char *name = argv[i + 1];
+            const avr_chip_t *c = avr_chip_find(argv[i + 2]);
+            size_t len = strlen(name);
+            char names[512];
+            if (len == 0 || len >= AVR_BOARD_NAME_LEN || strspn(name, "abcdefghijklmnopqrstuvwxyz0123456789_") != len ||
+                strcmp(name, "chips") == 0) {
+                fprintf(stderr, "board-check: NAME '%s' is not a board name (a-z, 0-9, _; at most %d; not 'chips')\n",
+                        name, AVR_BOARD_NAME_LEN - 1);
+                return 2;
+            }
+            if (!c) {
+                avr_chip_names(names, sizeof names);
+                fprintf(stderr, "board-check: MCU '%s' is not a chip of boards/chips.h (%s)\n", argv[i + 2], names);
+                return 2;
+            }
+            if (avr_board_template(c, name, stdout)) {
+                fprintf(stderr, "board-check: the %s has not the pins for a board (boards/chips.h)\n", c->name);
+                return 2;
+            }
             return 0;
         } else if (strcmp(argv[i], "--header") == 0 && i + 1 < argc) {
             header = argv[++i];

@@ -6,7 +6,8 @@
 # and then builds. PKGS below is the one list of the Debian packages that
 # every make target needs; add a new one here and nowhere else.
 # As root it runs apt-get; otherwise it uses sudo if that needs no password,
-# else it prints the command to run and exits 1.
+# else it prints the command to run and exits 1. xvfb (xvfb-run) is for make spy
+# on a machine without a display, as tools/spy.sh suggests.
 set -euo pipefail
 if [ "${1:-}" = --help ] || [ "${1:-}" = -h ]; then   # the comment above is the usage
     sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'
@@ -18,7 +19,7 @@ PKGS=(build-essential pkg-config python3 python3-venv
       libcmocka-dev libsodium-dev gcc-avr avr-libc binutils-avr simavr libsimavr-dev avrdude
       default-jdk-headless libjchart2d-java libopencv-dev libapriltag-dev
       chromium chromium-driver gcc-xtensa-lx106 picolibc-xtensa-lx106-elf
-      mosquitto mosquitto-clients libmosquitto-dev)
+      mosquitto mosquitto-clients libmosquitto-dev xvfb xauth)
 
 # One dpkg-query for all (make runs this whenever dpkg's status changed).
 # (dpkg-query exits 1 when any package is unknown: that is the point here.)

@@ -118,6 +118,8 @@ def build_avr_images(info, scenario):
             start = {int(x.split(":")[0]): x.split(":")[1:] for x in info["starts"].split()}[rid]
             args += ["GRID=" + info["grid"], "START=" + " ".join(start)]
         args += ["BOARD=" + board] if board else []
+        # the robot this scenario describes (robot_model, calibration): built in, never another one
+        args += ["PROFILE=" + os.path.abspath(scenario)]
         p = subprocess.run(args + ["firmware"], capture_output=True, text=True)
         where = subprocess.run(args + ["-s", "avr-print-image"], capture_output=True, text=True)
         if p.returncode != 0 or where.returncode != 0:

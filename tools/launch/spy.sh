@@ -38,7 +38,10 @@ fi
 if [ "${1:-}" = "--print-url" ]; then echo "$url"; exit 0; fi
 jar=${1:?usage: spy.sh TYPES_JAR | --print-url}; shift
 cp="$jar:/usr/share/java/lcm.jar:/usr/share/java/jchart2d.jar"
-for dep in jide-oss xmlgraphics-commons; do
+# commons-io: xmlgraphics-commons needs it, and without it lcm-spy's
+# ClassDiscoverer (which scans every jar of the class path for LCM types)
+# prints a harmless NoClassDefFoundError trace for two of its classes
+for dep in jide-oss xmlgraphics-commons commons-io; do
     [ -r "/usr/share/java/$dep.jar" ] && cp="$cp:/usr/share/java/$dep.jar"
 done
 if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ]; then

@@ -528,7 +528,7 @@ def test_spy_headless():
     p = subprocess.Popen(["xvfb-run", "-a", os.path.join(ROOT, "tools", "launch", "spy.sh"),
                           os.path.join(ROOT, "build", "ftb_types.jar")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True, env=env, start_new_session=True)
-    time.sleep(12)
+    time.sleep(40)   # the JVM's start and its scan of the class path, on a loaded machine (its stdout comes at exit)
     os.killpg(p.pid, signal.SIGTERM)
     out = p.communicate(timeout=30)[0]
     check("Found 19 LCM types" in out and "ClassDiscoverer" not in out and "spy: watching udpm://239.255.76.98:7698" in out,

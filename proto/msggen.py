@@ -17,7 +17,7 @@ Python 3 standard library only. `make` runs it into build/proto/:
                     before lcm-gen's decoder allocates anything
   msg_radio.h       the radio table's rows (proto/radio_table.h): per row
                     RADIO_LEN_<NAME> (encoded length) and RADIO_HASH_<NAME>
-  channels.md       the channel and message table of docs/channels.md
+  channels-table    the channel and message table, as Markdown for the docs
 
 Annotations, in a field's comment in the .lcm, in brackets:
   [range LO..HI]        an integer field (each element of an array) in LO..HI
@@ -31,7 +31,7 @@ and in the comment lines before the struct:
   @to PATH[, PATH]      the source files that read it
 
   msggen.py --out DIR LCM_FILES... --radio-table proto/radio_table.h
-  msggen.py --check-doc docs/channels.md ...   (same inputs): exit 1 if the
+  msggen.py --check-doc DOC ...   (same inputs): exit 1 if the
             committed doc differs from the generated one or a path it
             lists does not exist
 """
@@ -677,7 +677,7 @@ def main(argv):
             files['msg_%s.h' % s.short] = text
             files['msg_%s_lcm.h' % s.short] = emit_lcm_side(schema, s)
         files['msg_radio.h'] = emit_radio(schema, rows, a.radio_table)
-        files['channels.md'] = doc
+        files['channels-table'] = doc
         for name, text in files.items():
             p = os.path.join(a.out, name)
             old = open(p, encoding='utf-8').read() if os.path.exists(p) else None

@@ -75,7 +75,18 @@ $(LCM_STAMP): $(LCM_SRC) proto/msggen.py $(RADIO_TABLE)
 $(LCM_C): $(LCM_STAMP)
 
 # ---- host objects ----
-CORE_SRC   := $(sort $(wildcard firmware/core/*.c))
+# The controller modes (docs/modes.md): firmware/core/modes/mode_<name>.c.
+# The host holds every one; a firmware image holds a list, ROBOT_MODES=
+# formation,lf (mk/avr.mk, mk/esp8266.mk), that modes_d turns into the
+# switches of the mode table (firmware/core/modes/mode_table.h).
+comma      := ,
+MODES_ALL  := $(patsubst firmware/core/modes/mode_%.c,%,$(sort $(wildcard firmware/core/modes/mode_*.c)))
+modes_words = $(sort $(subst $(comma), ,$(1)))
+modes_src   = $(foreach m,$(call modes_words,$(1)),firmware/core/modes/mode_$(m).c)
+modes_d     = -DROBOT_MODES_LISTED $(foreach m,$(call modes_words,$(1)),-DROBOT_MODE_$(m)=1)
+modes_bad   = $(filter-out $(MODES_ALL),$(call modes_words,$(1)))
+CORE_BASE_SRC := $(sort $(wildcard firmware/core/*.c))
+CORE_SRC   := $(CORE_BASE_SRC) $(call modes_src,$(MODES_ALL))
 COMMON_SRC := $(sort $(wildcard common/*.c))
 SIMLIB_SRC := $(filter-out sim/arena/main.c,$(sort $(wildcard sim/arena/*.c)))
 PLANNER_SRC := $(sort $(wildcard host/planner/*.c))
@@ -135,7 +146,8 @@ help: ## list every target and variable
 	    "BOARD=generic" "AVR board (boards/<board>.h): $(AVR_BOARDS)" \
 	    "V=1" "make firmware: the compiler's commands, not one line per file" \
 	    "ROBOT_ID=1" "robot number of the firmware image (build/avr/<board>/r<n>/)" \
-	    "LF=1" "make firmware: the ATmega328P image with the leader-follower mode instead of paper 000's" \
+	    "ROBOT_MODES=a,b" "make firmware: the image's controller modes ($(subst $(eval) ,$(comma),$(MODES_ALL)); docs/modes.md)" \
+	    "LF=1" "make firmware: ROBOT_MODES=lf, the ATmega328P image with the leader-follower mode instead of paper 000's" \
 	    "KIN=1" "make exp-001 / exp-004: sim-lf (kinematic) instead of the ODE arena" \
 	    "QUICK=1" "make report: the same tables on fewer seeds" \
 	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr" \

@@ -89,45 +89,50 @@ AVR_BUDGET_FLASH = $(shell echo $$(( $(AVR_FLASH) - 2048 )))
 AVR_BUDGET_RAM   = $(shell echo $$(( $(AVR_RAM) - 320 )))
 AVR_BUDGET_STRICT ?= 1
 
+# The image's controller modes (docs/modes.md): ROBOT_MODES=formation,lf,
+# the names of firmware/core/modes/mode_<name>.c; LF=1 is ROBOT_MODES=lf.
+# Default: none on the ATmega16A (paper 000's formation mode does not fit
+# its 16 KB beside the rest, docs/paper000.md "Memory"), formation on the
+# ATmega328P. The leader-follower mode of papers 001/004 (lf) adds ~16 KB
+# (docs/paper001_004.md): it fits the ATmega328P instead of paper 000's,
+# 30344 B / 1309 B ("Size on the AVR"); firmware-check does not build it,
+# and main_avr.c gives the mode no configuration yet: the size of the code,
+# not an AVR robot that follows. Paper 002's (init002: vhrt + pll3 +
+# init002 + robot002) takes ~10 KB alone (docs/paper002.md). An image with
+# other modes than its target's default goes into build/avr/<board>-<modes>/.
+AVR_DEFAULT_MODES_atmega16   :=
+AVR_DEFAULT_MODES_atmega328p := formation
+ifeq ($(LF),1)
+ROBOT_MODES := lf
+endif
+AVR_MODES = $(call modes_words,$(if $(filter undefined,$(origin ROBOT_MODES)),$(AVR_DEFAULT_MODES_$(AVR_MODES_OF)),$(ROBOT_MODES)))
 # Table sizes of firmware/core set smaller for the ATmega16's 1 KB of RAM:
 # 2 peers in the neighbour table (neigh.h, 25 B each on the AVR: a leader
 # and one neighbour), one radio reception a step (robot_input_t, on the
 # stack; 100 a second is plenty), one range reading (the AVR has no range
-# sensor yet), no leader-follower mode (ROBOT_LF=0: robot.h; it would add
-# ~16 KB, docs/paper001_004.md; LF=1 below), no paper 002 mode (ROBOT_I002=0:
-# vhrt + pll3 + init002 + robot002 take ~10 KB alone, docs/paper002.md).
-# Paper 000's formation mode (ROBOT_COORD, robot.h) only in the ATmega328P
-# build, with 5 peers (the target and 4 followers) and a 32-point trail:
-# it does not fit the ATmega16A's 16 KB beside the rest (docs/paper000.md,
-# "Memory").
-AVR_MODES_atmega16   := -DNEIGH_MAX=2 -DROBOT_COORD=0
-AVR_MODES_atmega328p := -DNEIGH_MAX=5 -DROBOT_COORD=1 -DCOORD_TRAIL_LEN=32
-# the boards whose image has it (chips beyond 16 KB): avr-sim-check runs them as a follower too
-AVR_COORD_BOARDS = $(foreach b,$(AVR_BOARDS),$(if $(filter-out 16384,$(call avr_chip_field,$(call avr_board_field,$(b),MCU),4)),$(b)))
-# LF=1 (make firmware BOARD=uno LF=1, into build/avr/<board>-lf/): the
-# leader-follower mode of papers 001/004 (ROBOT_LF, robot.h) instead of
-# paper 000's, with 8 range sensors, a 16-point trail, 4 followers and 4
-# waypoints: 30344 B / 1309 B on the ATmega328P (docs/paper001_004.md,
-# "Size on the AVR"). It does not fit the ATmega16A (about 16 KB more than
-# its 14 KB image), firmware-check does not build it, and main_avr.c gives
-# the mode no configuration yet: the size of the code, not an AVR robot
-# that follows.
-ifeq ($(LF),1)
-AVR_MODES_atmega328p := -DNEIGH_MAX=5 -DROBOT_COORD=0 -DROBOT_LF_TRAIL=16 -DROBOT_LF_CENTRAL_MAX=4 -DROBOT_LF_PATH_MAX=4
-AVR_LF_D := -DROBOT_LF=1 -DROBOT_MAX_RANGES=8
-else
-AVR_LF_D := -DROBOT_LF=0 -DROBOT_MAX_RANGES=1
-endif
+# sensor yet; 8 for the leader-follower mode). The ATmega328P's
+# neighbour table has 5 peers (the target and 4 followers); the formation
+# mode a 32-point trail; the leader-follower mode a 16-point trail, 4
+# followers and 4 waypoints.
+AVR_NEIGH_atmega16   := -DNEIGH_MAX=2
+AVR_NEIGH_atmega328p := -DNEIGH_MAX=5
+AVR_MODE_D_formation := -DCOORD_TRAIL_LEN=32
+AVR_MODE_D_lf        := -DROBOT_LF_TRAIL=16 -DROBOT_LF_CENTRAL_MAX=4 -DROBOT_LF_PATH_MAX=4
+AVR_MODE_D_init002   := -DROBOT002_MAX=5
+AVR_SIZES_D = -DROBOT_RADIO_RX_MAX=1 -DROBOT_MAX_RANGES=$(if $(filter lf,$(AVR_MODES)),8,1) $(AVR_NEIGH_$(AVR_MODES_OF)) \
+              $(call modes_d,$(AVR_MODES)) $(foreach m,$(AVR_MODES),$(AVR_MODE_D_$(m)))
 # a chip of 16 KB flash carries the ATmega16's modes, a larger one the ATmega328P's
 AVR_MODES_OF = $(if $(filter 16384,$(AVR_FLASH)),atmega16,atmega328p)
-AVR_SIZES_D = -DROBOT_RADIO_RX_MAX=1 $(AVR_LF_D) -DROBOT_I002=0 $(AVR_MODES_$(AVR_MODES_OF))
+# the boards whose image has the formation mode by default (chips beyond 16 KB):
+# avr-sim-check runs them as a follower too
+AVR_COORD_BOARDS = $(foreach b,$(AVR_BOARDS),$(if $(filter-out 16384,$(call avr_chip_field,$(call avr_board_field,$(b),MCU),4)),$(b)))
 
 AVR_CC      := avr-gcc
 AVR_OBJCOPY := avr-objcopy
 AVR_NM      := avr-nm
 AVR_SIZE    := avr-size
 
-AVR_BOARD_DIR := $(BUILD)/avr/$(BOARD)$(if $(filter 1,$(LF)),-lf)
+AVR_BOARD_DIR = $(BUILD)/avr/$(BOARD)$(if $(filter-out $(AVR_DEFAULT_MODES_$(AVR_MODES_OF)),$(AVR_MODES))$(filter-out $(AVR_MODES),$(AVR_DEFAULT_MODES_$(AVR_MODES_OF))),-$(subst $(eval) ,-,$(or $(AVR_MODES),none)))
 AVR_BOARD_H   := $(AVR_BOARD_DIR)/board.h
 # V=1: the commands as they run; else one line per file (Q, SAY: Makefile)
 AVR_SAY  := $(SAY)
@@ -164,7 +169,7 @@ AVR_FORBIDDEN := malloc calloc realloc free strdup \
     scanf sscanf fscanf vfscanf fopen fdopen fclose fwrite fread fflush fseek ftell \
     perror fdevopen exit abort atexit system getenv time clock sleep usleep
 
-AVR_CORE_SRC  := $(CORE_SRC)
+AVR_CORE_SRC   = $(CORE_BASE_SRC) $(call modes_src,$(AVR_MODES))
 # main_avr.c is built per robot (below); the frame codec is proto/'s
 AVR_PORT_SRC  := $(filter-out firmware/port/avr/main_avr.c,$(sort $(wildcard firmware/port/avr/*.c))) proto/avr_frame.c
 AVR_LOOP_SRC  := $(wildcard firmware/shell/*.c)
@@ -212,6 +217,7 @@ avr-target-ok: $(BOARD_CHECK)
 	@test -z "$(PROFILE)" || test -r "$(PROFILE)" || { echo "firmware: PROFILE=$(PROFILE): no such file (a scenario or a robot model file)" >&2; exit 2; }
 	@test -z "$(PROFILE)" || $(MAKE) --no-print-directory -s $(BIN)/robot-profile
 	@test -z "$(PROFILE)" || $(BIN)/robot-profile $(PROFILE) >/dev/null
+	@test -z "$(call modes_bad,$(AVR_MODES))" || { echo "firmware: ROBOT_MODES: no mode '$(call modes_bad,$(AVR_MODES))' (firmware/core/modes/mode_<name>.c); modes: $(MODES_ALL)" >&2; exit 2; }
 	@command -v $(AVR_CC) >/dev/null || { echo "firmware: $(AVR_CC) not found (apt-get install gcc-avr avr-libc)" >&2; exit 2; }
 
 firmware: $(if $(filter esp8266,$(TARGET)),esp8266-firmware,avr-firmware) ## build the robot image: BOARD=<board> (make help lists them; or TARGET=<chip>) ROBOT_ID=n [V=1]: build/avr/<board>/r<n>/robot.hex; TARGET=esp8266 (mk/esp8266.mk)

@@ -23,13 +23,15 @@ ESP_SPECS := /usr/lib/xtensa-lx106-elf/picolibc.specs
 # 80 KB of DRAM the image may fill [bytes]
 ESP_IROM_MAX := 786432
 ESP_DRAM_MAX := 81920
+# the image's controller modes (docs/modes.md): ROBOT_MODES=..., default every one
+ESP_MODES := $(call modes_words,$(if $(filter undefined,$(origin ROBOT_MODES)),$(MODES_ALL),$(ROBOT_MODES)))
 ESP_CFLAGS = --specs=$(ESP_SPECS) -mlongcalls -Os -std=c99 -ffunction-sections -fdata-sections \
-             -DESP_ROBOT_ID=$(ROBOT_ID) -DNEIGH_MAX=8 -DROBOT_RADIO_RX_MAX=4 -DROBOT_MAX_RANGES=4 \
+             -DESP_ROBOT_ID=$(ROBOT_ID) -DNEIGH_MAX=8 -DROBOT_RADIO_RX_MAX=4 -DROBOT_MAX_RANGES=4 $(call modes_d,$(ESP_MODES)) \
              -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr -isystem $(AVR_INC) \
              -Wall -Wextra -Werror
 ESP_LDFLAGS = --specs=$(ESP_SPECS) -nostartfiles -T firmware/port/esp8266/esp8266.ld -Wl,--gc-sections \
               -Wl,-Map,$(ESP_DIR)/robot.map
-ESP_SRC  := $(CORE_SRC) $(wildcard firmware/shell/*.c) proto/avr_frame.c \
+ESP_SRC  := $(CORE_BASE_SRC) $(call modes_src,$(ESP_MODES)) $(wildcard firmware/shell/*.c) proto/avr_frame.c \
             $(wildcard firmware/port/esp8266/*.c) firmware/port/esp8266/rom_thunks.S
 ESP_OBJ  := $(patsubst %.S,$(ESP_DIR)/obj/%.o,$(patsubst %.c,$(ESP_DIR)/obj/%.o,$(ESP_SRC)))
 
@@ -40,6 +42,7 @@ esp8266-ok:
 
 ESPTOOL := $(VENV)/bin/esptool.py
 esp8266-firmware: $(DEPS_STAMP) esp8266-ok $(VENV)/.ok
+	@test -z "$(call modes_bad,$(ESP_MODES))" || { echo "firmware: ROBOT_MODES: no mode '$(call modes_bad,$(ESP_MODES))' (firmware/core/modes/mode_<name>.c); modes: $(MODES_ALL)" >&2; exit 2; }
 	@$(MAKE) --no-print-directory $(ESP_DIR)/robot.elf $(ESP_DIR)/robot.bin
 	@$(ESP_SIZE) -A $(ESP_DIR)/robot.elf | awk '$$1 ~ /^\.(text|irom0\.text|data|bss)$$/'
 	@$(ESP_SIZE) -A $(ESP_DIR)/robot.elf | awk -v I=$(ESP_IROM_MAX) -v D=$(ESP_DRAM_MAX) \

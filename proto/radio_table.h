@@ -29,8 +29,9 @@
  *   RADIO_FROM_CC_ALL  as RADIO_FROM_CC, but one channel for every robot:
  *                  the prefix alone (FORMATION_CMD)
  *
- * FORMATION (paper 000's formation decisions, robot.h's formation mode) is
- * a row only where the mode is compiled in (ROBOT_COORD).
+ * A controller mode's own message is a row only where the image holds the
+ * mode (mode_table.h's MODE_IF_<name>): FORMATION (paper 000's formation
+ * decisions) with the formation mode.
  */
 #ifndef RADIO_TABLE_H
 #define RADIO_TABLE_H
@@ -39,19 +40,12 @@
 
 enum { RADIO_FROM_CC = 0, RADIO_TO_CC = 1, RADIO_PEER = 2, RADIO_FROM_CC_ALL = 3 };
 
-#if ROBOT_COORD
-#define RADIO_TABLE_COORD(X) \
-    X(FORMATION, "FORMATION_CMD", formation_cmd_t, RADIO_FROM_CC_ALL, 78, 4, rx_formation)
-#else
-#define RADIO_TABLE_COORD(X)
-#endif
-
 #define RADIO_TABLE(X)                                                                \
     X(TASK,     "TASK_R",     task_t,         RADIO_FROM_CC, 25, 255, rx_task)         \
     X(STATUS,   "STATUS_R",   robot_status_t, RADIO_TO_CC,   61, 0,   0)               \
     X(POSE_FIX, "POSE_FIX_R", pose_fix_t,     RADIO_FROM_CC, 37, 255, rx_pose_fix)     \
     X(PEER,     "RADIO_R",    radio_msg_t,    RADIO_PEER,    48, ROBOT_RADIO_RX_MAX, rx_peer)      \
-    RADIO_TABLE_COORD(X)
+    MODE_IF_formation(X(FORMATION, "FORMATION_CMD", formation_cmd_t, RADIO_FROM_CC_ALL, 78, 4, rx_formation))
 
 /* Encoded length of the longest kind a robot takes [bytes] */
 typedef union {

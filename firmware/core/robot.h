@@ -21,18 +21,11 @@
 #define ROBOT_H
 
 #include <stdint.h>
-#include "behav.h"
-#include "coord.h"
 #include "grid.h"
 #include "headfix.h"
-#include "lf.h"
-#include "lfdok.h"
-#include "lfwedge.h"
 #include "motion.h"
 #include "neigh.h"
 #include "odom.h"
-#include "roles.h"
-#include "robot002.h"
 #include "robot_profile.h"
 #include "speedctl.h"
 #include "tagmap.h"
@@ -64,128 +57,13 @@ typedef struct {
 #endif
 #define ROBOT_RANGE_NONE 0xffffu   /* no reading from this sensor [mm] */
 
-/* Leader-follower mode (paper 001, docs/paper001_004.md): with no task to
- * run, a LEADER leads by its behaviours (SafeWander, AvoidObstacle: behav.h)
- * and a FOLLOWER keeps (ld_mm, phid_rad) to its leader with eq 3
- * (lf_track()) on the leader's KIND_STATE from the neighbour table and its
- * own odometry (or paper 004's l-psi, or l-l on two leaders, lfdok.h; l-l
- * falls back to l-psi on the first leader where it is singular); AvoidObstacle pre-empts it only within behav.guard_mm. The
- * command goes to the wheel speed controllers. A follower that has heard
- * nothing from its leader for stale_ms stands still. Compiled in when
- * ROBOT_LF is 1 (the host); the AVR build sets 0 (mk/avr.mk): the modules
- * do not fit the ATmega16A's budget beside the rest. */
-#ifndef ROBOT_LF
-#define ROBOT_LF 1
-#endif
-#define ROBOT_LF_OFF      0
-#define ROBOT_LF_LEADER   1
-#define ROBOT_LF_FOLLOWER 2
-/* a follower's law: paper 001's eq 3 (lf_track), paper 004's l-psi or l-l (lfdok.h) */
-#define ROBOT_LF_LAW_EQ3  0
-#define ROBOT_LF_LAW_LPSI 1
-#define ROBOT_LF_LAW_LL   2
+/* The controller modes (modes/mode.h, docs/modes.md): with no task to
+ * run, the mode the configuration names drives (paper 000's formation,
+ * papers 001/004's leader-follower, paper 002's initialisation); the image
+ * holds the modes of the build's list (mode_table.h). */
+#include "modes/mode_table.h"
 
-/* Paper 002's initialisation mode (robot002.h, docs/paper002.md): with no
- * task to run, a follower of cfg->i002 runs the procedure and the laws on
- * the radio; its broadcast says its role and priority. Compiled in when
- * ROBOT_I002 is 1 (the host); the AVR build sets 0 (mk/avr.mk). */
-#ifndef ROBOT_I002
-#define ROBOT_I002 1
-#endif
-
-/* One follower's law: what it keeps to whom. */
-typedef struct {
-    uint8_t id;                /* the follower, 1..NEIGH_ID_MAX */
-    uint8_t law;               /* ROBOT_LF_LAW_* */
-    uint8_t leader_id;         /* the robot followed */
-    uint8_t leader2_id;        /* LAW_LL: the second leader */
-    float ld_mm, phid_rad;     /* l^d [mm], phi^d [rad] CCW from the leader's heading */
-    float ld2_mm;              /* LAW_LL: l^d to leader2_id [mm] */
-} robot_lf_law_t;
-
-/* Followers whose commands a leader computes in the centralized mode, and
- * of a wedge; waypoints of a leader's path (an AVR build sets fewer). */
-#ifndef ROBOT_LF_CENTRAL_MAX
-#define ROBOT_LF_CENTRAL_MAX 8
-#endif
-#ifndef ROBOT_LF_PATH_MAX
-#define ROBOT_LF_PATH_MAX 8
-#endif
-/* A wedge follower's record of its leader's way: points ROBOT_LF_TRAIL_MM
- * apart (64 x 60 mm: 3.8 m, four column places of 800 mm and more). */
-#ifndef ROBOT_LF_TRAIL
-#define ROBOT_LF_TRAIL 64
-#endif
-#define ROBOT_LF_TRAIL_MM 60.0f
-
-typedef struct {
-    uint8_t role;              /* ROBOT_LF_* */
-    uint8_t self_id;           /* this robot's id, 1..NEIGH_ID_MAX */
-    uint8_t leader_id;         /* FOLLOWER: the robot followed, 1..NEIGH_ID_MAX */
-    uint8_t predict;           /* 1: the heard state brought up to now by its age (lf_predict, ours) */
-    uint8_t law;               /* FOLLOWER: ROBOT_LF_LAW_* */
-    uint8_t leader2_id;        /* LAW_LL: the second leader, 1..NEIGH_ID_MAX */
-    float ld2_mm;              /* LAW_LL: l^d to it [mm] (ld_mm: to leader_id) */
-    uint16_t stale_ms;         /* FOLLOWER: leader state older than this: stand still [ms] */
-    float ld_mm, phid_rad;     /* FOLLOWER: l^d [mm], phi^d [rad] CCW from the leader's heading;
-                                  LEADER with switching: l^d it keeps to a borrower */
-    lf_cfg_t law_cfg;          /* the law's h (paper 004's d), gains, limits */
-    behav_cfg_t behav;         /* the behaviours and their numbers */
-    /* paper 001's role switching (roles.h) over the radio, eq3 followers
-     * only: a follower with an obstacle ahead borrows the leadership of
-     * leader_id and hands it back once nothing is within behav.d_obs_mm on
-     * any sensor for roles.clear_ms; the lender follows it meanwhile at
-     * ld_mm with phi^d remapped by eq 4. switching 0 = off; roles.id =
-     * this robot's id */
-    uint8_t switching;
-    roles_cfg_t roles;
-    /* the centralized mode (paper 004's ROS set-up, paper 003's PC master):
-     * the leader computes every follower's command (central[], from the
-     * states it hears and its own) and sends one KIND_COMMAND a step, to
-     * each follower in turn; a follower drives the last command its leader
-     * sent it (stale after stale_ms: it stands still). 0 = distributed:
-     * each follower computes its own */
-    uint8_t centralized;
-    uint8_t n_central;                          /* LEADER, centralized: entries of central[] */
-    robot_lf_law_t central[ROBOT_LF_CENTRAL_MAX];
-    /* paper 004's wedge that collapses to a column (lfwedge.h): the leader
-     * keeps the mode (an obstacle within wedge_obstacle_mm of itself, of a
-     * slot, or reported by a follower: COLUMN; clear for clear_ms: WEDGE)
-     * and broadcasts it in its state's arg; follower number k takes its
-     * slot in that mode by l-psi (and reports its own obstacles in arg) */
-    uint8_t wedge;                              /* 1: on */
-    uint8_t wedge_k;                            /* FOLLOWER: its number k, 1.. */
-    uint8_t n_wedge;                            /* followers numbered */
-    uint8_t wedge_ids[ROBOT_LF_CENTRAL_MAX + 1];   /* robot id of number k (0: the leader) */
-    lfwedge_cfg_t wedge_cfg;
-    float wedge_obstacle_mm;                    /* [mm] */
-    /* LEADER: a path to pursue (lf_pursuit) instead of SafeWander; n_path 0 = none */
-    uint8_t n_path;
-    float path_mm[ROBOT_LF_PATH_MAX][2];        /* waypoints, world [mm] */
-    float path_mm_s, lookahead_mm;              /* speed [mm/s], lookahead [mm] */
-    float path_max_rad_s;                       /* its turn rate limit [rad/s], 0 = none (ours: so
-                                                   the outer slots stay within the followers' speed) */
-    float peer_mask_mm;        /* range returns this close to a peer's heard place are the peer,
-                                  not an obstacle: ignored [mm]; 0 = off (ours) */
-} robot_lf_cfg_t;
-
-/* Formation mode (paper 000, docs/paper000.md): with no task to run, a
- * robot that a formation command (robot_set_formation(), FORMATION_CMD)
- * names as a follower keeps its slot around the target with coord_step()
- * (A10) on its own estimate, the A6 events of the step, the target's and
- * the peers' broadcasts from the neighbour table and its range readings;
- * one the command names as the target only marks its broadcast
- * (ROLE_TARGET) and runs its tasks. Compiled in when ROBOT_COORD is 1 (the
- * host; mk/avr.mk: the ATmega328P build, not the ATmega16A's, whose flash
- * it does not fit beside the rest, docs/paper000.md "Memory"). */
-#ifndef ROBOT_COORD
-#define ROBOT_COORD 1
-#endif
-#define ROBOT_COORD_NONE     0
-#define ROBOT_COORD_TARGET   1
-#define ROBOT_COORD_FOLLOWER 2
-
-typedef struct {
+typedef struct robot_cfg_s {
     odom_cfg_t odom;
     speedctl_cfg_t speed;    /* same gains for both wheels */
     motion_cfg_t motion;
@@ -202,33 +80,16 @@ typedef struct {
                                 read radius r = a crossing through the centre (our
                                 extension: a read fires on entering the radius, so the
                                 reader is then r from the centre, mostly before it) */
-#if ROBOT_LF
-    robot_lf_cfg_t lf;       /* leader-follower mode; role 0 = off */
-#endif
-#if ROBOT_COORD
-    coord_cfg_t coord;       /* formation mode's laws (coord.h); taken when a command comes */
-#endif
-#if ROBOT_LF || ROBOT_COORD
-    uint8_t n_ranges;        /* range sensors in range_angle_rad[] (robot_input_t order) */
-    float range_angle_rad[ROBOT_MAX_RANGES];   /* sensor i's direction, CCW from the heading [rad] */
-#endif
-#if ROBOT_I002
-    robot002_cfg_t i002;     /* paper 002's initialisation; n 0 = off */
-#endif
+    mode_table_cfg_t modes;  /* the modes' configurations and the one that runs (mode_table.h) */
 } robot_cfg_t;
 
 /* The robot of robot_profile.h (by default the default scenario's: wheel
  * radius 30 mm, wheel base 120 mm, 1440 ticks/rev, no-load speed 160 mm/s,
  * 10 ms tick, with the gains tuned for it), paper 003's 7 x 7 grid of 170 mm cells from (0, 0), no tags, the
- * headfix extension off, position fixes taken, and (ROBOT_COORD) paper 000's
- * laws at their defaults (coord.h: T 1 s, v_max 125 mm/s, no range sensor
- * beyond 1 m). Every port and test starts from it: robot_cfg_t c =
- * ROBOT_CFG_DEFAULTS; then sets what differs. */
-#if ROBOT_COORD
-#define ROBOT_CFG_COORD_DEFAULTS .coord = COORD_CFG_DEFAULTS(120.0f, 125.0f, 1000, 1000.0f),
-#else
-#define ROBOT_CFG_COORD_DEFAULTS
-#endif
+ * headfix extension off, position fixes taken, and the image's modes at
+ * their defaults (MODE_<name>_CFG_DEFAULTS; the table's first one runs).
+ * Every port and test starts from it: robot_cfg_t c = ROBOT_CFG_DEFAULTS;
+ * then sets what differs. */
 /* A port may define its own grid before it expands ROBOT_CFG_DEFAULTS
  * (main_avr.c: a scenario's, make GRID=). */
 #ifndef ROBOT_CFG_GRID
@@ -259,7 +120,7 @@ typedef struct {
     .headfix = { .gain = 0.0f, .min_chord_mm = 250.0f, .max_rad = 0.26f },             \
     .reader_offset_mm = 0.0f,                                                         \
     .tag_entry_mm = 0.0f,                                                             \
-    ROBOT_CFG_COORD_DEFAULTS                                                          \
+    MODE_TABLE_CFG_DEFAULTS                                                           \
 }
 
 /* Radio receptions one step takes; more wait in the HAL for the next step.
@@ -290,16 +151,6 @@ typedef struct {
     int16_t duty_left_permille;  /* -1000..1000 */
     int16_t duty_right_permille;
     uint8_t coord_events;        /* TRIGGER_TRAVEL | TRIGGER_TAG of this step (A6) */
-#if ROBOT_LF
-    int8_t lf_role;              /* NEIGH_ROLE_* the state broadcasts carry (LEADER / FOLLOWER in
-                                    the leader-follower mode, else NONE) */
-    roles_msg_t lf_msg;          /* a LEAD_REQUEST / GRANT / RELEASE to send now (the shell sends
-                                    it with the state fields), or a KIND_COMMAND to peer_id whose
-                                    v, w are lf_msg_cmd; kind ROLES_KIND_NONE = none */
-    lf_cmd_t lf_msg_cmd;
-    int16_t lf_arg;              /* the state broadcasts' arg: a wedge leader's mode (LFWEDGE_*), a
-                                    wedge follower's obstacle report (1), else 0 */
-#endif
 } robot_output_t;
 
 typedef struct {
@@ -321,7 +172,7 @@ typedef struct {
 
 /* The small fields first: on the AVR a field within 63 bytes of the
  * struct's start is one 2-byte instruction away from the pointer. */
-typedef struct {
+typedef struct robot_s {
     const robot_cfg_t *cfg;              /* not owned; must outlive the robot */
     uint8_t queue_head, queue_count;
     int8_t active_kind;
@@ -341,33 +192,7 @@ typedef struct {
     uint16_t pose_fixes;                 /* position fixes applied so far */
     neigh_t neigh;                       /* what the peers said last (robot_step) */
     uint16_t range_mm[ROBOT_MAX_RANGES]; /* the last range readings [mm], ROBOT_RANGE_NONE */
-#if ROBOT_LF
-    behav_t behav;                       /* leader-follower mode: the arbiter's state */
-    uint8_t lf_behaviour;                /* BEHAV_* that drove the last step, BEHAV_NONE = none */
-    roles_t roles;                       /* role switching (cfg->lf.switching) */
-    float lf_vl_mm_s, lf_vr_mm_s;        /* the mode's last wheel set points [mm/s] (slew limit) */
-    lf_cmd_t lf_central;                 /* centralized follower: the leader's last command */
-    uint32_t lf_central_ms;              /* when it was heard [ms] */
-    uint8_t lf_has_central;              /* 1 once one was heard */
-    uint8_t lf_next_central;             /* centralized leader: central[] entry to command next */
-    lf_cmd_t lf_sent[ROBOT_LF_CENTRAL_MAX];   /* centralized leader: the command last sent to each */
-    lfwedge_t wedge;                     /* wedge leader: the mode */
-    float trail_mm[ROBOT_LF_TRAIL][2];   /* wedge follower: the leader's way as heard, a ring [mm] */
-    uint8_t trail_head, trail_n;         /* newest entry, entries in use */
-    uint8_t path_segment;                /* path leader: the segment pursued */
-#endif
-#if ROBOT_COORD
-    uint8_t coord_ok;                    /* cfg->coord is valid: commands are taken */
-    uint8_t coord_role;                  /* ROBOT_COORD_* of the last command taken */
-    uint8_t coord_target_id;             /* the target of that command, 1..NEIGH_ID_MAX */
-    int16_t coord_seq;                   /* seq of that command */
-    int16_t coord_e_mm;                  /* last self-assessment e [mm] (broadcast), -1 = none */
-    uint8_t coord_rules;                 /* COORD_RULE_* of the last step */
-    coord_t coord;                       /* A10's state; its shape and slot */
-#endif
-#if ROBOT_I002
-    robot002_t i002;                     /* paper 002's initialisation mode */
-#endif
+    mode_table_state_t mode;             /* the state of the mode that runs (a union) */
 } robot_t;
 
 /* Initialise at pose (x_mm, y_mm, theta_rad) with encoder counters as read
@@ -400,16 +225,14 @@ void robot_get_status(const robot_t *r, robot_status_t *s);
  * changed) when cfg->pose_fix_enabled is 0 or a used value is not finite. */
 int robot_pose_fix(robot_t *r, float dx_mm, float dy_mm, float dtheta_rad, uint8_t has_heading);
 
-#if ROBOT_COORD
-/* A formation command (FORMATION_CMD, decoded by the shell): number seq,
- * target target_id, the shape, and this robot's slot in it (-1: the robot
- * keeps no slot; it is the target if self_is_target). Taken only if seq is
- * newer than the last command taken (16-bit wrap): ERR_OK, 1 if it is not
- * newer (ignored), ERR_INVAL if the shape or slot is bad (nothing
- * changed, or the robot's cfg->coord is not valid). A follower then
- * keeps that slot (coord_set_formation()). */
-int robot_set_formation(robot_t *r, int16_t seq, uint8_t target_id, const formation_shape_t *shape,
-                        int8_t slot, uint8_t self_is_target);
-#endif
+/* Offer a radio message to the robot's mode (mode.h's mode_msg_t;
+ * robot_step() offers it the peers' messages, the shell a FORMATION_CMD):
+ * ERR_OK taken, 1 not taken (ignored), or the mode's refusal. */
+int robot_mode_msg(robot_t *r, const mode_msg_t *m);
+
+/* The mode's fields of a radio_msg_t (b comes with MODE_RADIO_NONE's):
+ * now 0, of the next state broadcast (returns 0); now 1, of a message to
+ * send at once (returns 1 if there is one). */
+uint8_t robot_mode_radio(const robot_t *r, uint8_t now, mode_radio_t *b);
 
 #endif

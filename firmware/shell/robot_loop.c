@@ -196,34 +196,38 @@ static int rx_peer(robot_loop_t *lp, robot_input_t *in, const uint8_t *buf)
     return ERR_OK;
 }
 
-#if ROBOT_COORD
 /* ftb_formation_cmd_t: utime 8, seq 2, target_id 2, formation 1, n_slots 1,
  * robot_id 8 x 2, forward_mm 8 x 2, left_mm 8 x 2, net 8 x 1. This robot's
  * slot is the i with robot_id[i] == its id. Refused if the formation kind,
- * the slot count, the target or the net is bad (robot_set_formation()). */
+ * the slot count, the target or the net is bad (the formation mode,
+ * mode_formation.h). Its row is the formation mode's (radio_table.h,
+ * MODE_IF_formation): an image without the mode has no use for it. */
+__attribute__((unused))
 static int rx_formation(robot_loop_t *lp, robot_input_t *in, const uint8_t *buf)
 {
     formation_offset_t off[FORMATION_MAX_SLOTS];
-    formation_shape_t shape;
+    mode_formation_msg_t f;
+    mode_msg_t m = { MODE_MSG_FORMATION, 0, 0, &f };
     uint8_t i, n = buf[21], id = hal_robot_id();
-    int8_t slot = -1;
     uint16_t target = (uint16_t)get_be(buf + 18, 2);
     (void)in;
     if (buf[20] < FORMATION_LINE || buf[20] > FORMATION_CUSTOM || n < 1u || n > FORMATION_MAX_SLOTS)
         return ERR_RANGE;
+    f.slot = -1;
     for (i = 0; i < n; i++) {
         if (get_be(buf + 22 + 2 * i, 2) == id)
-            slot = (int8_t)i;
+            f.slot = (int8_t)i;
         off[i].forward_mm = (int16_t)get_be(buf + 38 + 2 * i, 2);
         off[i].left_mm = (int16_t)get_be(buf + 54 + 2 * i, 2);
     }
-    if (formation_make_custom(&shape, off, n, buf + 70) != ERR_OK)
+    if (formation_make_custom(&f.shape, off, n, buf + 70) != ERR_OK)
         return ERR_RANGE;
-    shape.kind = buf[20];                      /* the command's kind: what the peers compare */
-    return robot_set_formation(&lp->robot, (int16_t)get_be(buf + 16, 2), (uint8_t)(target > NEIGH_ID_MAX ? 0u : target),
-                               &shape, slot, target == id) < 0 ? ERR_RANGE : ERR_OK;
+    f.shape.kind = buf[20];                    /* the command's kind: what the peers compare */
+    f.seq = (int16_t)get_be(buf + 16, 2);
+    f.target_id = (uint8_t)(target > NEIGH_ID_MAX ? 0u : target);
+    f.self_is_target = target == id;
+    return robot_mode_msg(&lp->robot, &m) < 0 ? ERR_RANGE : ERR_OK;
 }
-#endif
 
 typedef int (*radio_handler_t)(robot_loop_t *lp, robot_input_t *in, const uint8_t *buf);
 
@@ -341,50 +345,49 @@ static void send_status(robot_loop_t *lp, uint32_t now_ms)
     send(lp, HAL_CH_STATUS, m.head, (uint8_t)(p - m.head));
 }
 
-/* Broadcast the robot's state: ftb_radio_msg_t of kind (KIND_STATE, or a
- * LEAD_* of the role switching) with its pose estimate, forward speed and
- * yaw rate (from the measured wheel speeds; a KIND_COMMAND: *cmd's); in the formation mode its
- * formation, slot, role (FOLLOWER, or TARGET) and as arg its last
- * self-assessment e [mm] (-1 none; A5), else formation 0, slot -1 and the
- * role, peer_id and arg given (the leader-follower mode's). */
+/* Broadcast the robot's state (now 0): ftb_radio_msg_t with its pose
+ * estimate, forward speed and yaw rate (from the measured wheel speeds)
+ * and the mode's fields (robot_mode_radio(): formation, slot, role,
+ * peer_id, arg; kind STATE). Or (now 1) the message the mode sends at once,
+ * if it has one: its kind and fields, and its v, w if it has them (a
+ * KIND_COMMAND). */
 __attribute__((noinline))
-static void send_state(robot_loop_t *lp, uint32_t now_ms, int8_t kind, int8_t role, int16_t peer_id, int16_t arg,
-                       const lf_cmd_t *cmd)
+static void send_state(robot_loop_t *lp, uint32_t now_ms, uint8_t now)
 {
     const odom_t *o = &lp->robot.odom;
+    mode_radio_t m;
     uint8_t buf[RADIO_LEN_PEER];
     uint8_t *p = buf;
+    const mode_radio_t *b = &m;
 
+    /* MODE_RADIO_NONE, field by field: no copy of a template (AVR RAM) */
+    m.kind = NEIGH_KIND_STATE;
+    m.formation = 0;
+    m.slot = -1;
+    m.role = NEIGH_ROLE_NONE;
+    m.peer_id = 0;
+    m.arg = 0;
+    m.has_twist = 0;
+    m.v_mm_s = m.w_rad_s = 0.0f;
+    if (!robot_mode_radio(&lp->robot, now, &m) && now)
+        return;
     p = put_be(p, HASH_HI(RADIO_HASH(PEER, radio_msg_t)), 4);
     p = put_be(p, HASH_LO(RADIO_HASH(PEER, radio_msg_t)), 4);
     p = put_utime_us(p, now_ms);                               /* utime [us] */
     p = put_be(p, hal_robot_id(), 2);                          /* from_id */
     p = put_be(p, (uint16_t)lp->radio_seq, 2);                 /* seq */
-    *p++ = (uint8_t)kind;                                      /* kind */
+    *p++ = (uint8_t)b->kind;                                   /* kind */
     p = put_float(p, o->x_mm);
     p = put_float(p, o->y_mm);
     p = put_float(p, o->theta_rad);
     /* v [mm/s], w [rad/s]: the robot's own, or a KIND_COMMAND's */
-    p = put_float(p, cmd ? cmd->v_mm_s : 0.5f * (o->v_left_mm_s + o->v_right_mm_s));
-    p = put_float(p, cmd ? cmd->w_rad_s : (o->v_right_mm_s - o->v_left_mm_s) / lp->robot.cfg->odom.wheel_base_mm);
-#if ROBOT_COORD
-    const robot_t *r = &lp->robot;
-    if (r->coord_role != ROBOT_COORD_NONE) {
-        uint8_t follower = r->coord_role == ROBOT_COORD_FOLLOWER;
-        *p++ = follower ? r->coord.shape.kind : 0;             /* formation */
-        *p++ = follower ? r->coord.slot : (uint8_t)-1;         /* slot */
-        *p++ = follower ? NEIGH_ROLE_FOLLOWER : NEIGH_ROLE_TARGET;   /* role */
-        p = put_be(p, 0, 2);                                   /* peer_id */
-        p = put_be(p, (uint16_t)(follower ? r->coord_e_mm : 0), 2);   /* arg: e [mm] */
-    } else
-#endif
-    {
-        *p++ = 0;                                              /* formation: none */
-        *p++ = (uint8_t)-1;                                    /* slot: none */
-        *p++ = (uint8_t)role;                                  /* role */
-        p = put_be(p, (uint16_t)peer_id, 2);                   /* peer_id */
-        p = put_be(p, (uint16_t)arg, 2);                       /* arg */
-    }
+    p = put_float(p, b->has_twist ? b->v_mm_s : 0.5f * (o->v_left_mm_s + o->v_right_mm_s));
+    p = put_float(p, b->has_twist ? b->w_rad_s : (o->v_right_mm_s - o->v_left_mm_s) / lp->robot.cfg->odom.wheel_base_mm);
+    *p++ = (uint8_t)b->formation;                              /* formation, 0: none */
+    *p++ = (uint8_t)b->slot;                                   /* slot, -1: none */
+    *p++ = (uint8_t)b->role;                                   /* role */
+    p = put_be(p, (uint16_t)b->peer_id, 2);                    /* peer_id */
+    p = put_be(p, (uint16_t)b->arg, 2);                        /* arg */
     lp->radio_seq++;
     send(lp, HAL_CH_PEER, buf, (uint8_t)(p - buf));
 }
@@ -437,31 +440,17 @@ int robot_loop_step(robot_loop_t *lp, const robot_cfg_t *cfg, const robot_loop_c
     receive_all(lp, &in);
     robot_step(&lp->robot, &in, &out);
     hal_motors_set(out.duty_left_permille, out.duty_right_permille);
-#if ROBOT_LF
-    /* the role switching's message or the centralized leader's command at
-     * once (with the pose) */
-    if (out.lf_msg.kind != ROLES_KIND_NONE)
-        send_state(lp, in.now_ms, out.lf_msg.kind, out.lf_role, out.lf_msg.peer_id, out.lf_msg.arg,
-                   out.lf_msg.kind == NEIGH_KIND_COMMAND ? &out.lf_msg_cmd : 0);
-#define LOOP_ROLE out.lf_role
-#define LOOP_ARG out.lf_arg
-#else
-#define LOOP_ROLE NEIGH_ROLE_NONE
-#define LOOP_ARG 0
-#endif
+    /* a message of the mode at once (with the pose): the role switching's,
+     * a centralized leader's command (an image without modes has none) */
+    if (MODE_TABLE_COUNT > 0)
+        send_state(lp, in.now_ms, 1);
     if ((uint32_t)(in.now_ms - lp->last_status_ms) >= lcfg->status_period_ms) {
         send_status(lp, in.now_ms);
         lp->last_status_ms = in.now_ms;
     }
     if (lcfg->radio_period_ms != 0 &&
         (uint32_t)(in.now_ms - lp->last_radio_ms) >= lcfg->radio_period_ms) {
-        int8_t role = LOOP_ROLE;
-        int16_t arg = LOOP_ARG;
-#if ROBOT_I002
-        if (cfg->i002.n)       /* paper 002's mode: its role, priority | point | mode | phases */
-            robot002_radio(&lp->robot.i002, &role, &arg);
-#endif
-        send_state(lp, in.now_ms, NEIGH_KIND_STATE, role, 0, arg, 0);
+        send_state(lp, in.now_ms, 0);
         lp->last_radio_ms = in.now_ms;
     }
     hal_tick_done();

@@ -355,7 +355,6 @@ static const char *message_bad(hal_channel_t ch, const void *data, int len, char
             return why;
         }
     }
-#if ROBOT_COORD
     if (ch == HAL_CH_FORMATION) {
         ftb_formation_cmd_t m;
         if (ftb_formation_cmd_t_decode(data, 0, len, &m) < 0)
@@ -377,7 +376,6 @@ static const char *message_bad(hal_channel_t ch, const void *data, int len, char
         }
         return why;
     }
-#endif
     return NULL;
 }
 

@@ -38,10 +38,11 @@ int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *st
     if (!scenario_grid_cfg(s, &cfg->grid))
         cfg->grid.cols = 0;   /* no grid: grid tasks are refused */
     /* the range sensors' directions (the LF and formation modes) */
-    cfg->n_ranges = (uint8_t)(m->n_ranges < ROBOT_MAX_RANGES ? m->n_ranges : ROBOT_MAX_RANGES);
-    for (int i = 0; i < cfg->n_ranges; i++)
-        cfg->range_angle_rad[i] = (float)(m->ranges[i].angle_deg * M_PI / 180.0);
-    robot_cfg_coord_from_scenario(&cfg->coord, s);
+    cfg->modes.n_ranges = (uint8_t)(m->n_ranges < ROBOT_MAX_RANGES ? m->n_ranges : ROBOT_MAX_RANGES);
+    for (int i = 0; i < cfg->modes.n_ranges; i++)
+        cfg->modes.range_angle_rad[i] = (float)(m->ranges[i].angle_deg * M_PI / 180.0);
+    robot_cfg_coord_from_scenario(&cfg->modes.formation, s);
+    cfg->modes.id = MODE_ID_FORMATION;   /* unless the scenario gives it another mode (below) */
     if (!s->rfid.enabled)
         return 0;
     tagmap_init(tags, storage, TAGMAP_CAPACITY);
@@ -64,10 +65,11 @@ void robot_cfg_lf_from_scenario(robot_cfg_t *cfg, const scenario_t *s, int id)
 {
     const scn_lf_t *lf = &s->lf;
     const scn_lf_follower_t *f = scenario_lf_follower(lf, id);
-    robot_lf_cfg_t *c = &cfg->lf;
-    *c = (robot_lf_cfg_t){ .role = ROBOT_LF_OFF };
+    mode_lf_cfg_t *c = &cfg->modes.lf;
+    *c = (mode_lf_cfg_t){ .role = ROBOT_LF_OFF };
     if (!lf->enabled || (id != lf->leader_id && !f))
         return;
+    cfg->modes.id = MODE_ID_LF;
     c->role = f ? ROBOT_LF_FOLLOWER : ROBOT_LF_LEADER;
     c->leader_id = (uint8_t)lf->leader_id;
     c->predict = (uint8_t)lf->predict;
@@ -172,10 +174,11 @@ typedef char scn_init002_fits_robot002[SCN_INIT002_FIRMWARE_MAX == ROBOT002_MAX 
 void robot_cfg_i002_from_scenario(robot_cfg_t *cfg, const scenario_t *s, int id)
 {
     const scn_init002_t *c = &s->init002;
-    robot002_cfg_t *r = &cfg->i002;
+    robot002_cfg_t *r = &cfg->modes.init002;
     memset(r, 0, sizeof *r);
     if (!c->enabled)
         return;
+    cfg->modes.id = MODE_ID_INIT002;
     r->n = (uint8_t)s->n_robots;
     r->self_id = (uint8_t)id;
     r->leader_id = (uint8_t)c->leader_id;

@@ -9,12 +9,15 @@
 
 /* Fill cfg; the tag map (if the scenario has tags) is built in *tags over
  * storage (TAGMAP_CAPACITY entries), both owned by the caller and used by
- * cfg for as long as it lives. 0, or -1 with a message on stderr. */
+ * cfg for as long as it lives. The robot runs the formation mode (it takes
+ * FORMATION_CMD) unless the two below give it another. 0, or -1 with a
+ * message on stderr. */
 int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *storage,
                             const scenario_t *s);
 
-/* Robot id's part of the scenario's leader_follower section in cfg->lf
- * (robot.h): leader, follower with its l^d and phi^d, or off. */
+/* Robot id's part of the scenario's leader_follower section in
+ * cfg->modes.lf (mode_lf.h): leader, follower with its l^d and phi^d (the
+ * robot then runs this mode), or off. */
 void robot_cfg_lf_from_scenario(robot_cfg_t *cfg, const scenario_t *s, int id);
 
 /* The formation mode's laws (coord.h) from the scenario's formation
@@ -22,8 +25,9 @@ void robot_cfg_lf_from_scenario(robot_cfg_t *cfg, const scenario_t *s, int id);
  * defaults for the rest. */
 void robot_cfg_coord_from_scenario(coord_cfg_t *c, const scenario_t *s);
 
-/* Robot id's part of the scenario's init002 section in cfg->i002 (paper
- * 002, robot002.h), or off. With kinematic physics the wheel speed
+/* Robot id's part of the scenario's init002 section in cfg->modes.init002
+ * (paper 002, mode_init002.h; every robot of the section then runs this
+ * mode, which takes precedence over leader-follower: call it last), or off. With kinematic physics the wheel speed
  * controllers are feed-forward only (the wheels turn at exactly duty *
  * no_load_speed there). */
 void robot_cfg_i002_from_scenario(robot_cfg_t *cfg, const scenario_t *s, int id);

@@ -28,7 +28,7 @@
  * to 2.2x (328p) its time on the chip; that is the model's, not ours.
  *
  * With "formation" after BOARD (an image with paper 000's formation mode,
- * ROBOT_COORD) the robot is sent instead, at 0.30 s, a formation command
+ * ROBOT_MODES formation) the robot is sent instead, at 0.30 s, a formation command
  * (ftb_formation_cmd_t: a line, robot 1 in slot 0, target robot 2) and
  * right after it, back to back, the target's state broadcast (robot 2 at
  * (1000, 0) mm heading +x at 60 mm/s), and at 2.10 s its next one. It must

@@ -29,7 +29,8 @@
 static robot_cfg_t lf_cfg(uint8_t role, float ld_mm, float phid_rad)
 {
     robot_cfg_t c = ROBOT_CFG_DEFAULTS;
-    c.lf = (robot_lf_cfg_t){
+    c.modes.id = MODE_ID_LF;
+    c.modes.lf = (mode_lf_cfg_t){
         .role = role, .leader_id = 1, .predict = 1, .stale_ms = 1000, .ld_mm = ld_mm, .phid_rad = phid_rad,
         .law_cfg = { .h_mm = H_MM, .k1_per_s = 0.5515f, .k2_per_s = 0.5515f, .v_max_mm_s = 140.0f,
                  .w_max_rad_s = 5.0f },
@@ -106,10 +107,10 @@ static void test_bad_lf_cfg_refused(void **state)
     robot_cfg_t c = lf_cfg(3, 300.0f, 1.5f * PI_F);
     assert_int_equal(robot_init(&r, &c, 0, 0, 0, 0, 0, 0), ERR_INVAL);
     c = lf_cfg(ROBOT_LF_FOLLOWER, 300.0f, 1.5f * PI_F);
-    c.lf.law_cfg.h_mm = 0.0f;
+    c.modes.lf.law_cfg.h_mm = 0.0f;
     assert_int_equal(robot_init(&r, &c, 0, 0, 0, 0, 0, 0), ERR_INVAL);
     c = lf_cfg(ROBOT_LF_LEADER, 0, 0);
-    c.lf.behav.d_obs_mm = 0.0f;
+    c.modes.lf.behav.d_obs_mm = 0.0f;
     assert_int_equal(robot_init(&r, &c, 0, 0, 0, 0, 0, 0), ERR_INVAL);
     c = lf_cfg(ROBOT_LF_LEADER, 0, 0);
     assert_int_equal(robot_init(&r, &c, 0, 0, 0, 0, 0, 0), ERR_OK);
@@ -128,7 +129,7 @@ static void test_leader_wanders(void **state)
     assert_int_equal(robot_init(&r, &c, 0, 0, 0, 0, 0, 0), ERR_OK);
     for (uint32_t t = 10; t <= 30000; t += 10)
         step(&r, &p, t, NULL, &out);
-    assert_int_equal(r.lf_behaviour, BEHAV_WANDER);
+    assert_int_equal(r.mode.lf.behaviour, BEHAV_WANDER);
     assert_near(p.theta_rad / DEG_F, 120.0f, 2.0f);
     assert_near(0.5f * (p.v_left_mm_s + p.v_right_mm_s), 60.0f, 1.0f);
     assert_near(hypotf(p.x_mm, p.y_mm - 859.4f), 859.4f, 10.0f);
@@ -159,7 +160,7 @@ static void test_follower_stands_still_without_its_leader(void **state)
     m.from_id = 1;
     step(&r, &p, 520, &m, &out);
     assert_true(out.duty_left_permille > 0 && out.duty_right_permille > 0);
-    assert_int_equal(r.lf_behaviour, BEHAV_FORMATION);
+    assert_int_equal(r.mode.lf.behaviour, BEHAV_FORMATION);
     /* WHEN nothing more is heard THEN it drives until 1000 ms after 520 and
      * brakes from then on */
     for (uint32_t t = 530; t <= 1520; t += 10) {
@@ -169,7 +170,7 @@ static void test_follower_stands_still_without_its_leader(void **state)
     step(&r, &p, 1530, NULL, &out);
     assert_int_equal(out.duty_left_permille, 0);
     assert_int_equal(out.duty_right_permille, 0);
-    assert_int_equal(r.lf_behaviour, BEHAV_NONE);
+    assert_int_equal(r.mode.lf.behaviour, BEHAV_NONE);
 }
 
 /* Leader and follower in closed loop for 60 s, the leader's state heard
@@ -182,7 +183,7 @@ static void run_pair(float ld_mm, float phid_rad, uint8_t predict, int lossy, fl
     plant_t pl = {0}, pf = {0};
     robot_output_t out;
     robot_cfg_t cl = lf_cfg(ROBOT_LF_LEADER, 0, 0), cf = lf_cfg(ROBOT_LF_FOLLOWER, ld_mm, phid_rad);
-    cf.lf.predict = predict;
+    cf.modes.lf.predict = predict;
     float fx = ld_mm * cosf(phid_rad) - 200.0f, fy = ld_mm * sinf(phid_rad) + 150.0f;
     pf.theta_rad = 0.2f;
     pf.x_mm = fx - H_MM * cosf(pf.theta_rad);
@@ -268,7 +269,7 @@ static void test_task_runs_before_the_mode(void **state)
     assert_near(p.theta_rad / DEG_F, 0.0f, 0.5f);
     for (uint32_t end = now + 5000; now <= end; now += 10)
         step(&r, &p, now, NULL, &out);
-    assert_int_equal(r.lf_behaviour, BEHAV_WANDER);
+    assert_int_equal(r.mode.lf.behaviour, BEHAV_WANDER);
     assert_near(p.theta_rad / DEG_F, 20.0f, 2.0f);
 }
 
@@ -282,12 +283,12 @@ static void test_centralized_leader_commands_its_follower(void **state)
     /* GIVEN the centralized mode: robot 1 keeps robot 2's law (eq 3, 300 mm, 270 deg), robot 2 drives
      * the commands it is sent; robot 2 starts 100 mm behind its slot; robot 1 hears robot 2's state
      * every 100 ms, and each of robot 1's KIND_COMMANDs reaches robot 2 in the next step */
-    cl.lf.self_id = 1;
-    cl.lf.centralized = 1;
-    cl.lf.n_central = 1;
-    cl.lf.central[0] = (robot_lf_law_t){ 2, ROBOT_LF_LAW_EQ3, 1, 0, 300.0f, 1.5f * PI_F, 0.0f };
-    cf.lf.self_id = 2;
-    cf.lf.centralized = 1;
+    cl.modes.lf.self_id = 1;
+    cl.modes.lf.centralized = 1;
+    cl.modes.lf.n_central = 1;
+    cl.modes.lf.central[0] = (robot_lf_law_t){ 2, ROBOT_LF_LAW_EQ3, 1, 0, 300.0f, 1.5f * PI_F, 0.0f };
+    cf.modes.lf.self_id = 2;
+    cf.modes.lf.centralized = 1;
     pf.x_mm = -100.0f - H_MM;
     pf.y_mm = -300.0f;
     assert_int_equal(robot_init(&lead, &cl, 0, 0, 0, 0, 0, 0), ERR_OK);
@@ -300,15 +301,17 @@ static void test_centralized_leader_commands_its_follower(void **state)
         neigh_msg_t heard = state_of(&fol, 2, (int16_t)(t / 100));
         step(&lead, &pl, t, t % 100 == 0 ? &heard : NULL, &ol);
         step(&fol, &pf, t, has_cmd ? &cmd : NULL, &of);
-        has_cmd = ol.lf_msg.kind == NEIGH_KIND_COMMAND;
+        mode_radio_t sent = MODE_RADIO_NONE;
+        has_cmd = robot_mode_radio(&lead, 1, &sent) && sent.kind == NEIGH_KIND_COMMAND;
         if (has_cmd) {
             /* as robot_loop packs it: the leader's pose, the command in v, w */
-            assert_int_equal(ol.lf_msg.peer_id, 2);
+            assert_int_equal(sent.peer_id, 2);
+            assert_int_equal(sent.has_twist, 1);
             cmd = state_of(&lead, 1, (int16_t)t);
             cmd.kind = NEIGH_KIND_COMMAND;
             cmd.peer_id = 2;
-            cmd.v_mm_s = (int16_t)lroundf(ol.lf_msg_cmd.v_mm_s);
-            cmd.w_mrad_s = (int16_t)lroundf(1000.0f * ol.lf_msg_cmd.w_rad_s);
+            cmd.v_mm_s = (int16_t)lroundf(sent.v_mm_s);
+            cmd.w_mrad_s = (int16_t)lroundf(1000.0f * sent.w_rad_s);
             commands++;
         }
         if (t >= 20000) {
@@ -322,7 +325,7 @@ static void test_centralized_leader_commands_its_follower(void **state)
     print_message("centralized: %d commands, |dl| %.2f mm\n", commands, sum_l / n);
     assert_true(commands > 3980);
     assert_true(sum_l / n < 5.0);
-    assert_int_equal(fol.lf_behaviour, BEHAV_FORMATION);
+    assert_int_equal(fol.mode.lf.behaviour, BEHAV_FORMATION);
     /* WHEN the commands stop THEN it stands still after stale_ms (1 s) */
     for (uint32_t t = 40010; t <= 41100; t += 10)
         step(&fol, &pf, t, NULL, &of);

@@ -254,13 +254,13 @@ static void push_formation(int16_t seq, int8_t net1)
 static void test_formation_command_makes_a_follower(void **state)
 {
     (void)state;
-    coord_default_cfg(&cfg.coord, 120.0f, 125.0f, 1000, 600.0f);
+    coord_default_cfg(&cfg.modes.formation, 120.0f, 125.0f, 1000, 600.0f);
     /* GIVEN a command with a bad net (slot 1 does not hear slot 0 back)
      * WHEN the loop steps THEN it is refused and counted, no role */
     push_formation(1, 0);
     step();
     assert_int_equal(lp.decode_errors, 1);
-    assert_int_equal(lp.robot.coord_role, ROBOT_COORD_NONE);
+    assert_int_equal(lp.robot.mode.formation.role, MODE_FORMATION_NONE);
     /* GIVEN a good command (seq 2) and the target 1 heard at (100, 200)
      * heading +x WHEN the loop steps THEN the robot keeps slot 1 as a
      * follower of target 1: its slot is (100, 600), 400 mm to its left,
@@ -275,14 +275,14 @@ static void test_formation_command_makes_a_follower(void **state)
     t.role = FTB_RADIO_MSG_T_ROLE_TARGET;
     push_peer(t);
     step();
-    assert_int_equal(lp.robot.coord_role, ROBOT_COORD_FOLLOWER);
-    assert_int_equal(lp.robot.coord_target_id, 1);
-    assert_int_equal(lp.robot.coord.slot, 1);
+    assert_int_equal(lp.robot.mode.formation.role, MODE_FORMATION_FOLLOWER);
+    assert_int_equal(lp.robot.mode.formation.target_id, 1);
+    assert_int_equal(lp.robot.mode.formation.coord.slot, 1);
     /* AND an older command (seq 1, good) is ignored */
     push_formation(1, 1);
     for (int k = 0; k < 190; k++)
         step();
-    assert_int_equal(lp.robot.coord_seq, 2);
+    assert_int_equal(lp.robot.mode.formation.seq, 2);
     assert_true(lp.robot.odom.y_mm > 250.0f);
     /* AND its broadcasts say line, slot 1, follower, with e [mm] as arg */
     ftb_radio_msg_t m;

@@ -765,6 +765,12 @@ def test_firmware_rebuilds():
     check(rc == 0 and len(spark) == len(first) and all("-DF_CPU=7372800UL" in l for l in spark) and
           os.path.exists(os.path.join(build, "avr", "sparkv", "r2", "robot.hex")),
           "BOARD=sparkv ROBOT_ID=2: %d objects at 7.3728 MHz into build/avr/sparkv/r2/" % len(spark))
+    # the image's mode list (docs/modes.md): a name without its file is refused before any compile
+    p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "BOARD=uno", "ROBOT_MODES=formation,bogus",
+                        "BUILD=" + build], capture_output=True, text=True, timeout=600)
+    check(p.returncode == 2 and "ROBOT_MODES: no mode 'bogus'" in p.stderr and
+          not any(l.startswith("avr-gcc") for l in p.stdout.splitlines()),
+          "ROBOT_MODES=formation,bogus: exit %d (2), %r, nothing compiled" % (p.returncode, p.stderr.strip()[-120:]))
 
 # ---- launcher, run isolation and the command center's input checks (issue 8, host side) ----
 

@@ -61,7 +61,7 @@ static void test_the_host_table(void **state)
     (void)state;
     robot_cfg_t c = ROBOT_CFG_DEFAULTS;
     /* the host image holds every mode; the defaults run the table's first, formation */
-    assert_int_equal(MODE_TABLE_COUNT, 3);
+    assert_true(MODE_TABLE_COUNT >= 3);   /* formation, lf, init002, and any later one */
     assert_int_equal(MODE_TABLE_FIRST, MODE_ID_FORMATION);
     assert_int_equal(c.modes.id, MODE_ID_FORMATION);
     assert_int_equal(MODE_TABLE_ID(&c), MODE_ID_FORMATION);

@@ -17,14 +17,17 @@ PATH_RE = re.compile(r"(?<![\w./-])((?:firmware|host|sim|tools|common|proto|boar
 def missing_paths(doc_files):
     """Paths named in the documents that are not in the tree (doc:line: path).
     Patterns (a <placeholder>, a * or {a,b}, a prefix ending in _ or a
-    range t1..t7) are not paths and are skipped."""
+    range t1..t7) are not paths, nor the porting guide's example robot
+    (myrobot: files the reader writes), and are skipped."""
     miss = []
     for f in doc_files:
         for n, line in enumerate(open(f, encoding="utf-8"), 1):
             for m in PATH_RE.finditer(line):
                 p = m.group(1)
                 nxt = line[m.end():m.end() + 1]
-                if any(c in p for c in "<*{") or nxt in ("*", "<", "{") or p.endswith("_") or ".." in p:
+                # myrobot: the porting guide's example robot, files the reader writes
+                if any(c in p for c in "<*{") or nxt in ("*", "<", "{") or p.endswith("_") or ".." in p \
+                        or "myrobot" in p:
                     continue
                 if not any(os.path.exists(os.path.join(base, p.rstrip("/")))
                            for base in (ROOT, os.path.dirname(f))):

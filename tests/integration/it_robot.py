@@ -445,7 +445,14 @@ def test_every_chip():
             boards_mcu[m.group(1)] = f[:-2]
     check(len(chips) >= 11 and shipped, "boards/chips.h lists %d chips: %s" % (len(chips), " ".join(chips)))
     sim_check = os.path.join(dst, "build", "avr", "avr_sim_check")
-    subprocess.run(["make", "--no-print-directory", "-C", dst, sim_check], capture_output=True, timeout=300)
+    # the target as the Makefile names it (relative): a fresh tree has none yet (integration runs
+    # before firmware-check in make test)
+    p = subprocess.run(["make", "--no-print-directory", "-C", dst, "build/avr/avr_sim_check"], capture_output=True,
+                       text=True, timeout=300)
+    built = p.returncode == 0 and os.access(sim_check, os.X_OK)
+    check(built, "avr_sim_check builds in the scratch copy (exit %d) %s" % (p.returncode, p.stderr.strip()[-200:]))
+    if not built:
+        return
     for chip in chips:
         board = boards_mcu.get(chip)
         if not board:

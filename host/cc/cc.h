@@ -135,8 +135,10 @@ void cc_on_camera(cc_t *c, const char *channel, const void *data, int len);
 /* TASK_REQUEST (task_request_t): append a checked task to a robot's list. */
 void cc_on_task_request(cc_t *c, const char *channel, const void *data, int len);
 
-/* The work of one tick at c->utime, now_s = c->utime in s: settle
- * statuses, watch, feed tasks, send fixes. Returns 1 if every robot is done. */
+/* cc_step.c: the work of one tick at c->utime, now_s = c->utime in s:
+ * settle statuses, watch, feed tasks, send fixes, then the formation's and
+ * the Drill's step. Returns 1 if every robot is done. It sits above the
+ * parts below (tasks, fixes, formation, Drill); none of them calls it. */
 int cc_step(cc_t *c, double now_s);
 
 /* cc_lockstep.c: the work of the tick participant_tick() holds, and its

@@ -87,21 +87,3 @@ int cc_robot_done(const cc_robot_t *r)
 {
     return r->have_status && r->st.tasks_done >= r->r->n_tasks && r->st.active_kind == 0;
 }
-
-int cc_step(cc_t *c, double now_s)
-{
-    int all_done = 1;
-    for (int i = 0; i < c->scn.n_robots; i++) {
-        cc_robot_t *r = &c->robots[i];
-        cc_settle_status(c, r);
-        cc_watch(c, r, now_s);
-        cc_feed(c, r, now_s);
-        if (c->scn.camera.master)
-            cc_send_fix(c, r);
-        all_done &= cc_robot_done(r);
-    }
-    cc_formation_step(c, now_s);
-    if (c->scn.drill.enabled)
-        all_done &= cc_drill_step(c, now_s);
-    return all_done;
-}

@@ -233,7 +233,7 @@ bench-viewer: build $(VENV)/.ok ## the viewer's cost to a 50-robot run at SPEED=
 .PHONY: exp-000 exp-000-kin
 exp-000: build $(VENV)/.ok ## paper 000 S000-1 in the arena: shares within 8/10 cm beside the paper's, collisions, ablations, our lines; 20 seeds, PNG
 	@$(VENV)/bin/python tools/exp/exp_000.py arena
-exp-000-kin: build $(VENV)/.ok ## paper 000 laws on simple unicycles: S000-1 shares within 8/10 cm beside the paper's, ablations, 20 seeds, PNG
+exp-000-kin: build $(VENV)/.ok ## paper 000 S000-1 on the arena's kinematic engine (ideal unicycles), the same lines, in one process, PNG
 	@$(VENV)/bin/python tools/exp/exp_000.py kin
 
 exp-001: build $(VENV)/.ok ## paper 001 in the ODE arena: Table 1, role-switch times and settling beside the paper's, PNG; KIN=1: sim-lf (kinematic)

@@ -248,9 +248,8 @@ int scenario_load_world(yc_t *L, const yaml_node_t *root, scenario_t *s)
     memset(&s->world, 0, sizeof s->world);
     if (load_obstacles(L, root, s) || load_objects(L, root, s) || load_limits(L, root, s))
         return -1;
-    if (s->physics_kinematic && (s->world.n_obstacles || s->world.n_objects))
-        return yc_fail(L, yc_map_get(L, root, s->world.n_obstacles ? "obstacles" : "objects"),
-                       s->world.n_obstacles ? "obstacles" : "objects",
+    if (s->physics_kinematic && s->world.n_objects)   /* static obstacles it has; pushable objects not */
+        return yc_fail(L, yc_map_get(L, root, "objects"), "objects",
                        "needs the ODE engine (physics: {engine: ode}); the kinematic one has none");
     return 0;
 }

@@ -91,6 +91,7 @@ static struct {
     int64_t run_id;            /* this run's identity (FTB_RUN_ID), in SIM_TICK and SIM_ACK */
     int n, cur;
     hosted_t r[HAL_HOST_MAX_ROBOTS];
+    int16_t hosted_by_id[NEIGH_ID_MAX + 1];   /* robot id -> index into r, -1 not hosted */
     double idle_timeout_s;
     int have_tick;             /* a new tick arrived and waits to be run */
     int32_t tick;              /* last tick run (-1 before the first) */
@@ -162,20 +163,18 @@ static void take_radio(const ftb_sim_tick_t *t)
         uint8_t buf[RX_BYTES];
         int len = -1;
         for (int i = 0; i < rx->n_to; i++) {
-            for (int k = 0; k < H.n; k++) {
-                if (rx->to_robot_id[i] != H.r[k].id)
-                    continue;
-                const char *why = radio_msg_bad(&rx->msg, H.r[k].id);
-                if (why) {
-                    reject("SIM_TICK", "radio[%d] from %d to %s: %s", j, (int)rx->msg.from_id,
-                           H.r[k].name, why);
-                    continue;
-                }
-                if (len < 0)
-                    len = ftb_radio_msg_t_encode(buf, 0, sizeof buf, &rx->msg);
-                if (len > 0)
-                    enqueue(&H.r[k].rx[HAL_CH_PEER], buf, len, H.r[k].ch[HAL_CH_PEER]);
+            int to = rx->to_robot_id[i], k = to >= 0 && to <= NEIGH_ID_MAX ? H.hosted_by_id[to] : -1;
+            if (k < 0)
+                continue;   /* not one of ours */
+            const char *why = radio_msg_bad(&rx->msg, H.r[k].id);
+            if (why) {
+                reject("SIM_TICK", "radio[%d] from %d to %s: %s", j, (int)rx->msg.from_id, H.r[k].name, why);
+                continue;
             }
+            if (len < 0)
+                len = ftb_radio_msg_t_encode(buf, 0, sizeof buf, &rx->msg);
+            if (len > 0)
+                enqueue(&H.r[k].rx[HAL_CH_PEER], buf, len, H.r[k].ch[HAL_CH_PEER]);
         }
     }
 }
@@ -427,6 +426,8 @@ int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double id
     H.tick = -1;
     H.run_id = run_id;
     H.idle_timeout_s = idle_timeout_s;
+    for (int id = 0; id <= NEIGH_ID_MAX; id++)
+        H.hosted_by_id[id] = -1;
     snprintf(H.name, sizeof H.name, "%s", name);
     snprintf(H.ch_ack, sizeof H.ch_ack, "SIM_ACK_%s", name);
     if (tx_subscribe(tx, "SIM_TICK", on_tick, NULL, SUB_QUEUE))
@@ -435,6 +436,8 @@ int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double id
         hosted_t *r = &H.r[k];
         char env[32];
         r->id = ids[k];
+        if (ids[k] >= 1 && ids[k] <= NEIGH_ID_MAX)
+            H.hosted_by_id[ids[k]] = (int16_t)k;
         snprintf(r->name, sizeof r->name, "R%02d", ids[k]);
         for (int ch = 0; ch < HAL_CH_COUNT; ch++) {
             if (ROWS[ch].dir == RADIO_FROM_CC_ALL)   /* one channel for all: each robot subscribes */

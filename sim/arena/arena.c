@@ -136,7 +136,7 @@ static void publish_validator(int64_t utime)
 {
     const val_t *v = &A.val;
     ftb_sim_validator_t m = { .utime = utime, .run_id = A.run_id,
-        .contacts_recorded = (int8_t)!A.scn.physics_kinematic, .robot_robot = (int32_t)v->robot_robot,
+        .contacts_recorded = 1, .robot_robot = (int32_t)v->robot_robot,
         .robot_wall = (int32_t)v->robot_wall, .robot_obstacle = (int32_t)v->robot_obstacle,
         .out_of_arena = (int32_t)v->out_of_arena,
         .min_separation_mm = v->min_a >= 0 ? (float)v->min_sep_mm : NAN };

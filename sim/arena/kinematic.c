@@ -18,7 +18,15 @@ typedef struct {
     int32_t cell_x, cell_y;        /* hash grid cell of the disc centre */
     uint8_t wall_touch;            /* touching a wall after the last step */
     uint8_t wall_touched;          /* touched a wall during the last kin_advance() */
+    int16_t obst_touch;            /* obstacle touching after the last step, -1 none */
+    int16_t obst_touched;          /* obstacle touched during the last kin_advance(), -1 none */
 } kin_robot_t;
+
+typedef struct {                   /* a static obstacle: a box (hx, hy > 0) or a disc (rad > 0) */
+    double x_mm, y_mm, c, s;       /* centre; cos, sin of its heading */
+    double hx_mm, hy_mm, rad_mm;
+    int is_wall;
+} kin_obst_t;
 
 struct kin_world {
     int n;
@@ -34,7 +42,9 @@ struct kin_world {
     int n_pairs, n_pairs_prev, cap_pairs;
     uint64_t *touched;             /* sorted, unique: pairs touching during the last kin_advance() */
     int n_touched, cap_touched;
-    long robot_contacts, wall_contacts;
+    long robot_contacts, wall_contacts, obstacle_contacts;
+    kin_obst_t obst[KIN_MAX_OBSTACLES];
+    int n_obst;
 };
 
 static double centre_x(const kin_robot_t *r) { return r->x_mm - r->centre_back_mm * cos(r->theta_rad); }
@@ -89,6 +99,7 @@ kin_world_t *kin_create(const phys_arena_cfg_t *arena, int n, const phys_robot_c
         double chassis = hypot(0.5 * c->chassis_length_mm, 0.5 * c->chassis_width_mm);
         double wheel = hypot(r->centre_back_mm + c->wheel_radius_mm, 0.5 * (c->wheel_base_mm + c->wheel_width_mm));
         r->radius_mm = fmax(chassis, wheel);
+        r->obst_touch = r->obst_touched = -1;
         largest = fmax(largest, r->radius_mm);
     }
     k->cell_mm = 2.0 * largest;
@@ -230,14 +241,92 @@ static void keep_inside(kin_world_t *k)
     }
 }
 
+int kin_add_obstacle(kin_world_t *k, double x_mm, double y_mm, double theta_rad, double length_mm,
+                     double width_mm, double radius_mm, int is_wall)
+{
+    if (k->n_obst == KIN_MAX_OBSTACLES)
+        return -1;
+    kin_obst_t *o = &k->obst[k->n_obst];
+    *o = (kin_obst_t){ x_mm, y_mm, cos(theta_rad), sin(theta_rad), 0.5 * length_mm, 0.5 * width_mm, radius_mm,
+                       is_wall != 0 };
+    return k->n_obst++;
+}
+
+/* The push (*px, *py) that takes a disc at (cx, cy) of radius rad out of
+ * obstacle o; 0 if they do not overlap. A centre inside a box leaves by
+ * its nearest face. */
+static int obst_push(const kin_obst_t *o, double cx, double cy, double rad, double *px, double *py)
+{
+    double dx = cx - o->x_mm, dy = cy - o->y_mm;
+    if (o->rad_mm > 0) {
+        double d = hypot(dx, dy), need = o->rad_mm + rad;
+        if (d >= need)
+            return 0;
+        if (d < 1e-9) {
+            dx = 1.0;
+            dy = 0.0;
+            d = 1.0;
+        }
+        *px = dx / d * (need - d);
+        *py = dy / d * (need - d);
+        return 1;
+    }
+    double u = dx * o->c + dy * o->s, v = -dx * o->s + dy * o->c;   /* box frame */
+    double qu = fmax(-o->hx_mm, fmin(o->hx_mm, u)), qv = fmax(-o->hy_mm, fmin(o->hy_mm, v));
+    double eu = u - qu, ev = v - qv, d = hypot(eu, ev), pu, pv;
+    if (d >= rad)
+        return 0;
+    if (d > 1e-9) {
+        pu = eu / d * (rad - d);
+        pv = ev / d * (rad - d);
+    } else {   /* the centre is inside: out by the nearest face */
+        double fu = o->hx_mm - fabs(u), fv = o->hy_mm - fabs(v);
+        pu = fu <= fv ? (u >= 0 ? 1 : -1) * (fu + rad) : 0;
+        pv = fu <= fv ? 0 : (v >= 0 ? 1 : -1) * (fv + rad);
+    }
+    *px = pu * o->c - pv * o->s;
+    *py = pu * o->s + pv * o->c;
+    return 1;
+}
+
+/* Discs out of the obstacles (in the obstacles' order); contacts counted
+ * once per touching spell, wall obstacles as walls. */
+static void keep_off_obstacles(kin_world_t *k)
+{
+    for (int i = 0; i < k->n; i++) {
+        kin_robot_t *r = &k->r[i];
+        int touching = -1;
+        for (int j = 0; j < k->n_obst; j++) {
+            double px, py;
+            if (!obst_push(&k->obst[j], centre_x(r), centre_y(r), r->radius_mm, &px, &py))
+                continue;
+            r->x_mm += px;
+            r->y_mm += py;
+            if (touching < 0)
+                touching = j;
+        }
+        if (touching >= 0 && touching != r->obst_touch) {
+            if (k->obst[touching].is_wall)
+                k->wall_contacts++;
+            else
+                k->obstacle_contacts++;
+        }
+        if (touching >= 0)
+            r->obst_touched = (int16_t)touching;
+        r->obst_touch = (int16_t)touching;
+    }
+}
+
 void kin_advance(kin_world_t *k, double dt_s)
 {
     if (!(dt_s > 0))
         return;
     long steps = lround(dt_s / k->step_s);
     k->n_touched = 0;
-    for (int i = 0; i < k->n; i++)
+    for (int i = 0; i < k->n; i++) {
         k->r[i].wall_touched = 0;
+        k->r[i].obst_touched = -1;
+    }
     for (long s = 0; s < steps; s++) {
         for (int i = 0; i < k->n; i++) {
             kin_robot_t *r = &k->r[i];
@@ -255,6 +344,8 @@ void kin_advance(kin_world_t *k, double dt_s)
         separate(k);
         if (k->walls)
             keep_inside(k);
+        if (k->n_obst)
+            keep_off_obstacles(k);
     }
 }
 
@@ -286,6 +377,29 @@ static double ray_disc(double px, double py, double ux, double uy, double cx, do
     return t >= 0 ? t : INFINITY;
 }
 
+/* Distance along (ux, uy) from (px, py) to obstacle o, or INFINITY
+ * (a box: the slabs of its two axes in its own frame). */
+static double ray_obst(double px, double py, double ux, double uy, const kin_obst_t *o)
+{
+    if (o->rad_mm > 0)
+        return ray_disc(px, py, ux, uy, o->x_mm, o->y_mm, o->rad_mm);
+    double dx = px - o->x_mm, dy = py - o->y_mm;
+    double p[2] = { dx * o->c + dy * o->s, -dx * o->s + dy * o->c };
+    double u[2] = { ux * o->c + uy * o->s, -ux * o->s + uy * o->c };
+    double h[2] = { o->hx_mm, o->hy_mm }, t0 = 0, t1 = INFINITY;
+    for (int a = 0; a < 2; a++) {
+        if (fabs(u[a]) < 1e-12) {
+            if (fabs(p[a]) > h[a])
+                return INFINITY;
+            continue;
+        }
+        double ta = (-h[a] - p[a]) / u[a], tb = (h[a] - p[a]) / u[a];
+        t0 = fmax(t0, fmin(ta, tb));
+        t1 = fmin(t1, fmax(ta, tb));
+    }
+    return t0 <= t1 ? t0 : INFINITY;
+}
+
 double kin_ray_mm(const kin_world_t *k, int i, double angle_rad, double max_mm)
 {
     const kin_robot_t *r = &k->r[i];
@@ -300,6 +414,8 @@ double kin_ray_mm(const kin_world_t *k, int i, double angle_rad, double max_mm)
     for (int j = 0; j < k->n; j++)
         if (j != i)
             best = fmin(best, ray_disc(px, py, ux, uy, centre_x(&k->r[j]), centre_y(&k->r[j]), k->r[j].radius_mm));
+    for (int j = 0; j < k->n_obst; j++)
+        best = fmin(best, ray_obst(px, py, ux, uy, &k->obst[j]));
     return best;
 }
 
@@ -319,6 +435,8 @@ int kin_robots_touched(const kin_world_t *k, int i, int j)
 }
 
 int kin_wall_touched(const kin_world_t *k, int i) { return k->r[i].wall_touched; }
+int kin_obstacle_touched(const kin_world_t *k, int i) { return k->r[i].obst_touched; }
+int kin_obstacle_is_wall(const kin_world_t *k, int j) { return k->obst[j].is_wall; }
 long kin_robot_contacts(const kin_world_t *k) { return k->robot_contacts; }
 long kin_wall_contacts(const kin_world_t *k) { return k->wall_contacts; }
 double kin_radius_mm(const kin_world_t *k, int i) { return k->r[i].radius_mm; }

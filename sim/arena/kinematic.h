@@ -13,7 +13,9 @@
  * Bodies are discs around the chassis centre (radius: the farthest corner of
  * the chassis and wheel footprint). After each step, overlapping discs are
  * pushed apart along their centre line (half each) and discs are kept inside
- * the walls: no penetration, no bounce, no friction. Overlaps are found with
+ * the walls and off the static obstacles (boxes and cylinders, pushed out
+ * along the shortest way): no penetration, no bounce, no friction. The
+ * range rays see the walls, the obstacles and the other discs. Overlaps are found with
  * a uniform hash grid of cell 2 * largest radius, so a step costs O(N).
  * Deterministic: fixed order, no random numbers.
  *
@@ -27,6 +29,8 @@
 #include "physics.h"
 
 typedef struct kin_world kin_world_t;
+
+#define KIN_MAX_OBSTACLES 64
 
 /* n robots at start, arena->substep_s is the integration step. Inputs are
  * checked by phys_create(). Returns NULL if out of memory. Free with
@@ -44,6 +48,16 @@ void kin_wheel_angles(const kin_world_t *k, int i, double *left_rad, double *rig
 uint16_t kin_ticks_per_rev(const kin_world_t *k, int i);
 double kin_ray_mm(const kin_world_t *k, int i, double angle_rad, double max_mm);
 void kin_displace(kin_world_t *k, int i, double dx_mm, double dy_mm, double dtheta_rad);
+
+/* A static obstacle: a box of length x width around (x, y) turned by
+ * theta, or (radius_mm > 0) a cylinder; is_wall: its contacts count as
+ * wall contacts. Its index, or -1 when full. */
+int kin_add_obstacle(kin_world_t *k, double x_mm, double y_mm, double theta_rad, double length_mm,
+                     double width_mm, double radius_mm, int is_wall);
+/* The obstacle robot i touched during the last kin_advance(), -1 none;
+ * whether obstacle j counts as a wall. */
+int kin_obstacle_touched(const kin_world_t *k, int i);
+int kin_obstacle_is_wall(const kin_world_t *k, int j);
 
 /* 1 if robots i and j (or robot i and a wall) touched during the last
  * kin_advance(), at any step (as phys_robots_touched / phys_get_touch). */

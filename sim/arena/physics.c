@@ -386,9 +386,19 @@ phys_world_t *phys_create(const phys_arena_cfg_t *arena, int n,
 
 int phys_add_obstacle(phys_world_t *w, const phys_obstacle_cfg_t *o)
 {
-    if (!w || w->kin || !o || w->nobst == PHYS_MAX_OBSTACLES || !positive(o->height_mm) || !isfinite(o->x_mm) ||
+    if (!w || !o || w->nobst == PHYS_MAX_OBSTACLES || !positive(o->height_mm) || !isfinite(o->x_mm) ||
         !isfinite(o->y_mm) || !isfinite(o->theta_rad))
         return -1;
+    if (w->kin) {   /* the kinematic backend's own static shapes */
+        int box = o->shape == PHYS_SHAPE_BOX && positive(o->length_mm) && positive(o->width_mm);
+        if (!box && !(o->shape == PHYS_SHAPE_CYLINDER && positive(o->radius_mm)))
+            return -1;
+        int k = kin_add_obstacle(w->kin, o->x_mm, o->y_mm, o->theta_rad, box ? o->length_mm : 0,
+                                 box ? o->width_mm : 0, box ? 0 : o->radius_mm, o->is_wall);
+        if (k >= 0)
+            w->nobst++;
+        return k;
+    }
     const double h = o->height_mm * 1e-3;
     dGeomID g;
     if (o->shape == PHYS_SHAPE_BOX && positive(o->length_mm) && positive(o->width_mm)) {
@@ -450,7 +460,16 @@ void phys_get_touch(const phys_world_t *w, int i, phys_touch_t *out)
 {
     *out = (phys_touch_t){ -1, -1 };
     if (!w || i < 0 || i >= w->n) return;
-    if (w->kin) { if (kin_wall_touched(w->kin, i)) out->wall = -2; return; }
+    if (w->kin) {
+        int k = kin_obstacle_touched(w->kin, i);
+        if (k >= 0 && kin_obstacle_is_wall(w->kin, k))
+            out->wall = k;
+        else if (k >= 0)
+            out->obstacle = k;
+        if (kin_wall_touched(w->kin, i))
+            out->wall = -2;
+        return;
+    }
     *out = w->robots[i].touch;
 }
 

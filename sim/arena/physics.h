@@ -99,8 +99,8 @@ double phys_ray_mm(const phys_world_t *w, int i, double angle_rad, double max_mm
  * encoders do not see it). */
 void phys_displace(phys_world_t *w, int i, double dx_mm, double dy_mm, double dtheta_rad);
 
-/* ---- obstacles, objects and contacts: ODE only (the kinematic backend
- * refuses obstacles and objects, and reports no touches) ---- */
+/* ---- obstacles, objects and contacts (the kinematic backend has the
+ * static obstacles, as discs kept out of them, but no pushable objects) ---- */
 #define PHYS_MAX_OBSTACLES 64
 #define PHYS_MAX_OBJECTS   8
 

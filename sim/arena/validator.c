@@ -242,7 +242,7 @@ void val_write_json(const val_t *v, FILE *f)
     write_event(f, &v->first_contact);
     fprintf(f, ", \"first_out_of_arena\": ");
     write_event(f, &v->first_out);
-    /* the kinematic engine reports no touches (physics.h): say so rather than a silent 0 */
-    fprintf(f, ", \"saturation_s\": %.3f, \"contacts_recorded\": %s}", sat,
-            v->scn->physics_kinematic ? "false" : "true");
+    /* both engines record contacts (ODE's geoms; the kinematic engine's discs, walls and
+     * obstacles): kept for the readers of older summaries */
+    fprintf(f, ", \"saturation_s\": %.3f, \"contacts_recorded\": true}", sat);
 }

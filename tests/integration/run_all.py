@@ -1041,43 +1041,42 @@ def test_docs_stand_alone():
     check(not missing, "every cited document exists (%d cited): %s" % (len(cited), missing[:5] or "all found"))
 
 
-SIM000 = os.path.join(ROOT, "build", "bin", "sim000")
-
-
 def test_paper000_kinematic():
-    """Paper 000's coord loop (issue 10) on simple unicycles (sim000): S000-1 switches, tracking, determinism."""
-    import hashlib
-    csvs = [os.path.join(RUNS, "sim000_%d.csv" % i) for i in range(3)]
-    outs = []
-    for path, seed in zip(csvs, ("1", "1", "2")):
-        p = subprocess.run([SIM000, os.path.join(ROOT, "scenarios", "paper000_track.yaml"), "--seed", seed,
-                            "--csv", path], capture_output=True, text=True, timeout=300)
-        check(p.returncode == 0, "sim000 --seed %s exits 0 (%d) %s" % (seed, p.returncode, p.stderr.strip()))
-        outs.append(p.stdout)
-    h = [hashlib.sha1(open(c, "rb").read()).hexdigest()[:16] for c in csvs]
-    check(h[0] == h[1] and h[1] != h[2], "same seed same trace, another seed another: %s" % h)
-    col = re.search(r"t =\s*([0-9.]+) s: column", outs[0])
-    check(col and 10.0 <= float(col.group(1)) <= 20.0,
-          "line -> column near the road between 10 and 20 s (our noise-free check of the reconstruction: 12 s): %s"
-          % (col.group(1) if col else "never"))
+    """Paper 000's coord loop (issue 10) on the arena's kinematic engine (make exp-000-kin: the walls and O1 as
+    its static obstacles), in one process: S000-1's switches, tracking, determinism, the bus's truth hash."""
     sys.path.insert(0, os.path.join(ROOT, "tools"))
     import exp_000
-    rows = exp_000.read_csv(csvs[0])
+    path = os.path.join(RUNS, "paper000_kinematic.yaml")
+    with open(exp_000.SCENARIO) as f, open(path, "w") as g:
+        g.write(f.read().replace("\nstatus_period_ms:", "\n" + exp_000.KINEMATIC + "status_period_ms:", 1))
+    runs = [run(path, "--in-process", "--seed", seed) for seed in ("1", "1", "2")]
+    for rc, out, err, run_dir, s in runs:
+        check(rc in (0, 1) and s is not None and s["end_reason"].startswith("duration reached"),
+              "runs to its duration in one process (exit %d) %s" % (rc, err.strip()[-200:]))
+    if not all(r[4] for r in runs):
+        return
+    h = [r[4]["truth_hash"] for r in runs]
+    check(h[0] == h[1] and h[1] != h[2], "same seed same truth hash, another seed another: %s" % h)
+    rc, out, err, run_dir, bus = run(path, "--seed", "1")
+    check(bus is not None and bus["truth_hash"] == h[0], "over the bus the same truth hash: %s and %s"
+          % (bus and bus["truth_hash"], h[0]))
+    err = open(os.path.join(runs[0][3], "stderr.txt")).read()
+    col = re.search(r"cc: t=([0-9.]+) s: formation column", err)
+    check(col and 10.0 <= float(col.group(1)) <= 20.0,
+          "line -> column near the road between 10 and 20 s (the reconstruction's noise-free 12 s): %s"
+          % (col.group(1) if col else "never"))
+    v = runs[0][4]["validator"]
+    check(0 < v["robot_wall_contacts"] + v["robot_obstacle_contacts"] < 20 and v["contacts_recorded"],
+          "the walls and O1 are there: %d wall and %d obstacle contacts recorded (the paper's laws touch them)"
+          % (v["robot_wall_contacts"], v["robot_obstacle_contacts"]))
+    rows = exp_000.arena_rows(os.path.join(runs[0][3], "bus.lcmlog"))
     last = rows[2][-1]
     check(math.hypot(last["tx"] - 1800, last["ty"] - 50) < 100,
-          "the target (on its own disturbed estimate) ends within 100 mm of the paper's final (180, 5) cm: "
-          "(%.0f, %.0f) mm" % (last["tx"], last["ty"]))
+          "the target's true end within 100 mm of the paper's final (180, 5) cm: (%.0f, %.0f) mm"
+          % (last["tx"], last["ty"]))
     for rid in exp_000.FOLLOWERS:
         best = min(exp_000.slot_error_mm(r) for r in rows[rid] if r["formation"] > 0)
         check(best < 100, "R%d comes within 10 cm of its slot: closest %.0f mm" % (rid, best))
-    p = subprocess.run([SIM000, "--help"], capture_output=True, text=True)
-    check(p.returncode == 0 and p.stdout.startswith("usage: sim000"), "sim000 --help exits 0 (%d)" % p.returncode)
-    p = subprocess.run([SIM000, "--seeds", "3"], capture_output=True, text=True)
-    check(p.returncode == 2 and "--seeds" in p.stderr, "sim000 --seeds is refused with exit 2 and named (%d: %s)"
-          % (p.returncode, p.stderr.strip()))
-    p = subprocess.run([SIM000, os.path.join(ROOT, "scenarios", "default.yaml")], capture_output=True, text=True)
-    check(p.returncode == 2 and "formation section" in p.stderr,
-          "sim000 on a scenario without a formation section: exit 2 and why (%d: %s)" % (p.returncode, p.stderr.strip()))
 
 
 VENV_PY = os.path.join(ROOT, "build", "venv", "bin", "python")

@@ -204,6 +204,63 @@ static void test_kin_contacts_counted(void **state)
     kin_destroy(k);
 }
 
+static void test_obstacles_stop_and_ray(void **state)
+{
+    /* disc radius: max(hypot(75, 50), hypot(37.5 + 30, 65)) = 93.71 mm around the chassis centre,
+     * 37.5 mm behind the axle. A box over x 900..1100 ahead: the ray from the centre (462.5) sees its
+     * face 437.5 mm away; driving at 80 mm/s for 10 s the disc stops on the face, axle at
+     * 900 - 93.71 + 37.5 = 843.79. A cylinder of 50 mm at (500, 700) ahead of a robot at (500, 400)
+     * heading +y: 700 - 50 - 362.5 = 287.5 mm. */
+    phys_pose_t s[2] = { { 500, 1500, 0, 0, 0 }, { 500, 400, M_PI / 2, 0, 0 } }, p;
+    phys_world_t *w = world(2, s, 1);
+    phys_obstacle_cfg_t box = { PHYS_SHAPE_BOX, 1000, 1500, 0, 200, 400, 0, 100, 0 };
+    phys_obstacle_cfg_t cyl = { PHYS_SHAPE_CYLINDER, 500, 700, 0, 0, 0, 50, 100, 1 };
+    phys_touch_t t;
+    (void)state;
+    assert_int_equal(phys_add_obstacle(w, &box), 0);
+    assert_int_equal(phys_add_obstacle(w, &cyl), 1);
+    assert_near((float)phys_ray_mm(w, 0, 0.0, 2000.0), 437.5f, 1e-3f);
+    assert_near((float)phys_ray_mm(w, 1, 0.0, 2000.0), 287.5f, 1e-3f);
+    assert_near((float)phys_ray_mm(w, 0, M_PI, 2000.0), 462.5f, 1e-3f);   /* the arena wall at x = 0 */
+    phys_set_duty(w, 0, 0.5, 0.5);
+    phys_set_duty(w, 1, 0.5, 0.5);
+    phys_advance(w, 1.0);
+    phys_get_touch(w, 0, &t);
+    assert_int_equal(t.obstacle, -1);
+    phys_advance(w, 9.0);
+    phys_get_pose(w, 0, &p);
+    assert_near((float)p.x_mm, 843.79f, 0.01f);
+    assert_near((float)p.y_mm, 1500.0f, 1e-6f);
+    phys_get_touch(w, 0, &t);
+    assert_int_equal(t.obstacle, 0);   /* the box, an obstacle */
+    assert_int_equal(t.wall, -1);
+    phys_get_pose(w, 1, &p);           /* the cylinder counts as a wall (is_wall) */
+    assert_near((float)(p.y_mm - 37.5), 700.0f - 50.0f - 93.71f, 0.01f);
+    phys_get_touch(w, 1, &t);
+    assert_int_equal(t.wall, 1);
+    phys_destroy(w);
+}
+
+static void test_obstacle_turned_box(void **state)
+{
+    /* A box 200 x 200 turned 45 deg around (1000, 1500): its corner points at the robot, 141.42 mm
+     * from the centre; the ray from the robot's centre (462.5) meets it at 1000 - 141.42 - 462.5. A
+     * robot started inside it is pushed out by its nearest face. */
+    phys_pose_t s[2] = { { 500, 1500, 0, 0, 0 }, { 1010, 1500, 0, 0, 0 } }, p;
+    phys_world_t *w = world(2, s, 1);
+    phys_obstacle_cfg_t box = { PHYS_SHAPE_BOX, 1000, 1500, M_PI / 4, 200, 200, 0, 100, 0 };
+    (void)state;
+    assert_int_equal(phys_add_obstacle(w, &box), 0);
+    assert_near((float)phys_ray_mm(w, 0, 0.0, 2000.0), (float)(1000 - 100 * M_SQRT2 - 462.5), 1e-3f);
+    phys_advance(w, 0.001);
+    phys_get_pose(w, 1, &p);
+    double cx = p.x_mm - 37.5 - 1000, cy = p.y_mm - 1500;
+    /* in the box frame the disc centre is at least 100 + 93.71 from the centre along one axis */
+    double u = fabs(cx * cos(M_PI / 4) + cy * sin(M_PI / 4)), v = fabs(-cx * sin(M_PI / 4) + cy * cos(M_PI / 4));
+    assert_true(fmax(u, v) >= 100 + 93.70);
+    phys_destroy(w);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -213,6 +270,8 @@ int main(void)
         cmocka_unit_test(test_walls_and_ray),
         cmocka_unit_test(test_crowd_deterministic_and_apart),
         cmocka_unit_test(test_kin_contacts_counted),
+        cmocka_unit_test(test_obstacles_stop_and_ray),
+        cmocka_unit_test(test_obstacle_turned_box),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

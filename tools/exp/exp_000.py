@@ -10,13 +10,14 @@ minimum separation, and the ablation lines (no tags, no self-assessment,
 no potential field), and our extensions (target prediction, the potential
 field's guard, heading correction between tag fixes).
 
-    tools/exp/exp_000.py arena [--seeds N] [--jobs J]   scenarios/paper000_track.yaml in the arena (make exp-000)
-    tools/exp/exp_000.py kin   [--seeds N] [--out DIR]  the laws on simple unicycles (build/bin/sim000, make exp-000-kin)
+    tools/exp/exp_000.py arena [--seeds N] [--jobs J] [--bus]   scenarios/paper000_track.yaml in the arena (make exp-000)
+    tools/exp/exp_000.py kin   [--seeds N] [--jobs J] [--bus]   the same on the arena's kinematic engine (make exp-000-kin)
 
 The arena mode runs each line's scenario (S000-1 as written, or with the
 section switched that the line names: no rfid, formation.self_assessment,
-repulsion false, our extensions on) through the launcher at SPEED=max, J
-seeds at once (default 2), reads each run's bus log (the truth of SIM_TICK,
+repulsion false, our extensions on) through the launcher, in one process
+(tools/run.py --in-process; --bus: the processes on LCM, the same truth
+hashes), J seeds at once (default 2), reads each run's bus log (the truth of SIM_TICK,
 the FORMATION_CMD decisions, the robots' statuses for the coordination
 events) and the validator's contacts and separation (summary.json), and
 prints the issue's lines; the run folder build/exp000/<time>/ holds every
@@ -24,7 +25,11 @@ run, the figures (the paths like the paper's Fig. 8, the slot error over
 time, both for seed 1 of the paper's laws and of our best line), also
 copied into docs/img/. Exit 1 when the issue's bar is missed by every line
 (each miss printed), 0 when a line holds it.
-Kinematic mode: figures into --out (default docs/img/paper000_kin_*.png).
+The kin mode is the same with `physics: {engine: kinematic, step_ms: 1}`
+written into each line's scenario: ideal unicycles (the wheels turn at
+their commanded speed at once), bodies as discs kept off each other, the
+walls and O1, the same firmware, radio medium, tags, disturbance and
+command center; build/exp000-kin/<time>/, figures docs/img/paper000_kin_*.png.
 """
 import argparse
 import concurrent.futures
@@ -38,18 +43,11 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SIM = os.path.join(ROOT, "build", "bin", "sim000")
 SCENARIO = os.path.join(ROOT, "scenarios", "paper000_track.yaml")
 PAPER = {2: (96.3, 100.0), 3: (88.9, 92.6), 4: (72.7, 83.3), 5: (68.2, 81.8)}   # % within 8 cm, 10 cm
 FOLLOWERS = (2, 3, 4, 5)
 TARGET = 1
 CYCLE_MS = 1000
-VARIANTS = [("paper's laws", []), ("without tags", ["--no-tags"]),
-            ("without radio (no self-assessment)", ["--no-assess"]),
-            ("without potential field", ["--no-repulsion"]),
-            ("ours: + target prediction", ["--predict"]),
-            ("ours: + target prediction + guard", ["--predict", "--guard"]),
-            ("ours: + target prediction + guard + heading fix", ["--predict", "--guard", "--headfix"])]
 
 
 def slot_error_mm(row):
@@ -83,18 +81,6 @@ def read_csv(path):
                 row[k] = int(row[k])
             rows[row["id"]].append(row)
     return rows
-
-
-def run_kin(seed, flags, csv_path):
-    p = subprocess.run([SIM, SCENARIO, "--seed", str(seed), "--csv", csv_path] + flags, capture_output=True,
-                       text=True, timeout=600)
-    if p.returncode != 0:
-        sys.exit("exp_000: sim000 failed (%d): %s" % (p.returncode, p.stderr.strip()))
-    rr = int(re.search(r"robot-robot (\d+)", p.stdout).group(1))
-    ro = int(re.search(r"robot-obstacle (\d+)", p.stdout).group(1))
-    sep = float(re.search(r"min separation: (-?[0-9.]+)", p.stdout).group(1))
-    switches = re.findall(r"t =\s*([0-9.]+) s: (\w+)", p.stdout)
-    return read_csv(csv_path), rr, ro, sep, switches
 
 
 def arena_rows(log, sample_ms=100):
@@ -185,11 +171,11 @@ def variant(text, edits):
     return text
 
 
-def run_arena(scenario, seed, runs_dir):
+def run_arena(scenario, seed, runs_dir, in_process=True):
     """One seed of one line in the arena: (rows by robot, robot-robot and robot-obstacle contacts, min
     separation [mm], [(t_s, shape)] switches, truth hash)."""
     import runlib
-    run_dir, s = runlib.measured_run(scenario, "--seed", str(seed), runs_dir=runs_dir)
+    run_dir, s = runlib.measured_run(scenario, "--seed", str(seed), runs_dir=runs_dir, in_process=in_process)
     rows = arena_rows(os.path.join(run_dir, "bus.lcmlog"))
     v = s["validator"]
     err = open(os.path.join(run_dir, "stderr.txt")).read()
@@ -242,18 +228,25 @@ def report_arena(label, per_seed, seeds, bound=False):
     return missed
 
 
-def arena(a):
-    """make exp-000: every line of ARENA_LINES in the arena; the paper's line and our last (best) line over
-    --seeds, the others over --side-seeds."""
+KINEMATIC = "physics: {engine: kinematic, step_ms: 1}   # exp_000.py kin: the arena's kinematic engine\n"
+
+
+def arena(a, kinematic=False):
+    """make exp-000: every line of ARENA_LINES in the arena (kinematic: on its kinematic engine, make
+    exp-000-kin); the paper's line and our last (best) line over --seeds, the others over --side-seeds."""
     sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     import runlib
     import lcmlog
     lcmlog.types()                        # load the generated types once, before the threads read logs
     stamp = datetime.datetime.now().strftime("%Y%m%d-%H%M%S")
-    out = os.path.join(ROOT, "build", "exp000", stamp)
+    out = os.path.join(ROOT, "build", "exp000-kin" if kinematic else "exp000", stamp)
     os.makedirs(out, exist_ok=True)
     text = open(SCENARIO).read()
-    print("S000-1 in the arena (ODE, each robot's firmware, lockstep LCM); paper figures in ()")
+    if kinematic:
+        text = text.replace("\nstatus_period_ms:", "\n" + KINEMATIC + "status_period_ms:", 1)
+    print("S000-1 in the arena (%s, each robot's firmware, %s); paper figures in ()"
+          % ("kinematic engine: ideal unicycles" if kinematic else "ODE",
+             "lockstep LCM" if a.bus else "one process, the lockstep's order"))
     print("metric: TRUE position against the slot from the TRUE target pose and the formation in force, at each "
           "robot's coordination events from its first sample under 10 cm (and every cycle T = 1 s, ours)")
     missed = []
@@ -265,35 +258,17 @@ def arena(a):
             f.write(variant(text, edits))
         runs = os.path.join(out, "line%d" % i)
         with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            results = list(pool.map(lambda sd: run_arena(path, sd, runs), seeds))
+            results = list(pool.map(lambda sd: run_arena(path, sd, runs, not a.bus), seeds))
         per_seed = [({rid: shares(r[0][rid]) for rid in FOLLOWERS},) + r[1:] for r in results]
         line_missed = report_arena(label, per_seed, seeds, bound=i == 0)
         if main_line:
-            plot(results[0][0], results[0][4], out, "S000-1 arena, %s, seed %d: true paths" % (label, seeds[0]),
-                 "paper000_" + ("paper" if i == 0 else "ours"))
+            plot(results[0][0], results[0][4], out, "S000-1 %s, %s, seed %d: true paths"
+                 % ("kinematic" if kinematic else "arena", label, seeds[0]),
+                 "paper000_" + ("kin_" if kinematic else "") + ("paper" if i == 0 else "ours"))
             missed = line_missed          # the bar: held by our best line, or missed
-    figures = [(n, n) for n in ("paper000_paper_paths.png", "paper000_paper_error.png",
-                                "paper000_ours_paths.png", "paper000_ours_error.png")]
+    figures = [(n, n) for n in ["paper000_%s%s_%s.png" % ("kin_" if kinematic else "", line, kind)
+                                for line in ("paper", "ours") for kind in ("paths", "error")]]
     return runlib.finish(out, missed, "000", figures)
-
-
-def report(label, per_seed, seeds):
-    """per_seed: list of (shares by robot, rr, ro, sep). Prints the block."""
-    print("%s  [%d seeds]" % (label, len(per_seed)))
-    for rid in FOLLOWERS:
-        for kind, what in (("event", "at coordination events"), ("cycle", "every cycle")):
-            s8 = [ps[0][rid][kind][0] for ps in per_seed]
-            s10 = [ps[0][rid][kind][1] for ps in per_seed]
-            ns = [ps[0][rid][kind][2] for ps in per_seed]
-            worst = min(range(len(s8)), key=lambda i: (s8[i], s10[i]))
-            paper = " (paper %.1f %%)" % PAPER[rid][0] if kind == "event" else ""
-            paper10 = " (paper %.1f %%)" % PAPER[rid][1] if kind == "event" else ""
-            print("  R%d %-22s within 8 cm: %5.1f %%%s  within 10 cm: %5.1f %%%s  [median; worst seed %d: %.1f / %.1f %%; "
-                  "n %d-%d]" % (rid, what, statistics.median(s8), paper, statistics.median(s10), paper10,
-                                seeds[worst], s8[worst], s10[worst], min(ns), max(ns)))
-    print("  collisions: %d (robot-robot %d, robot-obstacle %d, over all seeds)"
-          % (sum(ps[1] + ps[2] for ps in per_seed), sum(ps[1] for ps in per_seed), sum(ps[2] for ps in per_seed)))
-    print("  min separation: %.1f mm (between footprint discs; worst seed)" % min(ps[3] for ps in per_seed))
 
 
 def plot(rows, switches, out_dir, title, prefix="paper000"):
@@ -356,36 +331,19 @@ def plot(rows, switches, out_dir, title, prefix="paper000"):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("mode", choices=("kin", "arena"))
+    ap.add_argument("mode", choices=("kin", "arena"), help="arena: ODE (make exp-000); kin: the arena's kinematic "
+                                                           "engine (make exp-000-kin)")
     ap.add_argument("--seeds", type=int, default=20, help="seeds 1..N (default 20)")
-    ap.add_argument("--out", default=os.path.join(ROOT, "docs", "img"), help="kin: figure folder (default docs/img)")
-    ap.add_argument("--jobs", type=int, default=2, help="arena: seeds run at once (default 2)")
+    ap.add_argument("--jobs", type=int, default=2, help="seeds run at once (default 2)")
     ap.add_argument("--side-seeds", type=int, default=5,
-                    help="arena: seeds of the ablation and intermediate lines (default 5; the paper's line and "
+                    help="seeds of the ablation and intermediate lines (default 5; the paper's line and "
                          "our best run all --seeds)")
+    ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/run.py without "
+                                                       "--in-process; the same truth hashes, slower)")
     a = ap.parse_args()
-    if a.seeds < 1:
-        sys.exit("exp_000: --seeds must be >= 1")
-    seeds = list(range(1, a.seeds + 1))
-    if a.mode == "arena":
-        sys.exit(arena(a))
-    if not os.access(SIM, os.X_OK):
-        sys.exit("exp_000: %s missing: run make build" % SIM)
-    tmp = os.path.join(ROOT, "build", "exp000")
-    os.makedirs(tmp, exist_ok=True)
-    os.makedirs(a.out, exist_ok=True)
-    print("S000-1 on simple unicycles (kinematic check, ours: sim000, not the arena); paper figures in ()")
-    for label, flags in VARIANTS:
-        per_seed = []
-        for seed in seeds:
-            path = os.path.join(tmp, "seed%d%s.csv" % (seed, "".join(flags)))
-            rows, rr, ro, sep, switches = run_kin(seed, flags, path)
-            per_seed.append(({rid: shares(rows[rid]) for rid in FOLLOWERS}, rr, ro, sep))
-            if not flags and seed == seeds[0]:
-                plot(rows, switches, a.out, "S000-1 kinematic (sim000), seed %d: true paths" % seed,
-                     "paper000_kin")
-        report(label, per_seed, seeds)
-    print("figures: %s, %s" % (os.path.join(a.out, "paper000_kin_paths.png"), os.path.join(a.out, "paper000_kin_error.png")))
+    if a.seeds < 1 or a.jobs < 1:
+        sys.exit("exp_000: --seeds and --jobs must be >= 1")
+    sys.exit(arena(a, kinematic=a.mode == "kin"))
 
 
 if __name__ == "__main__":

@@ -6,8 +6,9 @@
                                           a run themselves (experiments, calibration)
 
 Always SPEED=max, --quiet, --no-plots, each run on a bus of its own (the
-launcher's default: parallel runs never meet); runs_dir defaults to
-build/test-runs.
+launcher's default: parallel runs never meet), or with in_process=True in one
+process (tools/run.py --in-process: the same truth hash, for experiments);
+runs_dir defaults to build/test-runs.
 """
 import json
 import os
@@ -19,10 +20,11 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def run_scenario(path, *args, runs_dir=None, env=None, timeout=900):
+def run_scenario(path, *args, runs_dir=None, env=None, timeout=900, in_process=False):
     runs_dir = runs_dir or os.path.join(ROOT, "build", "test-runs")
-    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), path, "--speed", "max", "--quiet",
-                        "--no-plots", "--runs-dir", runs_dir] + list(args),
+    layout = ["--in-process"] if in_process else ["--speed", "max"]
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), path, "--quiet",
+                        "--no-plots", "--runs-dir", runs_dir] + layout + list(args),
                        capture_output=True, text=True, timeout=timeout, env=dict(os.environ, **(env or {})))
     m = re.search(r"^run folder: (.*)$", p.stdout, re.M)
     run_dir = os.path.join(os.getcwd(), m.group(1)) if m else None
@@ -33,12 +35,13 @@ def run_scenario(path, *args, runs_dir=None, env=None, timeout=900):
     return p.returncode, p.stdout, p.stderr, run_dir, summary
 
 
-def measured_run(path, *args, runs_dir=None, timeout=900):
+def measured_run(path, *args, runs_dir=None, timeout=900, in_process=False):
     """Run a scenario whose outcome the caller measures itself: the arena's own
     verdict (result "failed" because a true end is off, or a wall was touched)
     is accepted, but a run that did not reach its end (a stalled participant,
     bad input, no log) is not: it exits with the launcher's message."""
-    rc, out, err, run_dir, summary = run_scenario(path, *args, runs_dir=runs_dir, timeout=timeout)
+    rc, out, err, run_dir, summary = run_scenario(path, *args, runs_dir=runs_dir, timeout=timeout,
+                                                  in_process=in_process)
     reached = summary is not None and not summary.get("stalled") and \
         summary.get("end_reason", "").startswith(("all tasks done", "duration reached"))
     if rc not in (0, 1) or not run_dir or not reached or \

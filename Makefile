@@ -137,6 +137,7 @@ help: ## list every target and variable
 	@echo "variables:"
 	@printf '  %-24s %s\n' "SCENARIO=$(SCENARIO)" "scenario file for sim" \
 	    "SPEED=$(SPEED)" "sim and replay speed: max, or a factor of real (simulated) time" \
+	    "BATCH=1" "make sim: the whole run in one process (tools/launch/run.py --in-process; as fast as it goes)" \
 	    "DURATION=<s>" "override the scenario's duration_s" \
 	    "SEED=<n>" "override the scenario's master seed" \
 	    "VIEW=1" "make sim also serves the browser viewer on 127.0.0.1:8765" \
@@ -157,8 +158,8 @@ deps: $(DEPS_STAMP) ## install missing Debian packages (apt-get; asks for sudo i
 
 build: $(DEPS_STAMP) $(HOST_BINS) ## build every host program into build/bin
 
-sim: build $(VENV)/.ok ## run SCENARIO (default scenarios/default.yaml) with SPEED, DURATION, SEED; VIEW=1 serves the browser viewer
-	@python3 tools/launch/run.py $(SCENARIO) --speed $(SPEED) \
+sim: build $(VENV)/.ok ## run SCENARIO (default scenarios/default.yaml) with SPEED, DURATION, SEED; VIEW=1 serves the browser viewer; BATCH=1 in one process
+	@python3 tools/launch/run.py $(SCENARIO) $(if $(BATCH),--in-process,--speed $(SPEED)) \
 	    $(if $(DURATION),--duration $(DURATION)) $(if $(SEED),--seed $(SEED)) $(if $(VIEW),--view)
 
 unit: $(DEPS_STAMP) $(UNIT_BINS) ## build and run the CMocka unit tests

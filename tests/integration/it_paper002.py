@@ -5,6 +5,7 @@ the truth for distances and the formation)."""
 import os
 import re
 import subprocess
+import sys
 
 from itest import ROOT, HERE, RUNS, check, run, scn  # noqa: F401
 import log002
@@ -129,7 +130,41 @@ def test_paper002_random():
           % (bad.returncode, bad.stderr.strip()))
 
 
-TESTS = [test_paper002_wedge, test_paper002_wedge_ab, test_paper002_diamond, test_paper002_random]
+def test_paper002_generator():
+    """tools/exp/exp_002.py's generator of the N-robot cases (make exp-002, make bench-scale) writes, byte for byte
+    after the first (comment) line, the scenario sim002 random --yaml writes for the same case; its CLI
+    writes a loadable file and refuses a bad --n with exit 2 naming the limits."""
+    for sub in ("exp", ""):
+        sys.path.insert(0, os.path.join(ROOT, "tools", sub))
+    import exp_002
+    sim = os.path.join(ROOT, "build", "bin", "sim002")
+    os.makedirs(RUNS, exist_ok=True)
+    ref = os.path.join(RUNS, "generator_sim002.yaml")
+    for n, seed, shape, guard, radio in ((5, 3, "diamond", True, 10), (10, 4, "wedge", False, 10),
+                                         (20, 7, "diamond", False, 1), (50, 1, "diamond", True, 1),
+                                         (64, 2, "wedge", True, 10)):
+        subprocess.run([sim, "random", "--n", str(n), "--seed", str(seed), "--shape", shape, "--quiet", "--yaml", ref,
+                        "--tick-ms", "1", "--radio-ms", str(radio), "--duration", "5"] + (["--guard"] if guard else []),
+                       capture_output=True, text=True)
+        want = open(ref).read().split("\n", 1)[1]
+        got = exp_002.scenario_text(n, seed, shape, guard, tick_ms=1, radio_ms=radio, duration_s=5).split("\n", 1)[1]
+        check(got == want, "N = %d, seed %d, %s, guard %s, radio %d ms: the same file as sim002's (%d bytes)"
+              % (n, seed, shape, guard, radio, len(want)))
+    out = os.path.join(RUNS, "generator_cli.yaml")
+    script = os.path.join(os.path.dirname(exp_002.__file__), "exp_002.py")
+    p = subprocess.run([sys.executable, script, "scenario", "--n", "8", "--seed", "5", "--out", out],
+                       capture_output=True, text=True)
+    chk = subprocess.run([os.path.join(ROOT, "build", "bin", "scenario-check"), out], capture_output=True, text=True)
+    check(p.returncode == 0 and chk.returncode == 0, "exp_002.py scenario writes a file the loader takes (exit %d, %d) %s"
+          % (p.returncode, chk.returncode, chk.stderr.strip()[-200:]))
+    p = subprocess.run([sys.executable, script, "scenario", "--n", "99", "--seed", "1", "--out", out],
+                       capture_output=True, text=True)
+    check(p.returncode == 2 and "--n 2..64" in p.stderr, "--n 99 refused: exit %d, %s"
+          % (p.returncode, p.stderr.strip()[-120:]))
+
+
+TESTS = [test_paper002_wedge, test_paper002_wedge_ab, test_paper002_diamond, test_paper002_random,
+         test_paper002_generator]
 
 if __name__ == "__main__":
     print("usage: it_paper002 is a module of tests/integration/run_all.py: "

@@ -18,6 +18,16 @@ line, the same with one echo process for all robots). One line per N:
 
     robots  50  one-process  23.1x  process-per-robot  10.4x  bare-protocol  38.0x  physics 41 %  protocol 35 %
 
+and, with the same scenario, the in-process batch mode (build/bin/batch: the
+arena, the robots' firmware and the command center in one process, no bus;
+the same truth hash) as "in-process", with its CPU factor (simulated time
+over the CPU time it used, which a loaded machine changes less than the
+wall time). Then issue 26's two batch goals, each beside its figure: the
+50-robot paper 002 run (tools/exp/exp_002.py's generator, N = 50, seed 1, 1 ms
+tick, 1 ms radio) in one process and over LCM, and the largest kinematic
+run the robot ids allow (200 robots: ids are 8-bit and SCN_MAX_ROBOTS is
+200, so the goal's 1000 cannot be run) with its cost per robot-step.
+
 physics and protocol: shares of the one-process run's wall time per tick
 (summary.json time_per_tick_us: physics, publish_and_wait_for_acks); a
 second line gives the CPU each process of that run used per tick (user +
@@ -33,6 +43,8 @@ import argparse
 import json
 import math
 import os
+import re
+import resource
 import signal
 import subprocess
 import sys
@@ -129,6 +141,60 @@ def bare_run(path, ids, duration, per=1):
     return json.loads(arena.stdout), None
 
 
+def batch_run(path, duration):
+    """The scenario in one process (build/bin/batch, no log): its summary.json with cpu_s (user + system
+    time of the run) and cpu_factor (simulated s per CPU s), or None with why."""
+    out = os.path.join(OUT, "batch-summary-%d.json" % os.getpid())
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    p = subprocess.run([os.path.join(BIN, "batch"), "--scenario", path, "--duration", str(duration), "--summary", out,
+                        "--quiet"], capture_output=True, text=True, timeout=3600)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode not in (0, 1) or not os.path.exists(out):
+        return None, "exit %d: %s" % (p.returncode, p.stderr.strip()[-200:])
+    with open(out) as f:
+        s = json.load(f)
+    os.unlink(out)
+    s["cpu_s"] = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    s["cpu_factor"] = s["sim_time_s"] / s["cpu_s"] if s["cpu_s"] > 0 else None
+    return s, None
+
+
+def goals(a):
+    """Issue 26's batch goals, each figure beside its goal."""
+    sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
+    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    import exp_002
+    os.makedirs(OUT, exist_ok=True)
+    dur = a.goal_duration
+    path = os.path.join(OUT, "paper002_n50_s1_r1.yaml")
+    with open(path, "w") as f:
+        f.write(exp_002.scenario_text(50, 1, "diamond", True, tick_ms=1, radio_ms=1))
+    b, why = batch_run(path, dur)
+    bus, why_bus = full_run(path, 0, dur) if not a.no_bus_goal else (None, "skipped (--no-bus-goal)")
+    print("goal: paper 002, 50 robots, 1 ms tick, 1 ms radio, %g s: in one process %s (CPU %s, %.0f us of CPU a tick) "
+          "[goal >= 100x]; over LCM, the robots in one process %s [goal >= 10x]%s"
+          % (dur, fmt(b and b["realtime_factor"]).strip(), fmt(b and b["cpu_factor"]).strip(),
+             1e6 * b["cpu_s"] / b["ticks"] if b else 0, fmt(bus and bus["realtime_factor"]).strip(),
+             "" if b and bus else "  (%s)" % (why or why_bus)), flush=True)
+    n = 200
+    text = open(grid_scenario(n, name="kin%d" % n, goal="duration", duration_s=dur)).read()
+    text = re.sub(r", substep_ms: [0-9.]+", "", text) + "physics: {engine: kinematic, step_ms: 1}\n"
+    path = os.path.join(OUT, "kin%d.yaml" % n)
+    with open(path, "w") as f:
+        f.write(text)
+    k, why = batch_run(path, dur)
+    per_step = 1e6 * k["cpu_s"] / k["ticks"] / n if k else 0   # CPU: what the machine's load changes least
+    print("goal: %d robots on the kinematic engine (10 ms tick, 1 ms steps), %g s: in one process %s (CPU %s), "
+          "%.2f us of CPU a robot-step [goal: 1000 robots >= 10x, i.e. <= 1 us a robot-step; ids are 8-bit and "
+          "SCN_MAX_ROBOTS %d, so 1000 cannot run; Kilombo: 1000 Kilobots at 100x]%s"
+          % (n, dur, fmt(k and k["realtime_factor"]).strip(), fmt(k and k["cpu_factor"]).strip(), per_step,
+             n, "" if k else "  (%s)" % why), flush=True)
+    return {"paper002_n50": {"batch": b and b["realtime_factor"], "batch_cpu": b and b["cpu_factor"],
+                             "bus": bus and bus["realtime_factor"]},
+            "kin200": {"batch": k and k["realtime_factor"], "batch_cpu": k and k["cpu_factor"],
+                       "us_per_robot_step": per_step}}
+
+
 def best(runs, key):
     got = [r[key] for r in runs if r]
     return max(got) if got else None
@@ -143,7 +209,8 @@ def plot(rows, png, substep_ms):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for key, label, style in (("one", "one process for all robots", "o-"),
+    for key, label, style in (("batch", "in-process batch mode (no bus)", "D-"),
+                              ("one", "one process for all robots", "o-"),
                               ("per", "a process per robot", "s-"),
                               ("bare", "bare protocol, N echo processes (no physics)", "^--"),
                               ("bare1", "bare protocol, one echo process", "v:")):
@@ -174,6 +241,10 @@ def main():
     ap.add_argument("--no-plot", action="store_true", help="do not write scale.png")
     ap.add_argument("--png", default=None,
                     help="figure path (default runs/<time>-bench-scale/scale.png; docs/img/scale.png with DOCS_IMG=1)")
+    ap.add_argument("--goal-duration", type=float, default=10.0,
+                    help="simulated seconds of each goal run (default 10)")
+    ap.add_argument("--no-goals", action="store_true", help="skip issue 26's goal runs")
+    ap.add_argument("--no-bus-goal", action="store_true", help="skip the 50-robot paper 002 run over LCM")
     a = ap.parse_args()
     try:
         ns = [int(x) for x in a.robots.split(",")]
@@ -191,17 +262,20 @@ def main():
         path = grid_scenario(n, substep_ms=a.substep_ms)
         row = {"n": n, "load": load()}
         one = [full_run(path, 0, a.duration) for _ in range(a.repeat)]
+        batch = [batch_run(path, a.duration) for _ in range(a.repeat)]
         per = ([full_run(path, 1, a.duration) for _ in range(a.repeat)]
                if n <= a.one_process_only_above else [])
         bare = ([bare_run(path, range(1, n + 1), a.duration) for _ in range(a.repeat)]
                 if n <= a.one_process_only_above else [])
         bare1 = [bare_run(path, range(1, n + 1), a.duration, per=0) for _ in range(a.repeat)]
-        for label, runs in (("one-process", one), ("process-per-robot", per), ("bare", bare),
+        for label, runs in (("in-process", batch), ("one-process", one), ("process-per-robot", per), ("bare", bare),
                             ("bare, one echo process", bare1)):
             for r, why in runs:
                 if r is None:
                     print("  robots %d %s: failed: %s" % (n, label, why), flush=True)
         row["one"] = best([r for r, _ in one], "realtime_factor")
+        row["batch"] = best([r for r, _ in batch], "realtime_factor")
+        row["batch_cpu"] = best([r for r, _ in batch], "cpu_factor")
         row["per"] = best([r for r, _ in per], "realtime_factor")
         row["bare"] = best([r for r, _ in bare], "realtime_factor")
         row["bare1"] = best([r for r, _ in bare1], "realtime_factor")
@@ -214,17 +288,18 @@ def main():
             row["tick_us"] = t
             row["cpu_us"] = fastest.get("cpu_us_per_tick_by_process", {})
         rows.append(row)
-        print("robots %4d  one-process %s  process-per-robot %s  bare-protocol %s%s  "
+        print("robots %4d  in-process %s (CPU %s)  one-process %s  process-per-robot %s  bare-protocol %s%s  "
               "(bare, one echo process %s)" % (
-                  n, fmt(row["one"]), fmt(row["per"]) if n <= a.one_process_only_above else "      -",
+                  n, fmt(row["batch"]), fmt(row["batch_cpu"]).strip(), fmt(row["one"]), fmt(row["per"]) if n <= a.one_process_only_above else "      -",
                   fmt(row["bare"]) if n <= a.one_process_only_above else "      -", shares, fmt(row["bare1"]).strip()), flush=True)
         cpu = row.get("cpu_us", {})
         if cpu:
             print("             one-process CPU us/tick: %s" % "  ".join(
                 "%s %.0f" % (k, cpu[k]) for k in ("arena", "robots", "cc", "lcm-logger") if k in cpu), flush=True)
+    extra = goals(a) if not a.no_goals else {}
     print("bench-scale: %.0f s wall, load %s at the end" % (time.monotonic() - t_start, load()))
     with open(os.path.join(OUT, "scale.json"), "w") as f:
-        json.dump(rows, f, indent=1)
+        json.dump({"rows": rows, "goals": extra}, f, indent=1)
     if not a.no_plot:
         if a.png is None:
             import datetime

@@ -16,7 +16,7 @@ field's guard, heading correction between tag fixes).
 The arena mode runs each line's scenario (S000-1 as written, or with the
 section switched that the line names: no rfid, formation.self_assessment,
 repulsion false, our extensions on) through the launcher, in one process
-(tools/run.py --in-process; --bus: the processes on LCM, the same truth
+(tools/launch/run.py --in-process; --bus: the processes on LCM, the same truth
 hashes), J seeds at once (default 2), reads each run's bus log (the truth of SIM_TICK,
 the FORMATION_CMD decisions, the robots' statuses for the coordination
 events) and the validator's contacts and separation (summary.json), and
@@ -338,7 +338,7 @@ def main():
     ap.add_argument("--side-seeds", type=int, default=5,
                     help="seeds of the ablation and intermediate lines (default 5; the paper's line and "
                          "our best run all --seeds)")
-    ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/run.py without "
+    ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/launch/run.py without "
                                                        "--in-process; the same truth hashes, slower)")
     a = ap.parse_args()
     if a.seeds < 1 or a.jobs < 1:

@@ -271,7 +271,10 @@ def main():
     ap.add_argument("--out", default=None, help="run folder (default runs/<time>-exp-004)")
     ap.add_argument("--arena", action="store_true", help="the default: the lockstep ODE arena")
     ap.add_argument("--kinematic", action="store_true", help="sim-lf instead (kinematic unicycles)")
+    ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/launch/run.py without --in-process; the same truth hashes, slower)")
     a = ap.parse_args()
+    import runlib  # noqa: E402
+    runlib.IN_PROCESS = not a.bus   # in one process (tools/launch/run.py --in-process) unless --bus
     if not os.access(SIM, os.X_OK):
         sys.exit("exp_004: %s missing: run make build" % SIM)
     out = a.out or os.path.join(ROOT, "runs", datetime.datetime.now().strftime("%Y%m%d-%H%M%S") + "-exp-004")

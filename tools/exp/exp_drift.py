@@ -91,7 +91,10 @@ def main():
     ap.add_argument("--seeds", default="3,1,2,4,5,6,7,8", help="comma list; the first is plotted")
     ap.add_argument("--out", help="output folder (default runs/exp-drift-<time>)")
     ap.add_argument("--calibration", help="a file tools/exp/calibrate.py wrote (default: calibrate first)")
+    ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/launch/run.py without --in-process; the same truth hashes, slower)")
     a = ap.parse_args()
+    import runlib  # noqa: E402
+    runlib.IN_PROCESS = not a.bus   # in one process (tools/launch/run.py --in-process) unless --bus
     seeds = [int(s) for s in a.seeds.split(",")]
     out = a.out or os.path.join(ROOT, "runs", "exp-drift-" + datetime.datetime.now().strftime("%Y%m%d-%H%M%S"))
     runs_dir = os.path.join(out, "runs")

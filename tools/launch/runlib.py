@@ -7,7 +7,7 @@
 
 Always SPEED=max, --quiet, --no-plots, each run on a bus of its own (the
 launcher's default: parallel runs never meet), or with in_process=True in one
-process (tools/run.py --in-process: the same truth hash, for experiments);
+process (tools/launch/run.py --in-process: the same truth hash, for experiments);
 runs_dir defaults to build/test-runs.
 """
 import json
@@ -20,7 +20,11 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def run_scenario(path, *args, runs_dir=None, env=None, timeout=900, in_process=False):
+IN_PROCESS = False   # the default of in_process: experiments set it (tests keep the processes)
+
+
+def run_scenario(path, *args, runs_dir=None, env=None, timeout=900, in_process=None):
+    in_process = IN_PROCESS if in_process is None else in_process
     runs_dir = runs_dir or os.path.join(ROOT, "build", "test-runs")
     layout = ["--in-process"] if in_process else ["--speed", "max"]
     p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), path, "--quiet",
@@ -35,7 +39,7 @@ def run_scenario(path, *args, runs_dir=None, env=None, timeout=900, in_process=F
     return p.returncode, p.stdout, p.stderr, run_dir, summary
 
 
-def measured_run(path, *args, runs_dir=None, timeout=900, in_process=False):
+def measured_run(path, *args, runs_dir=None, timeout=900, in_process=None):
     """Run a scenario whose outcome the caller measures itself: the arena's own
     verdict (result "failed" because a true end is off, or a wall was touched)
     is accepted, but a run that did not reach its end (a stalled participant,

@@ -134,8 +134,7 @@ def test_paper002_generator():
     """tools/exp/exp_002.py's generator of the N-robot cases (make exp-002, make bench-scale) writes, byte for byte
     after the first (comment) line, the scenario sim002 random --yaml writes for the same case; its CLI
     writes a loadable file and refuses a bad --n with exit 2 naming the limits."""
-    for sub in ("exp", ""):
-        sys.path.insert(0, os.path.join(ROOT, "tools", sub))
+    sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
     import exp_002
     sim = os.path.join(ROOT, "build", "bin", "sim002")
     os.makedirs(RUNS, exist_ok=True)

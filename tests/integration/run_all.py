@@ -1044,7 +1044,7 @@ def test_docs_stand_alone():
 def test_paper000_kinematic():
     """Paper 000's coord loop (issue 10) on the arena's kinematic engine (make exp-000-kin: the walls and O1 as
     its static obstacles), in one process: S000-1's switches, tracking, determinism, the bus's truth hash."""
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
+    sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
     import exp_000
     path = os.path.join(RUNS, "paper000_kinematic.yaml")
     with open(exp_000.SCENARIO) as f, open(path, "w") as g:

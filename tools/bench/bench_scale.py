@@ -162,7 +162,6 @@ def batch_run(path, duration):
 def goals(a):
     """Issue 26's batch goals, each figure beside its goal."""
     sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
-    sys.path.insert(0, os.path.join(ROOT, "tools"))
     import exp_002
     os.makedirs(OUT, exist_ok=True)
     dur = a.goal_duration

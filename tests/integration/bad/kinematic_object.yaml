@@ -1,4 +1,4 @@
-# expect: :7: objects: needs the ODE engine (physics: {engine: ode}); the kinematic one has none
+# expect: :8: objects: needs the ODE engine (physics: {engine: ode}); the kinematic one has none
 name: bad
 seed: 1
 duration_s: 10

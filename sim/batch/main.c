@@ -21,9 +21,13 @@
  * writes; make replay, export and the viewer read it), stamped with the
  * simulated time.
  *
+ * SIGINT or SIGTERM ends the run after the tick in progress: summary.json
+ * says interrupted, exit 130.
+ *
  * Exit status: 0 run ok, 1 run failed, 2 bad arguments or a scenario it
- * cannot run, 10 a firmware fault (the run is also failed).
+ * cannot run, 10 a firmware fault (the run is also failed), 130 interrupted.
  */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -47,7 +51,12 @@ static const char USAGE[] =
     "  --check           only say whether the scenario can run in one process (exit 0 or 2)\n"
     "  --quiet           no progress output\n"
     "Refused (exit 2, naming it): a robot on its AVR image (firmware:), the camera (camera:).\n"
-    "Exit status: 0 run ok, 1 run failed, 2 bad arguments or scenario, 10 a firmware fault.\n";
+    "SIGINT or SIGTERM ends the run after the current tick (summary: interrupted).\n"
+    "Exit status: 0 run ok, 1 run failed, 2 bad arguments or scenario, 10 a firmware fault,\n"
+    "130 interrupted.\n";
+
+static volatile sig_atomic_t interrupted;
+static void on_signal(int sig) { (void)sig; interrupted = 1; }
 
 /* 0 if every part of s runs in this process, else 2 with why on stderr. */
 static int refuse(const scenario_t *s)
@@ -126,8 +135,10 @@ int main(int argc, char **argv)
     }
     cc_progress_init(&c);
 
+    signal(SIGINT, on_signal);
+    signal(SIGTERM, on_signal);
     int fault = 0;
-    while (arena_begin_tick() == 0) {   /* SIM_TICK k went to the robots and the command center */
+    while (!interrupted && arena_begin_tick() == 0) {   /* SIM_TICK k went to the robots and the command center */
         if (hal_host_poll_tick() == 0 && (fault = robots_host_step(robots, scn.n_robots)) != 0) {
             char why[96];
             snprintf(why, sizeof why, "%s: firmware stopped with error %d", name, fault);
@@ -144,7 +155,7 @@ int main(int argc, char **argv)
         if (arena_end_tick())
             break;
     }
-    rc = arena_finish(0, cli.summary, cli.quiet);   /* SIM_TICK -1: the others see the end */
+    rc = arena_finish(interrupted, cli.summary, cli.quiet);   /* SIM_TICK -1: the others see the end */
     if (participant_take(&c.part) == 0)
         cc_progress_end(&c);
     bus_bad_print_totals("batch", stderr);

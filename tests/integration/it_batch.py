@@ -2,8 +2,12 @@
 verdict and summary as the processes on a real LCM bus, its log read by the log tools, and what it
 cannot run refused before it starts."""
 import csv
+import json
 import os
+import re
+import signal
 import subprocess
+import time
 
 from itest import ROOT, check, run, scn
 import lcmlog
@@ -86,8 +90,30 @@ def test_batch_refuses():
           "build/bin/batch refuses it itself: exit %d, %s" % (p.returncode, p.stderr.strip()[-160:]))
 
 
-TESTS = [test_batch_same_hash, test_batch_log, test_batch_refuses]
+def test_batch_interrupted():
+    """Ctrl-C (SIGINT to the launcher) ends a run in one process after the tick in progress: exit 130, a
+    summary.json that says interrupted at a simulated time short of the duration, the log readable."""
+    runs = os.path.join(ROOT, "build", "test-runs")
+    p = subprocess.Popen(["python3", os.path.join(ROOT, "tools", "launch", "run.py"),
+                          os.path.join(ROOT, "scenarios", "default.yaml"), "--in-process", "--duration", "3000",
+                          "--quiet", "--no-plots", "--runs-dir", runs], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         text=True)
+    time.sleep(4.0)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=60)
+    m = re.search(r"^run folder: (.*)$", out, re.M)
+    s = json.load(open(os.path.join(os.getcwd(), m.group(1), "summary.json"))) if m else {}
+    check(p.returncode == 130, "exit 130 (%d) %s" % (p.returncode, err.strip()[-200:]))
+    check(s.get("result") == "interrupted" and 0 < (s.get("sim_time_s") or 0) < 3000,
+          "summary.json: %s at %s s of 3000 (%s)" % (s.get("result"), s.get("sim_time_s"), s.get("written_by", "the arena")))
+    if m:
+        counts = lcmlog.channel_counts(os.path.join(os.getcwd(), m.group(1), "bus.lcmlog"))
+        check(counts.get("SIM_TICK", 0) == (s.get("ticks") or 0) + 1, "the log holds every tick and the end: %s SIM_TICK "
+              "for %s ticks" % (counts.get("SIM_TICK"), s.get("ticks")))
+
+
+TESTS = [test_batch_same_hash, test_batch_log, test_batch_refuses, test_batch_interrupted]
 
 if __name__ == "__main__":
     print("usage: it_batch is a module of tests/integration/run_all.py: run_all.py batch_same_hash batch_log "
-          "batch_refuses")
+          "batch_refuses batch_interrupted")

@@ -516,16 +516,16 @@ def run_in_process(a, info, run_dir, scn):
     failure, code, interrupted = None, 0, []
     with open(os.path.join(run_dir, "stderr.txt"), "w") as stderr_log:
         procs = Procs(stderr_log)
-        try:
-            p = procs.start("batch", argv, env=env)
-            rc = p.wait()
-        except KeyboardInterrupt:
-            interrupted.append(signal.SIGINT)
-            procs.kill_all()
-            rc = 130
+        def on_signal(sig, frame):   # the batch runner ends the tick, writes summary.json (interrupted)
+            interrupted.append(sig)
+            procs.signal_all(signal.SIGTERM)
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT):
+            signal.signal(sig, on_signal)
+        p = procs.start("batch", argv, env=env)
+        rc = p.wait()
         procs.flush_stderr()
     if rc == 130 or interrupted:
-        failure, code = "interrupted (SIGINT)", 130
+        failure, code = "interrupted (%s)" % signal.Signals(interrupted[0] if interrupted else signal.SIGINT).name, 130
         print("run: %s" % failure, file=sys.stderr)
     elif rc in (0, 1, 10):      # the arena's own verdict is in summary.json (10: a firmware fault, failed)
         code = 0 if rc == 0 else 1

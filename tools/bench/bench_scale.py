@@ -58,6 +58,7 @@ ROOT = launcher.ROOT
 BIN = launcher.BIN
 OUT = os.path.join(ROOT, "build", "bench-runs", "scale")
 GRID_MM = 600      # start poses on a 600 mm grid
+ODE_GOALS = {20: 50, 50: 20, 200: 5}   # issue 26: ODE robots in one process, x real time
 SIDE_MM = 300      # each robot drives 300 mm squares
 
 
@@ -287,9 +288,12 @@ def main():
             row["tick_us"] = t
             row["cpu_us"] = fastest.get("cpu_us_per_tick_by_process", {})
         rows.append(row)
-        print("robots %4d  in-process %s (CPU %s)  one-process %s  process-per-robot %s  bare-protocol %s%s  "
+        goal = ODE_GOALS.get(n)
+        print("robots %4d  in-process %s (CPU %s)  one-process %s%s  process-per-robot %s  bare-protocol %s%s  "
               "(bare, one echo process %s)" % (
-                  n, fmt(row["batch"]), fmt(row["batch_cpu"]).strip(), fmt(row["one"]), fmt(row["per"]) if n <= a.one_process_only_above else "      -",
+                  n, fmt(row["batch"]), fmt(row["batch_cpu"]).strip(), fmt(row["one"]),
+                  " [ODE goal >= %dx]" % goal if goal else "",
+                  fmt(row["per"]) if n <= a.one_process_only_above else "      -",
                   fmt(row["bare"]) if n <= a.one_process_only_above else "      -", shares, fmt(row["bare1"]).strip()), flush=True)
         cpu = row.get("cpu_us", {})
         if cpu:

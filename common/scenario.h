@@ -15,6 +15,7 @@
 #ifndef SCENARIO_H
 #define SCENARIO_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "grid.h"
@@ -76,6 +77,11 @@ typedef struct {
      * ESP8266 relay (build/bin/relay) and the run's Mosquitto broker to
      * build/bin/mqtt-bridge (docs/mqtt.md); an AVR robot only */
     int link;
+    /* modes: the controller modes its image is built with (an AVR robot
+     * only; make firmware ROBOT_MODES=, docs/modes.md), bit (1 << MODE_ID_*)
+     * of firmware/core/modes/mode_table.h; absent: the chip's default list
+     * (mk/avr.mk: formation beyond 16 KB of flash, none on a 16 KB chip) */
+    unsigned modes;
     int n_tasks;
     scn_task_t tasks[SCN_MAX_TASKS];
 } scn_robot_t;
@@ -134,6 +140,10 @@ int scenario_load_noting(scenario_t *s, const char *path, char *err, int err_len
  * scenarios/models/p3dx.yaml: a robot profile) into m, over the default
  * robot. 0, or -1 with "file:line: field: what is wrong" in err. */
 int scenario_load_model(scn_robot_model_t *m, const char *path, char *err, int err_len);
+
+/* The names of the modes in modes (bit 1 << MODE_ID_*, scn_robot_t.modes),
+ * comma-separated in mode_table.h's order ("formation,lf"; "" for none). */
+void scenario_mode_names(unsigned modes, char *out, size_t len);
 
 /* Index of robot id in s->robots, or -1. */
 int scenario_robot_index(const scenario_t *s, int id);

@@ -15,6 +15,7 @@
 
 #include "board.h"
 #include "grid.h"
+#include "robot.h"   /* ROBOT_MAX_RANGES, then modes/mode_table.h: the modes' names and ids */
 #include "robot_profile.h"
 #include "yamlcheck.h"
 
@@ -236,6 +237,62 @@ static int check_grid_tasks(yc_t *L, const scenario_t *s, const scn_robot_t *r, 
     return 0;
 }
 
+/* Every controller mode of firmware/core/modes/ (mode_table.h: the host
+ * build holds them all), by name and MODE_ID_* */
+static const struct { const char *name; unsigned id; } scn_modes[] = {
+#define SCN_X_MODE(name, id) { #name, id },
+    MODE_TABLE(SCN_X_MODE)
+#undef SCN_X_MODE
+};
+#define SCN_N_MODES ((int)(sizeof scn_modes / sizeof scn_modes[0]))
+
+void scenario_mode_names(unsigned modes, char *out, size_t len)
+{
+    size_t at = 0;
+    out[0] = 0;
+    for (int k = 0; k < SCN_N_MODES; k++)
+        if (modes & (1u << scn_modes[k].id))
+            at += (size_t)snprintf(out + at, at < len ? len - at : 0, "%s%s", at ? "," : "", scn_modes[k].name);
+}
+
+/* modes: [formation, lf] of an AVR robot: the modes its image is built
+ * with (ROBOT_MODES=); absent, the chip's default list of mk/avr.mk
+ * (AVR_DEFAULT_MODES_*: formation on a chip beyond 16 KB, none on one of
+ * 16 KB). A host robot holds every mode. */
+static int load_robot_modes(yc_t *L, const yaml_node_t *rn, const char *path, scn_robot_t *r)
+{
+    yaml_node_t *n;
+    char fp[YC_PATH_LEN], names[128];
+    yc_join(fp, path, "modes");
+    if (yc_get_node(L, rn, path, "modes", 0, YAML_SEQUENCE_NODE, &n))
+        return -1;
+    if (!r->firmware[0]) {
+        r->modes = 0;
+        for (int k = 0; k < SCN_N_MODES; k++)
+            r->modes |= 1u << scn_modes[k].id;
+        return n ? yc_fail(L, n, fp, "modes without firmware or board: a host robot holds every mode") : 0;
+    }
+    if (!n) {
+        const avr_chip_t *c = avr_chip_find(r->firmware);
+        r->modes = c && c->flash_b > 16384 ? 1u << MODE_ID_FORMATION : 0u;
+        return 0;
+    }
+    r->modes = 0;
+    scenario_mode_names(~0u, names, sizeof names);
+    for (yaml_node_item_t *it = n->data.sequence.items.start; it < n->data.sequence.items.top; it++) {
+        yaml_node_t *m = yaml_document_get_node(L->doc, *it);
+        const char *v = yc_scalar(m);
+        int k = 0;
+        while (v && k < SCN_N_MODES && strcmp(v, scn_modes[k].name) != 0)
+            k++;
+        if (!v || k == SCN_N_MODES)
+            return yc_fail(L, m, fp, "'%s' is not a controller mode (firmware/core/modes/mode_<name>.c: %s)",
+                           v ? v : yc_node_kind(m), names);
+        r->modes |= 1u << scn_modes[k].id;
+    }
+    return 0;
+}
+
 /* firmware: a chip of boards/chips.h, board: a board of boards/ (the
  * registry, common/board.h); either names the other: a board alone runs on
  * its chip, a chip alone on its row's default board. link: direct | mqtt
@@ -285,12 +342,13 @@ static int load_robot_firmware(yc_t *L, const yaml_node_t *rn, const char *path,
     r->link = strcmp(link, "mqtt") == 0 ? SCN_LINK_MQTT : SCN_LINK_DIRECT;
     if (r->link == SCN_LINK_MQTT && !r->firmware[0])
         return yc_fail(L, node[2], path, "link: mqtt without firmware or board: the relay carries an AVR's UART");
-    return 0;
+    return load_robot_modes(L, rn, path, r);
 }
 
 static int load_robot(yc_t *L, const yaml_node_t *rn, const char *path, scenario_t *s, scn_robot_t *r)
 {
-    static const char *const keys[] = { "id", "start", "tasks", "tasks_repeat", "firmware", "board", "link", NULL };
+    static const char *const keys[] = { "id", "start", "tasks", "tasks_repeat", "firmware", "board", "link", "modes",
+                                        NULL };
     static const char *const start_keys[] = { "x_mm", "y_mm", "theta_deg", NULL };
     if (rn->type != YAML_MAPPING_NODE)
         return yc_fail(L, rn, path, "expected a mapping, got %s", yc_node_kind(rn));
@@ -399,24 +457,54 @@ static int load_physics(yc_t *L, const yaml_node_t *root, scenario_t *s)
 
 /* A robot on a real image (firmware:) is built from this scenario's
  * robot_model and calibration (tools/launch/run.py: make firmware PROFILE=, the
- * header robot-profile writes, firmware/core/robot_profile.h), so its
- * geometry, encoders and motor are the scenario's. What an AVR image
- * cannot carry is refused here, naming the field, rather than run as a
- * robot other than the scenario says: the AVR HAL reads no RFID tag and no
- * range sensor (firmware/port/avr/hal_avr.c), its images carry neither
- * the leader-follower mode nor paper 002's (mk/avr.mk), and a 16 KB chip's
- * image not paper 000's formation mode either. */
+ * header robot-profile writes, firmware/core/robot_profile.h) and with its
+ * robots[i].modes (ROBOT_MODES=), so its geometry, encoders and motor are
+ * the scenario's. A section that asks the robot for a controller mode its
+ * image is not built with (formation: its target and followers,
+ * leader_follower: its leader and followers, init002: every robot) is
+ * refused naming the robot and the mode. What an AVR image cannot carry
+ * is refused too, naming the field, rather than run as a robot other than
+ * the scenario says: the AVR HAL reads no RFID tag and no range sensor
+ * (firmware/port/avr/hal_avr.c), its image takes no leader-follower or
+ * paper 002 configuration from the scenario (firmware/port/avr/main_avr.c),
+ * and a 16 KB chip's image cannot hold paper 000's formation mode. */
 static int check_avr_robots(yc_t *L, const yaml_node_t *root, const scenario_t *s)
 {
+    yaml_node_t *robots = yc_map_get(L, root, "robots");
     for (int i = 0; i < s->n_robots; i++) {
         const scn_robot_t *r = &s->robots[i];
         if (!r->firmware[0])
             continue;
         const avr_chip_t *c = avr_chip_find(r->firmware);
         yaml_node_t *m = yc_map_get(L, root, "robot_model");
+        yaml_node_t *rn = yaml_document_get_node(L->doc, robots->data.sequence.items.start[i]);
         int in_lf = s->lf.enabled && r->id == s->lf.leader_id;
         for (int k = 0; s->lf.enabled && k < s->lf.n_followers; k++)
             in_lf |= s->lf.followers[k].id == r->id;
+        int in_formation = s->formation.enabled && (r->id == s->formation.target_id ||
+                                                    scenario_formation_slot(&s->formation, r->id) >= 0);
+        /* the modes the scenario's sections ask of this robot */
+        const struct { int asks; unsigned id; const char *section, *mode; } ask[] = {
+            { in_formation, MODE_ID_FORMATION, "formation", "formation" },
+            { in_lf, MODE_ID_LF, "leader_follower", "lf" },
+            { s->init002.enabled, MODE_ID_INIT002, "init002", "init002" },
+        };
+        char fp[YC_PATH_LEN], names[128];
+        snprintf(fp, sizeof fp, "robots[%d].modes", i);
+        scenario_mode_names(r->modes, names, sizeof names);
+        for (int k = 0; k < (int)(sizeof ask / sizeof ask[0]); k++)
+            if (ask[k].asks && !(r->modes & (1u << ask[k].id))) {
+                yaml_node_t *at = yc_map_get(L, rn, "modes");
+                char hint[96];
+                if (ask[k].id == MODE_ID_FORMATION && c && c->flash_b <= 16384)
+                    snprintf(hint, sizeof hint, "a 16 KB chip's image cannot hold it: run robot %d on a larger chip",
+                             r->id);
+                else
+                    snprintf(hint, sizeof hint, "add %s to robots[%d].modes", ask[k].mode, i);
+                return yc_fail(L, at ? at : rn, fp, "robot %d: its %s image is not built with mode %s, which %s "
+                               "asks of it (its modes: %s%s); %s", r->id, r->firmware, ask[k].mode, ask[k].section,
+                               names[0] ? names : "none", at ? "" : ", the chip's default", hint);
+            }
         const char *field = NULL, *why = NULL;
         const yaml_node_t *at = NULL;
         if (s->rfid.enabled) {
@@ -427,13 +515,13 @@ static int check_avr_robots(yc_t *L, const yaml_node_t *root, const scenario_t *
             why = "the AVR HAL reads no range sensor (firmware/port/avr/hal_avr.c)";
         } else if (in_lf) {
             field = "leader_follower", at = yc_map_get(L, root, "leader_follower");
-            why = "AVR images carry no leader-follower mode (mk/avr.mk, ROBOT_LF=0)";
+            why = "its image takes no leader-follower configuration from the scenario (firmware/port/avr/main_avr.c)";
         } else if (s->init002.enabled) {
             field = "init002", at = yc_map_get(L, root, "init002");
-            why = "AVR images carry no paper 002 mode (mk/avr.mk, ROBOT_I002=0)";
-        } else if (s->formation.enabled && c && c->flash_b <= 16384) {
-            field = "formation", at = yc_map_get(L, root, "formation");
-            why = "a 16 KB chip's image carries no formation mode (mk/avr.mk: ROBOT_COORD only beyond 16 KB)";
+            why = "its image takes no paper 002 configuration from the scenario (firmware/port/avr/main_avr.c)";
+        } else if ((r->modes & (1u << MODE_ID_FORMATION)) && c && c->flash_b <= 16384) {
+            field = fp, at = yc_map_get(L, rn, "modes");
+            why = "a 16 KB chip's image cannot hold paper 000's formation mode (docs/paper000.md, \"Memory\")";
         }
         if (field)
             return yc_fail(L, at ? at : root, field, "robot %d runs its %s image (robots[%d].firmware), but %s: "

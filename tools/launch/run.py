@@ -100,8 +100,8 @@ def scenario_info(path):
         sys.exit(2)
     info = dict(line.split("=", 1) for line in p.stdout.splitlines() if "=" in line)
     info["robots"] = [int(x) for x in info["robots"].split()]
-    # robots on their AVR image: id -> (target, board or "" for the target's default)
-    info["avr"] = {int(i): (t, b) for i, t, b in (x.split(":") for x in info.get("firmware", "").split())}
+    # robots on their AVR image: id -> (target, board, its modes: "formation,lf", "" none)
+    info["avr"] = {int(i): (t, b, m) for i, t, b, m in (x.split(":") for x in info.get("firmware", "").split())}
     info["mqtt"] = [int(x) for x in info.get("mqtt", "").split()]   # behind a relay and the broker
     return info
 
@@ -111,8 +111,8 @@ def build_avr_images(info, scenario):
     and the scenario's status and broadcast periods; returns id -> (elf, board
     header). The build prints nothing unless it fails (exit 2, its output)."""
     images = {}
-    for rid, (target, board) in sorted(info["avr"].items()):
-        args = ["make", "--no-print-directory", "-C", ROOT, "TARGET=" + target, "ROBOT_ID=%d" % rid,
+    for rid, (target, board, modes) in sorted(info["avr"].items()):
+        args = ["make", "--no-print-directory", "-C", ROOT, "TARGET=" + target, "ROBOT_ID=%d" % rid, "ROBOT_MODES=" + modes,
                 "STATUS_MS=" + info["status_period_ms"], "RADIO_MS=" + info["radio_period_ms"]]
         if info.get("grid"):   # a grid robot stands on its known start cell, in the scenario's grid
             start = {int(x.split(":")[0]): x.split(":")[1:] for x in info["starts"].split()}[rid]

@@ -39,7 +39,8 @@ int main(int argc, char **argv)
                "Validate a scenario file as the launcher does before anything starts.\n"
                "  FILE          exit 0 and print \"ok: FILE\" if it is valid\n"
                "  --info FILE   print name=, seed=, duration_s=, tick_ms=, robots=, camera=, status_period_ms=,\n"
-               "                radio_period_ms=, firmware= (id:target:board of each AVR robot), mqtt= (ids) lines\n"
+               "                radio_period_ms=, firmware= (id:target:board:modes of each AVR robot, modes\n"
+               "                comma-separated), mqtt= (ids) lines\n"
                "  --json FILE   print the world as loaded (arena, grid, tags, robots, camera) as JSON\n"
                "  --keys FILE   print each key the loader asked for or allowed while reading FILE:\n"
                "                path, key, kind, required, lo, hi, default (tab-separated; '-': none)\n"
@@ -72,9 +73,11 @@ int main(int argc, char **argv)
         printf("%s%d", i ? " " : "", s.robots[i].id);
     printf("\ncamera=%d\nstatus_period_ms=%d\nradio_period_ms=%d\nfirmware=", s.camera.enabled, s.status_period_ms,
            s.radio.enabled ? (int)lround(s.radio.period_ms) : 0);
-    for (int i = 0, first = 1; i < s.n_robots; i++)   /* id:target:board of each AVR robot */
+    for (int i = 0, first = 1; i < s.n_robots; i++)   /* id:target:board:modes of each AVR robot */
         if (s.robots[i].firmware[0]) {
-            printf("%s%d:%s:%s", first ? "" : " ", s.robots[i].id, s.robots[i].firmware, s.robots[i].board);
+            char modes[128];
+            scenario_mode_names(s.robots[i].modes, modes, sizeof modes);
+            printf("%s%d:%s:%s:%s", first ? "" : " ", s.robots[i].id, s.robots[i].firmware, s.robots[i].board, modes);
             first = 0;
         }
     printf("\nmqtt=");   /* the robots behind a relay and the broker (link: mqtt) */

@@ -7,9 +7,10 @@
 # broker -> relay -> UART, every status back. On the wall clock, like
 # --avr-serial: tools/launch/run.py scenarios/paper003_drill_mqtt.yaml --speed 1
 # (tools/log/chain_log.py RUN_DIR: command-to-motion latency, messages per topic).
+# The Drill ends in about 45 s; the verdict is taken at duration_s.
 name: paper003_drill_mqtt
 seed: 1
-duration_s: 240
+duration_s: 120
 arena: {x_mm: [0, 1390], y_mm: [0, 1390], walls: true}   # 100 mm between the grid and the walls
 grid: {cols: 7, rows: 7, cell_mm: 170, origin_mm: [100, 100]}
 faults:

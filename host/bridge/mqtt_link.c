@@ -109,6 +109,9 @@ int mqtt_link_open(mqtt_link_t *l, const char *who, const char *client_id, const
         return 3;
     }
     mosquitto_user_data_set(l->m, l);
+    /* Nagle's algorithm held a small frame behind an unacknowledged one for
+     * up to the peer's delayed ACK (40 ms on Linux): off, as the broker's */
+    mosquitto_int_option(l->m, MOSQ_OPT_TCP_NODELAY, 1);
     mosquitto_username_pw_set(l->m, name, pass);
     mosquitto_connect_callback_set(l->m, on_connect);
     mosquitto_disconnect_callback_set(l->m, on_disconnect);

@@ -7,6 +7,8 @@ import sys
 
 sys.path.insert(0, os.path.join(ROOT, "tools"))
 import grid_log  # noqa: E402
+import chain_log  # noqa: E402  (tools/log/chain_log.py)
+import lcmlog  # noqa: E402
 
 
 def check_camera_ids(name):
@@ -89,13 +91,53 @@ def test_drill_avr():
     check(sorted(steps) == ["R01", "R02", "R03"] and all(0 < int(c) < 73728 for c in steps.values()),
           "each robot's worst robot_step in cycles, under the 10 ms tick's 73728 at 7.3728 MHz: %s" % steps)
     # the robots' own count of the camera fixes they applied: their last statuses (the bug: 0 of 1498 sent)
-    import lcmlog
     last = {}
     for m in lcmlog.messages(os.path.join(run_dir, "bus.lcmlog"), channels=["STATUS_R01", "STATUS_R02", "STATUS_R03"]):
         if m.msg is not None:
             last[m.channel] = m.msg.pose_fixes
     check(len(last) == 3 and all(f >= 100 for f in last.values()),
           "each AVR robot applied >= 100 camera fixes (one a status, 100 ms): %s" % last)
+
+
+def test_drill_mqtt():
+    """S003-1's Drill over paper 003's whole Wi-Fi chain (paper003_drill_mqtt.yaml, seed 1, wall clock): cc -> LCM -> mqtt-bridge -> Mosquitto -> a relay per robot -> the UART of its ATmega16 image in simavr, and back. The object ends in the corner, zero cell conflicts and contacts; every status through the chain (10 a second, none bad), every grid command down; each robot applied at least 90 % of the camera fixes the bridge carried down; the command-to-motion latency through the chain (median, worst) printed and bounded."""
+    rc, out, err, run_dir, s = run(os.path.join(ROOT, "scenarios", "paper003_drill_mqtt.yaml"), "--speed", "1",
+                                   timeout=600)
+    check(rc == 0 and s is not None and s["result"] == "ok",
+          "the Drill over the chain exits 0 (%d) %s" % (rc, err.strip()[-400:] if rc else ""))
+    if not s:
+        return
+    check_drill_verdict(s)
+    done = re.search(r"drill: done at ([\d.]+) s: (\d+) commands", err)
+    check(done is not None, "the command center reports the Drill done: %s" % (done.group(0) if done else None))
+    topics = (s.get("mqtt") or {}).get("topics", {})
+    last = {}
+    for m in lcmlog.messages(os.path.join(run_dir, "bus.lcmlog"), channels=["STATUS_R%02d" % i for i in (1, 2, 3)]):
+        if m.msg is not None:
+            last[m.channel[-3:]] = m.msg.pose_fixes
+    want, tasks = int(s["sim_time_s"] * 10), 0
+    for rid in ("R01", "R02", "R03"):
+        t = {k: topics.get("%s/%s" % (rid, k), {}) for k in ("status", "task", "pose_fix", "heartbeat")}
+        print("    %s per topic: %s" % (rid, ", ".join("%s %s (bad %s)" % (k, v.get("messages"), v.get("bad"))
+                                                       for k, v in t.items())))
+        check(t["status"].get("messages", 0) >= want - 3 and t["status"].get("bad") == 0,
+              "%s: %s statuses up through the chain in %.1f s (want %d), %s bad"
+              % (rid, t["status"].get("messages"), s["sim_time_s"], want, t["status"].get("bad")))
+        sent = t["pose_fix"].get("messages", 0)
+        check(sent >= want * 0.8 and t["pose_fix"].get("bad") == 0 and last.get(rid, 0) >= 0.9 * sent,
+              "%s: applied %s of the %d camera fixes the bridge carried down (>= 90 %%: each for the robot's "
+              "last status; at least 8 a second, none bad)" % (rid, last.get(rid), sent))
+        tasks += t["task"].get("messages", 0) if t["task"].get("bad") == 0 else 0
+    check(done is not None and tasks >= int(done.group(2)),
+          "%d grid commands down through the chain, none bad, for the Drill's %s" % (tasks, done and done.group(2)))
+    lat = chain_log.latencies(os.path.join(run_dir, "bus.lcmlog"), [1, 2, 3])
+    every = sorted(x * 1e3 for v in lat.values() for x in v)
+    med, worst = (every[len(every) // 2], every[-1]) if every else (None, None)
+    print("    command to motion through the chain: median %s ms, worst %s ms over %d commands"
+          % (med and "%.1f" % med, worst and "%.1f" % worst, len(every)))
+    check(len(every) >= 20 and med <= 100 and worst <= 200,
+          "command to motion through the chain over %d commands (>= 20): median %s ms, worst %s ms (at most 100, 200)"
+          % (len(every), med and "%.1f" % med, worst and "%.1f" % worst))
 
 
 def test_drill_crossing():
@@ -125,7 +167,7 @@ def test_cell_conflict_counted():
           "cell conflicts counted (>= 1), the first R01 and R02: %s at %s" % (v.get("cell_conflicts"), v.get("first_cell_conflict")))
 
 
-TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_avr, test_drill_crossing, test_cell_conflict_counted]
+TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_avr, test_drill_mqtt, test_drill_crossing, test_cell_conflict_counted]
 
 if __name__ == "__main__":
     print("usage: python3 tests/integration/run_all.py NAME ... (it_paper003: paper 003's integration tests: %s)"

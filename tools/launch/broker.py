@@ -90,6 +90,7 @@ class Broker:
                     "connection_messages true\n"
                     "log_timestamp_format %%Y-%%m-%%dT%%H:%%M:%%S\n"
                     "max_packet_size 8192\n"
+                    "set_tcp_nodelay true\n"   # a frame goes out at once, not behind the last one's ACK
                     "listener %d %s\n" % (getpass.getuser(), plain, self.acl, self.log, self.port, listen))
 
     def argv(self):

@@ -9,9 +9,12 @@
  *     offsets_mm: [[f, l], ...]  # custom only: one [forward, left] per follower
  *     spacing_mm: 400            # s of line, wedge, diamond (default 400)
  *     column_spacing_mm: 300     # s_c of the column (default 300)
- *     switch:                    # A9, decided by the command center (optional)
- *       column_within_mm: 300    # -> column once a follower is this close to a wall
- *       wedge_below_y_mm: 1750   # -> wedge once the last slot's robot is below this y
+ *     switch:                    # A9 (optional)
+ *       by: robots               # robots (the paper: the follower whose condition fires decides and
+ *                                # tells the others on the radio) | command_center (ours: decided
+ *                                # centrally on the reported estimates, sent on FORMATION_CMD)
+ *       column_within_mm: 300    # -> column once a follower is this close to a wall (0..30000)
+ *       wedge_below_y_mm: 1750   # -> wedge once the last slot's robot is below this y (+-30000)
  *     cycle_ms: 1000             # T of eq 10 (default 1000)
  *     v_max_mm_s: 125            # wheel speed limit of eq 10 (default 125)
  *     self_assessment: true      # A5, eq 11 (false: ablation, k_c = 0)
@@ -23,7 +26,8 @@
  *
  * The section needs a radio section (the followers hear the target and
  * each other on it). The walls of the column switch are the obstacles of
- * kind wall (scenario_world.h).
+ * kind wall (scenario_world.h); switched by the robots, at most
+ * SCN_SWITCH_MAX_WALLS of them (the firmware's MODE_FORMATION_MAX_WALLS).
  */
 #ifndef SCENARIO_FORMATION_H
 #define SCENARIO_FORMATION_H
@@ -31,6 +35,7 @@
 #include "yamlcheck.h"
 
 #define SCN_MAX_SLOTS 8    /* = FORMATION_MAX_SLOTS (firmware/core/formation.h) */
+#define SCN_SWITCH_MAX_WALLS 4   /* = MODE_FORMATION_MAX_WALLS (firmware/core/modes/mode_formation.h) */
 
 typedef struct {
     int enabled;
@@ -42,6 +47,7 @@ typedef struct {
     double spacing_mm, column_spacing_mm;
     double column_within_mm;          /* 0 = no switch to column */
     int wedge_switch;                 /* 1: switch to wedge below wedge_below_y_mm */
+    int switch_by_cc;                 /* 1: the command center decides the switches, 0: the robots */
     double wedge_below_y_mm;
     int cycle_ms;
     double v_max_mm_s;

@@ -2,6 +2,7 @@
 #include "scenario_sections.h"
 
 #include <stdio.h>
+#include <math.h>
 #include <string.h>
 
 #include "formation.h"
@@ -53,12 +54,36 @@ static int load_offsets(yc_t *L, const yaml_node_t *n, scn_formation_t *f)
     return 0;
 }
 
+/* The robots decide the column switch on the walls they know: at most
+ * SCN_SWITCH_MAX_WALLS, each in the firmware's int16 mm */
+static int check_walls(yc_t *L, const yaml_node_t *sw, const scenario_t *s)
+{
+    int n = 0;
+    for (int i = 0; i < s->world.n_obstacles; i++) {
+        const scn_obstacle_t *o = &s->world.obstacles[i];
+        if (o->kind != SCN_OBST_WALL)
+            continue;
+        if (++n > SCN_SWITCH_MAX_WALLS)
+            return yc_fail(L, sw, "formation.switch", "the robots know at most %d walls of the road (obstacles "
+                           "of kind wall): the scenario has more (switch.by: command_center takes any)",
+                           SCN_SWITCH_MAX_WALLS);
+        if (fabs(o->x_mm) > 30000 || fabs(o->y_mm) > 30000 || o->length_mm > 30000 || o->width_mm > 30000)
+            return yc_fail(L, sw, "formation.switch", "obstacles[%d] (a wall at (%g, %g) mm) is beyond the "
+                           "robots' +-30000 mm", i, o->x_mm, o->y_mm);
+        if (fabs(sin(2.0 * o->theta_rad)) > 1e-6)
+            return yc_fail(L, sw, "formation.switch", "obstacles[%d] (a wall at (%g, %g) mm) is not along x or y: "
+                           "the robots know axis-aligned walls (switch.by: command_center takes any)",
+                           i, o->x_mm, o->y_mm);
+    }
+    return 0;
+}
+
 int scenario_load_formation(yc_t *L, const yaml_node_t *root, scenario_t *s)
 {
     static const char *const keys[] = { "target", "followers", "start", "offsets_mm", "spacing_mm",
                                         "column_spacing_mm", "switch", "cycle_ms", "v_max_mm_s",
                                         "self_assessment", "repulsion", "predict", "guard", "track", "trail", NULL };
-    static const char *const switch_keys[] = { "column_within_mm", "wedge_below_y_mm", NULL };
+    static const char *const switch_keys[] = { "by", "column_within_mm", "wedge_below_y_mm", NULL };
     scn_formation_t *f = &s->formation;
     yaml_node_t *n, *followers, *start, *offsets, *sw;
     double target, cycle;
@@ -114,15 +139,23 @@ int scenario_load_formation(yc_t *L, const yaml_node_t *root, scenario_t *s)
     if (f->cycle_ms % s->tick_ms)
         return yc_fail(L, yc_map_get(L, n, "cycle_ms"), "formation.cycle_ms",
                        "%d ms is not a multiple of tick_ms %d", f->cycle_ms, s->tick_ms);
+    f->switch_by_cc = 0;
     if (sw) {
+        yaml_node_t *by;
         if (yc_check_keys(L, sw, "formation.switch", switch_keys) ||
-            yc_get_num(L, sw, "formation.switch", "column_within_mm", 0, 0, 0, 1e5, &f->column_within_mm))
+            yc_get_node(L, sw, "formation.switch", "by", 0, YAML_SCALAR_NODE, &by) ||
+            yc_get_num(L, sw, "formation.switch", "column_within_mm", 0, 0, 0, 30000, &f->column_within_mm))
             return -1;
         f->wedge_switch = yc_map_get(L, sw, "wedge_below_y_mm") != NULL;
-        if (yc_get_num(L, sw, "formation.switch", "wedge_below_y_mm", 0, 0, -1e6, 1e6, &f->wedge_below_y_mm))
+        if (yc_get_num(L, sw, "formation.switch", "wedge_below_y_mm", 0, 0, -30000, 30000, &f->wedge_below_y_mm))
             return -1;
+        if (by && strcmp(yc_scalar(by), "robots") && strcmp(yc_scalar(by), "command_center"))
+            return yc_fail(L, by, "formation.switch.by", "'%s' is not robots or command_center", yc_scalar(by));
+        f->switch_by_cc = by && !strcmp(yc_scalar(by), "command_center");
         if (f->start == FORMATION_CUSTOM && (f->column_within_mm > 0 || f->wedge_switch))
             return yc_fail(L, sw, "formation.switch", "switches go to built-in shapes: not with a custom start");
+        if (!f->switch_by_cc && f->column_within_mm > 0 && check_walls(L, sw, s))
+            return -1;
     }
     if (!s->radio.enabled)
         return yc_fail(L, n, "formation", "needs a radio section: the followers hear the target on the radio");

@@ -112,11 +112,12 @@ AVR_MODES = $(call modes_words,$(if $(filter undefined,$(origin ROBOT_MODES)),$(
 # stack; 100 a second is plenty), one range reading (the AVR has no range
 # sensor yet; 8 for the leader-follower mode). The ATmega328P's
 # neighbour table has 5 peers (the target and 4 followers); the formation
-# mode a 32-point trail; the leader-follower mode a 16-point trail, 4
-# followers and 4 waypoints.
+# mode a 32-point trail and the two walls of a road (paper 000's switching
+# by the robots); the leader-follower mode a 16-point trail, 4 followers
+# and 4 waypoints.
 AVR_NEIGH_atmega16   := -DNEIGH_MAX=2
 AVR_NEIGH_atmega328p := -DNEIGH_MAX=5
-AVR_MODE_D_formation := -DCOORD_TRAIL_LEN=32
+AVR_MODE_D_formation := -DCOORD_TRAIL_LEN=32 -DMODE_FORMATION_MAX_WALLS=2
 AVR_MODE_D_lf        := -DROBOT_LF_TRAIL=16 -DROBOT_LF_CENTRAL_MAX=4 -DROBOT_LF_PATH_MAX=4
 AVR_MODE_D_init002   := -DROBOT002_MAX=5
 AVR_SIZES_D = -DROBOT_RADIO_RX_MAX=1 -DROBOT_MAX_RANGES=$(if $(filter lf,$(AVR_MODES)),8,1) $(AVR_NEIGH_$(AVR_MODES_OF)) \

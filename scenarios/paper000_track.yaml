@@ -4,8 +4,10 @@
 # between two walls, past one obstacle, on RFID tags every 30 cm. The
 # followers know only their encoders, the tags, their range sensors and
 # what they hear on the radio; the target's path is unknown to them. The
-# command center starts them in line, switches to column near the road and
-# to wedge once the last robot is almost through (A9). The paper gives the
+# command center assigns the slots and starts them in line; the followers
+# decide the switches (A9) and tell one another on the radio: to column when
+# one finds itself near the road, to wedge once the last one is almost
+# through. The paper gives the
 # target's start and end, the followers' start positions, the 0-0.5 cm
 # disturbance per cycle and the coordination period; everything else
 # (walls, obstacle, path, speeds, thresholds) is our assumption, stated in
@@ -50,6 +52,7 @@ formation:
   spacing_mm: 400               # s
   column_spacing_mm: 300        # s_c
   switch:
+    by: robots                  # the follower whose condition fires decides (the paper); command_center: ours
     column_within_mm: 300       # -> column once a follower is within 30 cm of W1 or W2
     wedge_below_y_mm: 1750      # -> wedge once robot 5 is within 5 cm of the road's exit face
   cycle_ms: 1000                # T

@@ -29,6 +29,7 @@
 #define NEIGH_KIND_LEAD_GRANT   3
 #define NEIGH_KIND_LEAD_RELEASE 4
 #define NEIGH_KIND_COMMAND      5   /* a leader's command to peer_id (v, w); not stored here */
+#define NEIGH_KIND_FORMATION    6   /* paper 000: a robot's formation decision (mode_formation.h); not stored here */
 #define NEIGH_ROLE_NONE     0
 #define NEIGH_ROLE_LEADER   1
 #define NEIGH_ROLE_FOLLOWER 2

@@ -166,7 +166,7 @@ static int rx_peer(robot_loop_t *lp, robot_input_t *in, const uint8_t *buf)
     (void)lp;
     if (from < 1u || from > NEIGH_ID_MAX || from == hal_robot_id())
         return ERR_RANGE;
-    if ((int8_t)buf[20] < NEIGH_KIND_STATE || (int8_t)buf[20] > NEIGH_KIND_COMMAND)
+    if ((int8_t)buf[20] < NEIGH_KIND_STATE || (int8_t)buf[20] > NEIGH_KIND_FORMATION)
         return ERR_KIND;
     for (i = 0; i < 5; i++) {                  /* x, y, theta, v, w */
         float f = get_float(buf + 21 + 4 * i);

@@ -1,4 +1,12 @@
-/* cc_formation: paper 000's formation decisions (A9) on the bus.
+/* cc_formation: paper 000's formation on the bus: the start (the paper's
+ * upper computer assigns the slots) and, only with switch.by
+ * command_center (our labelled option), the switches (A9).
+ *
+ * By default (switch.by robots, the paper) the followers decide the
+ * switches themselves and tell one another on the radio
+ * (firmware/core/modes/mode_formation.h): the command center then sends
+ * only the start command (seq 1) and repeats it; the robots' newer
+ * decisions make the repeats harmless.
  *
  * With a formation section the command center keeps a formation_plan_t
  * (host/planner/formation_plan.h) fed with the followers' reported estimates
@@ -65,7 +73,7 @@ void cc_formation_step(cc_t *c, double now_s)
         x[i] = r->st.x_mm;
         y[i] = r->st.y_mm;
     }
-    int changed = formation_plan_update(&c->plan, x, y, valid);
+    int changed = f->switch_by_cc && formation_plan_update(&c->plan, x, y, valid);
     if (changed) {
         c->formation_quiet = 0;
         fprintf(stderr, "cc: t=%.2f s: formation %s (command %d)\n", now_s, SHAPE[c->plan.formation],

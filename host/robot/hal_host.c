@@ -135,7 +135,7 @@ static const char *radio_msg_bad(const ftb_radio_msg_t *m, int to)
         return "from_id out of 1..255";
     if (m->from_id == to)
         return "delivered to its own sender";
-    if (m->kind < FTB_RADIO_MSG_T_KIND_STATE || m->kind > FTB_RADIO_MSG_T_KIND_COMMAND)
+    if (m->kind < FTB_RADIO_MSG_T_KIND_STATE || m->kind > FTB_RADIO_MSG_T_KIND_FORMATION)
         return "unknown kind";
     if (!finite_all(v, 5))
         return "a pose or speed is not finite";

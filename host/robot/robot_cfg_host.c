@@ -3,6 +3,8 @@
  * geometry, encoder resolution and motor from the scenario's robot_model. */
 #include "robot_cfg_host.h"
 
+#include "err.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -41,7 +43,7 @@ int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *st
     cfg->modes.n_ranges = (uint8_t)(m->n_ranges < ROBOT_MAX_RANGES ? m->n_ranges : ROBOT_MAX_RANGES);
     for (int i = 0; i < cfg->modes.n_ranges; i++)
         cfg->modes.range_angle_rad[i] = (float)(m->ranges[i].angle_deg * M_PI / 180.0);
-    robot_cfg_coord_from_scenario(&cfg->modes.formation, s);
+    robot_cfg_formation_from_scenario(&cfg->modes.formation, s);
     cfg->modes.id = MODE_ID_FORMATION;   /* unless the scenario gives it another mode (below) */
     if (!s->rfid.enabled)
         return 0;
@@ -136,7 +138,51 @@ void robot_cfg_lf_from_scenario(robot_cfg_t *cfg, const scenario_t *s, int id)
     c->peer_mask_mm = (float)(radius_mm + fabs(back_mm) + 150.0);
 }
 
-void robot_cfg_coord_from_scenario(coord_cfg_t *c, const scenario_t *s)
+typedef char scn_walls_fit_mode_formation[SCN_SWITCH_MAX_WALLS == MODE_FORMATION_MAX_WALLS ? 1 : -1];
+
+static void robot_cfg_coord_from_scenario(coord_cfg_t *c, const scenario_t *s);
+
+/* A built-in shape's slots for the n in use, nets masked to them (as the
+ * command center's FORMATION_CMD has them) */
+static void switch_slots(mode_formation_slots_t *k, uint8_t kind, const formation_cfg_t *spacing, int n)
+{
+    formation_shape_t shape;
+    memset(k, 0, sizeof *k);
+    if (formation_make(&shape, kind, spacing) != ERR_OK)
+        return;               /* a loaded scenario's spacings are in range */
+    for (int i = 0; i < n && i < FORMATION_BUILTIN_SLOTS; i++) {
+        k->offset[i] = shape.offset[i];
+        k->net[i] = (uint8_t)(shape.net[i] & ((1u << n) - 1u));
+    }
+}
+
+void robot_cfg_formation_from_scenario(mode_formation_cfg_t *c, const scenario_t *s)
+{
+    const scn_formation_t *f = &s->formation;
+    const formation_cfg_t spacing = { (float)f->spacing_mm, (float)f->column_spacing_mm };
+    robot_cfg_coord_from_scenario(&c->laws, s);
+    c->decide = (uint8_t)(f->enabled && !f->switch_by_cc);
+    c->shapes = (uint8_t)(f->enabled && f->start != FORMATION_CUSTOM);
+    c->start_kind = (uint8_t)f->start;
+    c->column_within_mm = (int16_t)lround(f->column_within_mm);
+    c->wedge_switch = (uint8_t)f->wedge_switch;
+    c->wedge_below_y_mm = (int16_t)lround(f->wedge_below_y_mm);
+    switch_slots(&c->column, FORMATION_COLUMN, &spacing, f->n_followers);
+    switch_slots(&c->wedge, FORMATION_WEDGE, &spacing, f->n_followers);
+    /* the road's walls, as the loader checked them (at most MODE_FORMATION_MAX_WALLS, axis-aligned, in
+     * int16 mm): each one's extent along x and y */
+    c->n_walls = 0;
+    for (int i = 0; i < s->world.n_obstacles && c->n_walls < MODE_FORMATION_MAX_WALLS; i++) {
+        const scn_obstacle_t *o = &s->world.obstacles[i];
+        double ac = fabs(cos(o->theta_rad)), as = fabs(sin(o->theta_rad));
+        double hx = 0.5 * (ac * o->length_mm + as * o->width_mm), hy = 0.5 * (as * o->length_mm + ac * o->width_mm);
+        if (o->kind == SCN_OBST_WALL)
+            c->wall[c->n_walls++] = (mode_formation_wall_t){ (int16_t)lround(o->x_mm - hx), (int16_t)lround(o->x_mm + hx),
+                                                             (int16_t)lround(o->y_mm - hy), (int16_t)lround(o->y_mm + hy) };
+    }
+}
+
+static void robot_cfg_coord_from_scenario(coord_cfg_t *c, const scenario_t *s)
 {
     const scn_formation_t *f = &s->formation;
     /* paper 000's defaults (coord.h); without a formation section its T and

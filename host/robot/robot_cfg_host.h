@@ -20,10 +20,13 @@ int robot_cfg_from_scenario(robot_cfg_t *cfg, tagmap_t *tags, tagmap_entry_t *st
  * robot then runs this mode), or off. */
 void robot_cfg_lf_from_scenario(robot_cfg_t *cfg, const scenario_t *s, int id);
 
-/* The formation mode's laws (coord.h) from the scenario's formation
- * section: T, v_max, the ablations and our extensions; paper 000's
- * defaults for the rest. */
-void robot_cfg_coord_from_scenario(coord_cfg_t *c, const scenario_t *s);
+/* The formation mode's configuration (mode_formation.h) from the
+ * scenario's formation section: the laws (coord.h: T, v_max, the
+ * ablations and our extensions; paper 000's defaults for the rest) and
+ * the switching by the robots (switch.by robots: the walls of the road,
+ * the thresholds, the spacings; command_center: the robots decide
+ * nothing). */
+void robot_cfg_formation_from_scenario(mode_formation_cfg_t *c, const scenario_t *s);
 
 /* Robot id's part of the scenario's init002 section in cfg->modes.init002
  * (paper 002, mode_init002.h; every robot of the section then runs this

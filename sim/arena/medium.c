@@ -59,7 +59,7 @@ void medium_receive(medium_t *m, const char *channel, const void *data, int len,
         rejects_add(m->rejects, channel, "a float is NaN or infinite", NULL);
         return;
     }
-    if (msg.kind < FTB_RADIO_MSG_T_KIND_STATE || msg.kind > FTB_RADIO_MSG_T_KIND_COMMAND) {
+    if (msg.kind < FTB_RADIO_MSG_T_KIND_STATE || msg.kind > FTB_RADIO_MSG_T_KIND_FORMATION) {
         snprintf(detail, sizeof detail, "kind %d", msg.kind);
         rejects_add(m->rejects, channel, "unknown kind", detail);
         return;

@@ -1,6 +1,8 @@
 """Paper 000 (issue 10) in the arena: the followers run coord_step() in their firmware, the target
-broadcasts its pose on the radio, the command center switches the formation over FORMATION_CMD, and a
-user can switch it by hand (build/bin/formation-cmd)."""
+broadcasts its pose on the radio, the followers decide the formation switches themselves and tell one
+another on the radio (switch.by robots, the paper), or the command center decides them (switch.by
+command_center, ours), and a user can switch it by hand (build/bin/formation-cmd)."""
+import math
 import os
 import re
 import subprocess
@@ -12,40 +14,92 @@ import exp_000
 
 TRACK = os.path.join(ROOT, "scenarios", "paper000_track.yaml")
 FORMATION_CMD = os.path.join(ROOT, "build", "bin", "formation-cmd")
+ROAD_WALLS = ((0, 1250, 1700, 1900), (1750, 3000, 1700, 1900))   # W1, W2 of S000-1: x0, x1, y0, y1 [mm]
 
 
-def switches(err):
-    """[(t_s, shape)] of the command center's own decisions, from its stderr."""
-    return [(float(t), f) for t, f in re.findall(r"cc: t=([0-9.]+) s: formation (\w+) \(command", err)]
+def wall_mm(x, y):
+    """Distance [mm] from (x, y) to the nearer of S000-1's walls."""
+    return min(math.hypot(max(x0 - x, 0, x - x1), max(y0 - y, 0, y - y1)) for x0, x1, y0, y1 in ROAD_WALLS)
+
+
+def radio(log):
+    """[(t_ms, from, kind, formation, arg, peer_id)] of the followers' radio messages, in time order."""
+    import lcmlog
+    return sorted((m.utime // 1000, m.from_id, m.kind, m.formation, m.arg, m.peer_id) for _, _, m in
+                  lcmlog.messages(log, {"RADIO_R%02d" % i for i in exp_000.FOLLOWERS}))
+
+
+def estimates(log, rid):
+    """[(t_ms, x_mm, y_mm)] of robot rid's reported estimates (its statuses)."""
+    import lcmlog
+    return [(m.utime // 1000, m.x_mm, m.y_mm) for _, _, m in lcmlog.messages(log, {"STATUS_R%02d" % rid})]
+
+
+def check_told(log, t_s, shape, by):
+    """A robot's decision at t_s: every other follower relays it (KIND_FORMATION naming the decider) within
+    100 ms and broadcasts the shape from 200 ms after it on. The relay times."""
+    t_ms, kind = round(t_s * 1000), {"column": 2, "wedge": 3}[shape]
+    msgs = radio(log)
+    decider = int(by[1:])
+    for rid in exp_000.FOLLOWERS:
+        if rid == decider:
+            continue
+        relay = [m[0] for m in msgs if m[1] == rid and m[2] == exp_000.KIND_FORMATION and m[3] == kind
+                 and m[5] == decider]
+        states = [m[3] for m in msgs if m[1] == rid and m[2] == 1 and m[0] >= t_ms + 200]
+        check(relay and t_ms <= relay[0] <= t_ms + 100 and states and all(f == kind for f in states[:50]),
+              "R%d takes R%d's %s at %d ms: relays it at %s ms, then broadcasts %s in %d of its next %d states"
+              % (rid, decider, shape, t_ms, relay[0] if relay else "never", shape,
+                 sum(f == kind for f in states[:50]), len(states[:50])))
 
 
 def test_paper000_arena():
-    """S000-1 seed 1, the paper's laws: the line forms, line -> column near the road, -> wedge after it; same seed, same truth."""
+    """S000-1 seed 1, the paper's laws: the line forms; the switch to column is decided by the robot near the road, on its own estimate, and told to the others on the radio; the wedge only once the last slot's estimate is below 1750 mm; same seed, same truth."""
     rc, out, err, run_dir, s = run(TRACK, "--seed", "1")
     check(s is not None and rc in (0, 1) and s["end_reason"].startswith("duration reached"),
           "S000-1 runs its 70 s (exit %d) %s" % (rc, err.strip()[-300:]))
     if not s:
         return
+    log = os.path.join(run_dir, "bus.lcmlog")
     target = next(r for r in s["robots"] if r["id"] == 1)
     check(target["tasks_done"] == 7 and target["end_error_mm"] <= 30,
           "the target drives its 7 legs and ends within 30 mm of (180, 5) cm: %d, %.1f mm"
           % (target["tasks_done"], target["end_error_mm"]))
-    sw = switches(err)
-    check(len(sw) == 2 and sw[0][1] == "column" and 10.0 <= sw[0][0] <= 16.0 and sw[1][1] == "wedge"
-          and 50.0 <= sw[1][0] <= 65.0,
-          "line -> column between 10 and 16 s, -> wedge between 50 and 65 s (decided on the reported "
-          "estimates): %s" % sw)
-    rows = exp_000.arena_rows(os.path.join(run_dir, "bus.lcmlog"))
+    sw = exp_000.switches(log)
+    check(sw and sw[0][1] == "column" and 10.0 <= sw[0][0] <= 16.0 and sw[0][2] != "cc",
+          "line -> column between 10 and 16 s, decided by a robot (not the command center): %s" % sw)
+    if not sw or sw[0][2] == "cc":
+        return
+    decider = int(sw[0][2][1:])
+    t_ms = round(sw[0][0] * 1000)
+    after = [e for e in estimates(log, decider) if e[0] >= t_ms][:1]
+    before = [e for e in estimates(log, decider) if e[0] < t_ms - 100][-1:]
+    check(after and wall_mm(after[0][1], after[0][2]) < 300 + 13 and before
+          and wall_mm(before[0][1], before[0][2]) >= 300,
+          "R%d decided it on its own estimate: %.0f mm from a wall at its status after (< 300 mm + 100 ms at "
+          "v_max), %.0f mm 100 ms before (>= 300)" % (decider, after and wall_mm(*after[0][1:]) or -1,
+                                                      before and wall_mm(*before[0][1:]) or -1))
+    check_told(log, sw[0][0], "column", sw[0][2])
+    import lcmlog
+    cmds = sorted({m.seq for _, _, m in lcmlog.messages(log, {"FORMATION_CMD"})})
+    check(cmds == [1], "the command center sent only the start (FORMATION_CMD seqs %s)" % cmds)
+    # the wedge: R5 (the column's last slot) decides it once its estimate is below 1750 mm, and only then
+    low = [e for e in estimates(log, 5) if e[0] > t_ms and e[2] < 1750]
+    wedge = [x for x in sw if x[1] == "wedge"]
+    if low:
+        check(wedge and wedge[0][2] == "R5" and low[0][0] - 100 <= wedge[0][0] * 1000 <= low[0][0],
+              "R5's estimate below 1750 mm from %d ms: it decides the wedge within the status period before: %s"
+              % (low[0][0], wedge))
+    else:
+        check(not wedge, "R5's estimate never below 1750 mm in the column (it does not pass the road in this "
+                         "seed with the paper's laws): no wedge (%s)" % wedge)
+    rows = exp_000.arena_rows(log)
     for rid in exp_000.FOLLOWERS:
         err_at = {r["t_ms"]: exp_000.slot_error_mm(r) for r in rows[rid] if r["formation"] == 1}
         best = min(e for t, e in err_at.items() if 3000 <= t <= 9500)
         check(best < 80 and err_at.get(9500, 1e9) < 120,
               "R%d forms the line: within 80 mm of its slot before the target's first turn (closest %.0f mm), "
               "within 120 mm at 9.5 s (%.0f mm)" % (rid, best, err_at.get(9500, -1)))
-        col = [r for r in rows[rid] if r["formation"] == 2]
-        check(col and col[0]["t_ms"] <= sw[0][0] * 1000 + 200,
-              "R%d's slot is a column slot from the command's next status period on: %s ms"
-              % (rid, col[0]["t_ms"] if col else "never"))
         events = sum(r["event"] for r in rows[rid])
         check(25 <= events <= 90, "R%d coordinates (A6: every 10 cm, at tags) %d times in 70 s" % (rid, events))
     v = s["validator"]
@@ -56,6 +110,24 @@ def test_paper000_arena():
     rc2, _, _, _, s2 = run(TRACK, "--seed", "1")
     check(s2 is not None and s2["truth_hash"] == s["truth_hash"],
           "same seed, same truth hash: %s, %s" % (s["truth_hash"], s2 and s2["truth_hash"]))
+
+
+def test_paper000_central():
+    """switch.by command_center (ours, labelled): the command center decides the column on the reported estimates and sends it on FORMATION_CMD; no robot decides."""
+    path = os.path.join(RUNS, "paper000_central.yaml")
+    with open(path, "w") as f:
+        f.write(exp_000.variant(open(TRACK).read(), {"switch_by": "command_center"}))
+    rc, out, err, run_dir, s = run(path, "--seed", "1", "--duration", "20")
+    check(s is not None and rc in (0, 1), "it runs 20 s (exit %d) %s" % (rc, err.strip()[-300:]))
+    if not s:
+        return
+    log = os.path.join(run_dir, "bus.lcmlog")
+    sw = exp_000.switches(log, path)
+    check(len(sw) == 1 and sw[0][1] == "column" and sw[0][2] == "cc" and 10.0 <= sw[0][0] <= 16.0
+          and re.search(r"cc: t=[0-9.]+ s: formation column \(command 2\)", err),
+          "line -> column between 10 and 16 s, decided by the command center (its stderr says so): %s" % sw)
+    told = [m for m in radio(log) if m[2] == exp_000.KIND_FORMATION]
+    check(not told, "no robot decides or relays a formation: %d KIND_FORMATION messages" % len(told))
 
 
 def test_paper000_ours():
@@ -73,14 +145,19 @@ def test_paper000_ours():
           "no contact (robot-robot %d, robot-obstacle %d, wall %d); min separation of the footprint discs %.1f mm"
           % (v["robot_robot_contacts"], v["robot_obstacle_contacts"], v["robot_wall_contacts"],
              v["min_separation_mm"]))
-    sw = switches(err)
-    check([f for _, f in sw] == ["column", "wedge"], "line -> column -> wedge: %s" % sw)
-    rows = exp_000.arena_rows(os.path.join(run_dir, "bus.lcmlog"))
+    log = os.path.join(run_dir, "bus.lcmlog")
+    sw = exp_000.switches(log)
+    check([f for _, f, _ in sw] == ["column", "wedge"] and sw[0][2] != "cc" and sw[1][2] == "R5",
+          "line -> column (decided by a robot) -> wedge (decided by R5, the column's last): %s" % sw)
+    for t_s, shape, by in sw[:2]:
+        if by != "cc":
+            check_told(log, t_s, shape, by)
+    rows = exp_000.arena_rows(log, scenario=path)
     r2 = exp_000.shares(rows[2])["event"][0]
     import sys
     p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "exp", "exp_000.py"), "arena", "--seeds", "0"],
                        capture_output=True, text=True, timeout=60)
-    check(p.returncode != 0 and "--seeds must be >= 1" in p.stderr,
+    check(p.returncode != 0 and "--seeds" in p.stderr and "must be >= 1" in p.stderr,
           "exp_000 arena --seeds 0: refused, naming --seeds (%d: %s)" % (p.returncode, p.stderr.strip()[:100]))
     check(r2 >= 30.0, "R2 within 8 cm of its slot at >= 30 %% of its coordination events (the paper's laws in "
                       "test_paper000_arena's run: ~20 %%): %.1f %%" % r2)
@@ -134,8 +211,8 @@ def test_paper000_by_hand():
     check("from the bus adopted" in err, "the command center adopts the user's command")
 
 
-TESTS = [test_paper000_arena, test_paper000_ours, test_paper000_by_hand]
+TESTS = [test_paper000_arena, test_paper000_central, test_paper000_ours, test_paper000_by_hand]
 
 if __name__ == "__main__":
     print("usage: it_paper000 is a module of tests/integration/run_all.py: "
-          "run_all.py paper000_arena paper000_ours paper000_by_hand")
+          "run_all.py paper000_arena paper000_central paper000_ours paper000_by_hand")

@@ -1060,15 +1060,16 @@ def test_paper000_kinematic():
     rc, out, err, run_dir, bus = run(path, "--seed", "1")
     check(bus is not None and bus["truth_hash"] == h[0], "over the bus the same truth hash: %s and %s"
           % (bus and bus["truth_hash"], h[0]))
-    err = open(os.path.join(runs[0][3], "stderr.txt")).read()
-    col = re.search(r"cc: t=([0-9.]+) s: formation column", err)
-    check(col and 10.0 <= float(col.group(1)) <= 20.0,
-          "line -> column near the road between 10 and 20 s (the reconstruction's noise-free 12 s): %s"
-          % (col.group(1) if col else "never"))
-    v = runs[0][4]["validator"]
-    check(0 < v["robot_wall_contacts"] + v["robot_obstacle_contacts"] < 20 and v["contacts_recorded"],
-          "the walls and O1 are there: %d wall and %d obstacle contacts recorded (the paper's laws touch them)"
-          % (v["robot_wall_contacts"], v["robot_obstacle_contacts"]))
+    sw = exp_000.switches(os.path.join(runs[0][3], "bus.lcmlog"), path)
+    check(sw and sw[0][1] == "column" and 10.0 <= sw[0][0] <= 20.0 and sw[0][2] != "cc",
+          "line -> column near the road between 10 and 20 s (the reconstruction's noise-free 12 s), decided by a "
+          "robot: %s" % sw)
+    v1, v2 = runs[0][4]["validator"], runs[2][4]["validator"]
+    walls = sum(v["robot_wall_contacts"] + v["robot_obstacle_contacts"] for v in (v1, v2))
+    check(0 < walls < 40 and v1["contacts_recorded"],
+          "the walls and O1 are there: %d wall and %d obstacle contacts recorded in seeds 1 and 2 (the paper's laws "
+          "touch them)" % (v1["robot_wall_contacts"] + v2["robot_wall_contacts"],
+                           v1["robot_obstacle_contacts"] + v2["robot_obstacle_contacts"]))
     rows = exp_000.arena_rows(os.path.join(runs[0][3], "bus.lcmlog"))
     last = rows[2][-1]
     check(math.hypot(last["tx"] - 1800, last["ty"] - 50) < 100,

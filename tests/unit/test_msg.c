@@ -226,7 +226,7 @@ static void test_radio_msg_checks(void **state)
     BAD(from_id, 256, MSG_BAD_RADIO_MSG_FROM_ID);
     BAD(from_id, -1, MSG_BAD_RADIO_MSG_FROM_ID);
     BAD(kind, 0, MSG_BAD_RADIO_MSG_KIND);
-    BAD(kind, MSG_RADIO_MSG_KIND_COMMAND + 1, MSG_BAD_RADIO_MSG_KIND);
+    BAD(kind, MSG_RADIO_MSG_KIND_FORMATION + 1, MSG_BAD_RADIO_MSG_KIND);
     BAD(x_mm, NAN, MSG_BAD_RADIO_MSG_X_MM);
     BAD(y_mm, INFINITY, MSG_BAD_RADIO_MSG_Y_MM);
     BAD(theta_rad, -INFINITY, MSG_BAD_RADIO_MSG_THETA_RAD);
@@ -235,9 +235,9 @@ static void test_radio_msg_checks(void **state)
 #undef BAD
     /* the kinds: one definition, the .lcm's constants */
     assert_int_equal(MSG_RADIO_MSG_KIND_MIN, FTB_RADIO_MSG_T_KIND_STATE);
-    assert_int_equal(MSG_RADIO_MSG_KIND_MAX, FTB_RADIO_MSG_T_KIND_COMMAND);
+    assert_int_equal(MSG_RADIO_MSG_KIND_MAX, FTB_RADIO_MSG_T_KIND_FORMATION);
     assert_int_equal(MSG_RADIO_MSG_FROM_ID_MAX, 255);
-    assert_string_equal(msg_radio_msg_why(MSG_BAD_RADIO_MSG_KIND), "radio_msg_t: kind not one of 1 2 3 4 5");
+    assert_string_equal(msg_radio_msg_why(MSG_BAD_RADIO_MSG_KIND), "radio_msg_t: kind not one of 1 2 3 4 5 6");
     assert_string_equal(msg_radio_msg_why(MSG_BAD_RADIO_MSG_FROM_ID), "radio_msg_t: from_id out of 1..255");
     assert_null(msg_radio_msg_why(0));
     assert_null(msg_radio_msg_why(MSG_BAD_POSE_FIX_X_MM));   /* another type's code */

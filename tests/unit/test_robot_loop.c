@@ -194,6 +194,7 @@ static void test_table_lengths_match_lcm_gen(void **state)
     assert_int_equal(NEIGH_KIND_LEAD_GRANT, FTB_RADIO_MSG_T_KIND_LEAD_GRANT);
     assert_int_equal(NEIGH_KIND_LEAD_RELEASE, FTB_RADIO_MSG_T_KIND_LEAD_RELEASE);
     assert_int_equal(NEIGH_KIND_COMMAND, FTB_RADIO_MSG_T_KIND_COMMAND);
+    assert_int_equal(NEIGH_KIND_FORMATION, FTB_RADIO_MSG_T_KIND_FORMATION);
     assert_int_equal(NEIGH_ROLE_NONE, FTB_RADIO_MSG_T_ROLE_NONE);
     assert_int_equal(NEIGH_ROLE_LEADER, FTB_RADIO_MSG_T_ROLE_LEADER);
     assert_int_equal(NEIGH_ROLE_FOLLOWER, FTB_RADIO_MSG_T_ROLE_FOLLOWER);
@@ -254,7 +255,7 @@ static void push_formation(int16_t seq, int8_t net1)
 static void test_formation_command_makes_a_follower(void **state)
 {
     (void)state;
-    coord_default_cfg(&cfg.modes.formation, 120.0f, 125.0f, 1000, 600.0f);
+    coord_default_cfg(&cfg.modes.formation.laws, 120.0f, 125.0f, 1000, 600.0f);
     /* GIVEN a command with a bad net (slot 1 does not hear slot 0 back)
      * WHEN the loop steps THEN it is refused and counted, no role */
     push_formation(1, 0);

@@ -41,6 +41,7 @@ static void test_good_section(void **state)
     assert_true(scn.formation.column_within_mm == 300.0);
     assert_int_equal(scn.formation.wedge_switch, 1);
     assert_true(scn.formation.wedge_below_y_mm == 1750.0);
+    assert_int_equal(scn.formation.switch_by_cc, 0);       /* the robots decide unless told */
     assert_int_equal(scn.formation.cycle_ms, 1000);
     assert_true(scn.formation.v_max_mm_s == 125.0);
     assert_int_equal(scn.formation.self_assessment, 1);
@@ -95,6 +96,19 @@ static void test_bad_sections(void **state)
     assert_string_equal(after_path(), ":10: formation.cycle_ms: 1005 ms is not a multiple of tick_ms 10");
     assert_int_equal(load(HEAD ROBOTS "formation: {target: 1, followers: [2], start: line, speed: 3}\n"), -1);
     assert_non_null(strstr(after_path(), "formation.speed"));
+    /* GIVEN switch.by: who decides, robots or command_center, nothing else */
+    assert_int_equal(load(HEAD ROBOTS "formation: {target: 1, followers: [2], start: line,\n"
+                          "            switch: {by: command_center, column_within_mm: 300}}\n"), 0);
+    assert_int_equal(scn.formation.switch_by_cc, 1);
+    assert_int_equal(load(HEAD ROBOTS "formation: {target: 1, followers: [2], start: line,\n"
+                          "            switch: {by: robots}}\n"), 0);
+    assert_int_equal(scn.formation.switch_by_cc, 0);
+    assert_int_equal(load(HEAD ROBOTS "formation: {target: 1, followers: [2], start: line,\n"
+                          "            switch: {by: upper, column_within_mm: 300}}\n"), -1);
+    assert_string_equal(after_path(), ":11: formation.switch.by: 'upper' is not robots or command_center");
+    assert_int_equal(load(HEAD ROBOTS "formation: {target: 1, followers: [2], start: line,\n"
+                          "            switch: {column_within_mm: 40000}}\n"), -1);
+    assert_non_null(strstr(after_path(), "formation.switch.column_within_mm"));
     /* GIVEN no radio THEN refused: the followers could not hear the target */
     assert_int_equal(load("name: t\nseed: 1\nduration_s: 10\narena: {x_mm: [0, 3000], y_mm: [0, 3000]}\n"
                           ROBOTS "formation: {target: 1, followers: [2], start: line}\n"), -1);

@@ -29,7 +29,7 @@ The kin mode is the same with `physics: {engine: kinematic, step_ms: 1}`
 written into each line's scenario: ideal unicycles (the wheels turn at
 their commanded speed at once), bodies as discs kept off each other, the
 walls and O1, the same firmware, radio medium, tags, disturbance and
-command center; build/exp000-kin/<time>/, figures docs/img/paper000_kin_*.png.
+command center, the robots deciding the switches; build/exp000-kin/<time>/, figures docs/img/paper000_kin_*.png.
 """
 import argparse
 import concurrent.futures
@@ -83,29 +83,76 @@ def read_csv(path):
     return rows
 
 
-def arena_rows(log, sample_ms=100):
+SHAPE_NAMES = {1: "line", 2: "column", 3: "wedge", 4: "diamond", 5: "custom"}
+KIND_FORMATION = 6   # radio_msg_t.KIND_FORMATION: a robot's formation decision (arg: its seq)
+
+
+def shape_slots(scenario, kind):
+    """The slots of built-in formation kind for scenario's followers, from their one definition (formation_make,
+    through formation-cmd --print): an object like a FORMATION_CMD (formation, robot_id, forward_mm, left_mm)."""
+    import json
+    import types
+    p = subprocess.run([os.path.join(ROOT, "build", "bin", "formation-cmd"), "--scenario", scenario, "--shape",
+                        SHAPE_NAMES[kind], "--print"], capture_output=True, text=True, timeout=30)
+    if p.returncode != 0:
+        sys.exit("exp_000: formation-cmd --print failed (%d): %s" % (p.returncode, p.stderr.strip()))
+    return types.SimpleNamespace(**json.loads(p.stdout))
+
+
+def decisions(log, scenario=SCENARIO):
+    """The formation decisions of a run, in time order: the command center's FORMATION_CMDs (by 0; the first copy
+    of each seq) and the robots' own (radio KIND_FORMATION with peer_id 0: the decider's message, not a relay;
+    by its robot id), each an object with utime, seq, formation, by and the slots (robot_id, forward_mm,
+    left_mm)."""
+    import types
+    sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+    import lcmlog
+    out, seen, shapes = [], set(), {}
+    chans = {"FORMATION_CMD"} | {"RADIO_R%02d" % i for i in FOLLOWERS}
+    for ch, _, m in lcmlog.messages(log, chans):
+        if ch == "FORMATION_CMD":
+            if ("cc", m.seq) not in seen:
+                seen.add(("cc", m.seq))
+                out.append(types.SimpleNamespace(utime=m.utime, seq=m.seq, formation=m.formation, by=0,
+                                                 robot_id=list(m.robot_id), forward_mm=list(m.forward_mm),
+                                                 left_mm=list(m.left_mm)))
+        elif m.kind == KIND_FORMATION and m.peer_id == 0 and m.formation in SHAPE_NAMES:
+            if m.formation not in shapes:
+                shapes[m.formation] = shape_slots(scenario, m.formation)
+            sh = shapes[m.formation]
+            out.append(types.SimpleNamespace(utime=m.utime, seq=m.arg, formation=m.formation, by=m.from_id,
+                                             robot_id=sh.robot_id, forward_mm=sh.forward_mm, left_mm=sh.left_mm))
+    out.sort(key=lambda d: d.utime)
+    return out
+
+
+def switches(log, scenario=SCENARIO):
+    """[(t_s, shape, by)] of a run's switches: every decision after the start (by: "R<n>" the robot that decided,
+    "cc" the command center or a user's formation-cmd)."""
+    return [(d.utime * 1e-6, SHAPE_NAMES.get(d.formation, "?"), "R%d" % d.by if d.by else "cc")
+            for d in decisions(log, scenario)[1:]]
+
+
+def arena_rows(log, sample_ms=100, scenario=SCENARIO):
     """The rows of read_csv() from a run's bus log, one per follower every sample_ms:
-    the TRUE poses (SIM_TICK truth), the formation in force (the FORMATION_CMD
-    commands, each from the tick after it was sent, newest seq first), and event = 1 where
+    the TRUE poses (SIM_TICK truth), the formation in force (the decisions(), each from the
+    tick after it was sent, newest seq first), and event = 1 where
     the robot's status counts a coordination event (A6) since its previous status
     (statuses come every 100 ms, so an event is sampled up to 100 ms after it)."""
     import struct
     sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     import lcmlog
-    cmds, status, ticks = [], {i: [] for i in FOLLOWERS}, []
+    cmds, status, ticks = decisions(log, scenario), {i: [] for i in FOLLOWERS}, []
     for _, _, ch, data in lcmlog.events(log):
         if ch == "SIM_TICK":
             utime = struct.unpack(">q", data[8:16])[0]
             if utime % (sample_ms * 1000) == 0:
                 ticks.append(lcmlog.decode(data))
-        elif ch == "FORMATION_CMD":
-            cmds.append(lcmlog.decode(data))
         elif ch.startswith("STATUS_R") and int(ch[8:]) in FOLLOWERS:
             m = lcmlog.decode(data)
             status[m.robot_id].append((m.utime, m.coord_events))
     rows = {i: [] for i in FOLLOWERS}
     in_force, seq, k = None, None, 0
-    cmds.sort(key=lambda m: m.utime)
     last_events, at = {i: 0 for i in FOLLOWERS}, {i: 0 for i in FOLLOWERS}
     for t in ticks:
         if t.tick < 1:
@@ -136,6 +183,7 @@ def arena_rows(log, sample_ms=100):
 
 # the arena's lines: (label, scenario edits); edits are formation keys to set, "rfid": None drops the tags
 ARENA_LINES = [("paper's laws", {}),
+               ("paper's laws, switches decided by the command center (ours)", {"switch_by": "command_center"}),
                ("without tags", {"rfid": None}),
                ("without radio (no self-assessment)", {"self_assessment": "false"}),
                ("without potential field", {"repulsion": "false"}),
@@ -164,7 +212,10 @@ def chaser(rows, v_max_mm_s=V_MAX_MM_S):
 def variant(text, edits):
     """S000-1's text with a line's edits: formation keys set, the rfid section dropped."""
     for key, value in edits.items():
-        if key == "rfid":
+        if key == "switch_by":
+            text = re.sub(r"^    by: .*$", "    by: %s" % value, text, count=1, flags=re.M) if \
+                re.search(r"^    by: ", text, re.M) else text.replace("\n  switch:\n", "\n  switch:\n    by: %s\n" % value, 1)
+        elif key == "rfid":
             text = re.sub(r"^rfid:\n(?:  .*\n)*", "", text, flags=re.M)
         else:
             text = text.replace("\nformation:\n", "\nformation:\n  %s: %s\n" % (key, value), 1)
@@ -176,10 +227,9 @@ def run_arena(scenario, seed, runs_dir, in_process=True):
     separation [mm], [(t_s, shape)] switches, truth hash)."""
     import runlib
     run_dir, s = runlib.measured_run(scenario, "--seed", str(seed), runs_dir=runs_dir, in_process=in_process)
-    rows = arena_rows(os.path.join(run_dir, "bus.lcmlog"))
+    rows = arena_rows(os.path.join(run_dir, "bus.lcmlog"), scenario=scenario)
     v = s["validator"]
-    err = open(os.path.join(run_dir, "stderr.txt")).read()
-    sw = [(float(t), f) for t, f in re.findall(r"cc: t=([0-9.]+) s: formation (\w+) \(command", err)]
+    sw = switches(os.path.join(run_dir, "bus.lcmlog"), scenario)
     return rows, v["robot_robot_contacts"], v["robot_obstacle_contacts"] + v["robot_wall_contacts"], \
         v["min_separation_mm"], sw, s["truth_hash"], {rid: shares(chaser(rows[rid])) for rid in FOLLOWERS}
 
@@ -212,12 +262,16 @@ def report_arena(label, per_seed, seeds, bound=False):
     print("  collisions: %d (robot-robot %d, robot-obstacle %d; over all seeds, the validator)" % (rr + ro, rr, ro))
     print("  min separation: %.1f mm (between the footprint discs, worst seed %d)"
           % (sep, seeds[min(range(len(per_seed)), key=lambda i: per_seed[i][3])]))
-    sw = {}
+    sw, by = {}, {}
     for ps in per_seed:
-        for t, f in ps[4]:
+        for t, f, who in ps[4]:
             sw.setdefault(f, []).append(t)
-    print("  switches: " + ", ".join("%s in %d seeds at %.1f-%.1f s" % (f, len(ts), min(ts), max(ts))
-                                     for f, ts in sw.items()))
+            by.setdefault(f, {}).setdefault(who, 0)
+            by[f][who] += 1
+    print("  switches: " + (", ".join("%s in %d seeds at %.1f-%.1f s (decided by %s)"
+                                      % (f, len(ts), min(ts), max(ts),
+                                         ", ".join("%s x%d" % kv for kv in sorted(by[f].items())))
+                                      for f, ts in sw.items()) or "none"))
     missed = ["%s: R%d within 8 cm %.1f %% < 99 %% (median seed)" % (label, rid, m[0])
               for rid, m in medians.items() if m[0] < 99.0]
     missed += ["%s: R%d within 10 cm %.1f %% < 100 %% (median seed)" % (label, rid, m[1])
@@ -308,7 +362,8 @@ def plot(rows, switches, out_dir, title, prefix="paper000"):
     ax.set_aspect("equal")
     ax.set_xlabel("x (cm)")
     ax.set_ylabel("y (cm)")
-    ax.set_title(title + "\n" + ", ".join("%s at %s s" % (f, t) for t, f in switches), fontsize=9)
+    ax.set_title(title + "\n" + ", ".join("%s at %s s%s" % (sw[1], sw[0], " by %s" % sw[2] if len(sw) > 2 else "")
+                                          for sw in switches), fontsize=9)
     ax.legend(fontsize=7, loc="lower left")
     fig.tight_layout()
     fig.savefig(os.path.join(out_dir, prefix + "_paths.png"), dpi=110)

@@ -16,6 +16,9 @@
  * numbered one after the newest seq heard (--seq N: that number instead),
  * so the followers and the command center take it as the newest decision.
  * Heard nothing: stamped 0, seq 1 unless given. Prints what it sent.
+ * --print: no bus; print the command's slots (one JSON line: formation,
+ * robot_id, forward_mm, left_mm, net) and exit (how a tool reads a shape's
+ * offsets from their one definition, formation_make()).
  * Exit 0 sent, 2 bad arguments or scenario, 3 LCM error.
  */
 #include <lcm/lcm.h>
@@ -34,11 +37,13 @@
 
 static const char USAGE[] =
     "usage: formation-cmd --scenario FILE --shape line|column|wedge|diamond [--run DIR | --lcm URL] [--seq N]\n"
-    "                     [--listen S]\n"
+    "                     [--listen S] [--print]\n"
     "Publish one FORMATION_CMD on a run's bus: the shape with the scenario's followers and spacings,\n"
     "stamped with the newest SIM_TICK heard and numbered after the newest FORMATION_CMD heard in\n"
     "--listen seconds (default 2; --seq N: that number). --run runs/<run>: that run's bus, id and key\n"
     "(bus.url, run.id, run.key: the command is signed with it; a run takes no unsigned command).\n"
+    "--print: no bus; print the command's slots as one JSON line (formation, robot_id, forward_mm,\n"
+    "left_mm, net) and exit.\n"
     "Exit 0 sent, 2 bad arguments or scenario, 3 LCM error.\n";
 
 static struct {
@@ -106,6 +111,7 @@ int main(int argc, char **argv)
     static char run_url[512];
     long seq = -1;
     double listen_s = 2.0;
+    int print_only = 0;
     for (int i = 1; i < argc; i++) {
         int more = i + 1 < argc;
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
@@ -117,6 +123,7 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--run") && more) run_dir = argv[++i];
         else if (!strcmp(argv[i], "--seq") && more) seq = strtol(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--listen") && more) listen_s = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--print")) print_only = 1;
         else {
             fprintf(stderr, "formation-cmd: unknown or incomplete argument '%s'\n%s", argv[i], USAGE);
             return 2;
@@ -140,6 +147,29 @@ int main(int argc, char **argv)
     if (formation_plan_init(&plan, &scn) != 0) {
         fprintf(stderr, "formation-cmd: %s has no formation section\n", path);
         return 2;
+    }
+    if (print_only) {
+        ftb_formation_cmd_t m;
+        plan.formation = kind;
+        if (formation_plan_command(&plan, 0, &m) != 0)
+            return 2;
+        int cols[4][SCN_MAX_SLOTS];
+        static const char *const names[4] = { "robot_id", "forward_mm", "left_mm", "net" };
+        for (int i = 0; i < m.n_slots; i++) {
+            cols[0][i] = m.robot_id[i];
+            cols[1][i] = m.forward_mm[i];
+            cols[2][i] = m.left_mm[i];
+            cols[3][i] = m.net[i];
+        }
+        printf("{\"formation\": %d", (int)m.formation);
+        for (int k = 0; k < 4; k++) {
+            printf(", \"%s\": [", names[k]);
+            for (int i = 0; i < m.n_slots; i++)
+                printf("%s%d", i ? ", " : "", cols[k][i]);
+            printf("]");
+        }
+        printf("}\n");
+        return 0;
     }
     if (run_dir && run_folder(run_dir, run_url, sizeof run_url))
         return 2;

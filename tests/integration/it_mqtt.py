@@ -15,6 +15,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from itest import ROOT, RUNS, check, run, scn  # noqa: E402
 import lcmlog  # noqa: E402
 import broker as mqtt_broker  # noqa: E402  (tools/launch/broker.py)
+import busauth  # noqa: E402  (tools/launch/busauth.py: the run's signatures)
 
 sys.path.insert(0, os.path.join(ROOT, "build", "lcmtypes", "python"))
 BIN = os.path.join(ROOT, "build", "bin")
@@ -75,7 +76,8 @@ class Chain:
     def __init__(self, name, ids):
         self.dir = os.path.join(RUNS, "%s-%d" % (name, os.getpid()))
         self.b = mqtt_broker.Broker(self.dir, 0x5EC, ids)
-        self.proc = subprocess.Popen(self.b.argv(), stderr=subprocess.DEVNULL)
+        self.proc = subprocess.Popen(self.b.argv(), stdout=subprocess.PIPE, stderr=subprocess.DEVNULL)
+        self.b.watch(self.proc.stdout)   # its log: broker.log, the ACL's refusals counted in self.b.denied
         self.b.wait_ready(self.proc)
         self.pw = {u: open(p).read().split()[1] for u, p in self.b.cred.items()}
 
@@ -142,6 +144,8 @@ def test_mqtt_security():
         # up: what reaches the bus as robot 1
         rc, err = c.pub("R01/status", frame(CH_STATUS, status(1, 777000)), "r02", v5=True)
         check("Not authorized" in err, "r02 publishing on R01/status: the ACL refuses it ('%s')" % err)
+        # robot 2's login on its own topic, a status that says robot 1: the bridge's check
+        c.pub("R02/status", frame(CH_STATUS, status(1, 888000)), "r02")
         bad_up = [b"hello", b"\xa5" * 5000, frame(CH_STATUS, status(2, 2000)), good[:-1] + bytes([good[-1] ^ 1]),
                   frame(CH_TASK, task(0)), good + b"\x00"]
         for data in bad_up:
@@ -187,9 +191,11 @@ def test_mqtt_security():
               "the broker)" % (m.group(0) if m else err_relay.strip().splitlines()[-1:]))
         with open(counts) as f:
             n = json.load(f)["topics"]
-        check(n["R01/status"] == {"messages": 2, "bad": len(bad_up)} and n["R02/status"]["messages"] == 0,
-              "the bridge's counts: R01/status %s (want 2 through, %d bad), R02/status %s"
-              % (n["R01/status"], len(bad_up), n["R02/status"]))
+        check(n["R01/status"] == {"messages": 2, "bad": len(bad_up)} and n["R02/status"] == {"messages": 0, "bad": 1},
+              "the bridge's counts: R01/status %s (want 2 through, %d bad), R02/status %s (want 0 through, 1 bad: "
+              "robot 1's status on robot 2's topic)" % (n["R01/status"], len(bad_up), n["R02/status"]))
+        check(c.b.denied == {"r02": {"R01/status": 1}},
+              "the broker's log read: publishes the ACL refused %s (want r02's one on R01/status)" % c.b.denied)
         logger.send_signal(signal.SIGINT)
         logger.wait(5)
         st = [m.msg for m in lcmlog.messages(log, ["STATUS_R01", "STATUS_R02"])]
@@ -320,6 +326,64 @@ def test_mqtt_broker_killed():
     check(not left, "no process of the run left: %s" % left)
 
 
+def test_mqtt_forged_status():
+    """A forger with robot 2's credentials (the run's r02.cred) during mqtt_square: robot 1's status on R01/status is refused by the broker's ACL (MQTT 5: Not authorized) and counted (summary.json mqtt.acl_denied, a line on stderr); robot 1's status on R02/status is counted bad by the bridge; neither reaches LCM, where every status is signed with the run's key as the robot it carries; the run ends ok."""
+    forged = {}
+
+    def forge(run_dir, t):
+        cred = os.path.join(run_dir, "mqtt", "r02.cred")
+        conf = os.path.join(run_dir, "mqtt", "mosquitto.conf")
+        log = os.path.join(run_dir, "mqtt", "broker.log")
+        if "up" not in forged:   # the bridge and R02's relay logged in: the chain carries statuses
+            text = open(log, errors="replace").read() if os.path.exists(log) else ""
+            if " as cc-bridge " in text and " as R02 " in text:
+                forged["up"] = t
+            return False
+        if t - forged["up"] < 2.0:
+            return False
+        user, pw = open(cred).read().split()[:2]
+        port = [l.split()[1] for l in open(conf) if l.startswith("listener")][0]
+        root = mqtt_broker.topic_root(int(open(os.path.join(run_dir, "run.id")).read()))
+        for topic, utime in (("R01/status", 777000), ("R02/status", 888000)):
+            p = subprocess.run(["mosquitto_pub", "-h", "127.0.0.1", "-p", port, "-t", root + "/" + topic, "-s",
+                                "-u", user, "-P", pw, "-V", "mqttv5", "-q", "1"],
+                               input=frame(CH_STATUS, status(1, utime)), capture_output=True, timeout=10)
+            forged[topic] = p.stderr.decode(errors="replace").strip()
+        return True
+    rc, out, err, run_dir, s = launch([], forge)
+    check(rc == 0 and s is not None and s["result"] == "ok", "mqtt_square with the forger: exit %d, %s"
+          % (rc, s and s["end_reason"]))
+    check("Not authorized" in forged.get("R01/status", "") and forged.get("R02/status") == "",
+          "r02 on R01/status refused by the ACL ('%s'); on its own R02/status taken by the broker ('%s')"
+          % (forged.get("R01/status"), forged.get("R02/status")))
+    m = (s or {}).get("mqtt", {})
+    check(m.get("acl_denied") == {"r02": {"R01/status": 1}} and
+          "mqtt-broker: refused a publish by login r02 on R01/status: not in its ACL" in err,
+          "counted: summary.json mqtt.acl_denied %s, and said on stderr" % m.get("acl_denied"))
+    check(m.get("topics", {}).get("R02/status", {}).get("bad") == 1,
+          "the bridge counted robot 1's status on R02/status bad: %s" % m.get("topics", {}).get("R02/status"))
+    if not run_dir:
+        return
+    v = busauth.Verifier(busauth.read_key(run_dir), s["run_id"])
+    senders, bad, forged_seen = {}, 0, []
+    for _, ts, ch, data in lcmlog.events(os.path.join(run_dir, "bus.lcmlog")):
+        if not ch.startswith("STATUS_R"):
+            continue
+        try:
+            payload, sender, seq = v.check(ch, data)
+        except busauth.BadMessage:
+            bad += 1
+            continue
+        senders[ch] = senders.get(ch, set()) | {sender}
+        msg = lcmlog.decode(payload)
+        if msg is not None and msg.utime in (777000, 888000):
+            forged_seen.append((ch, msg.utime))
+    check(not forged_seen and bad == 0 and {"STATUS_R01", "STATUS_R02"} <= set(senders) and
+          all(v == {k[-3:]} for k, v in senders.items()),
+          "on LCM: every status signed with the run's key as its robot (%s, %d not), none of the forged ones (%s)"
+          % (senders, bad, forged_seen))
+
+
 def test_mqtt_broker_restart():
     """--broker-restart 4,0.3: the broker stopped 4 s into mqtt_square and started again 0.3 s later; the bridge and both relays reconnect and say the gap; the run ends ok with every task done."""
     rc, out, err, run_dir, s = run(scn("mqtt_square"), "--speed", "1", "--broker-restart", "4,0.3", timeout=300)
@@ -353,8 +417,9 @@ def test_mqtt_bad_input():
             code, p.stderr.strip().splitlines()[0] if p.stderr.strip() else ""))
 
 
-TESTS = [test_mqtt_security, test_mqtt_square, test_mqtt_broker_killed, test_mqtt_broker_restart, test_mqtt_bad_input]
+TESTS = [test_mqtt_security, test_mqtt_square, test_mqtt_broker_killed, test_mqtt_forged_status,
+         test_mqtt_broker_restart, test_mqtt_bad_input]
 
 if __name__ == "__main__":
     print("usage: it_mqtt is a module of tests/integration/run_all.py: "
-          "run_all.py mqtt_security mqtt_square mqtt_broker_killed mqtt_broker_restart mqtt_bad_input")
+          "run_all.py mqtt_security mqtt_square mqtt_broker_killed mqtt_forged_status mqtt_broker_restart mqtt_bad_input")

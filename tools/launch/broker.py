@@ -2,7 +2,9 @@
 
     b = Broker(run_dir, run_id, ids, listen="127.0.0.1")   # writes mqtt/ in the run folder
     b.argv()            # mosquitto -c <run>/mqtt/mosquitto.conf
+    b.watch(proc.stdout, say)   # its log (stdout): into broker.log, the ACL's refusals counted
     b.wait_ready(proc)  # until it takes connections (or it died: RuntimeError naming it)
+    b.denied            # {login: {topic under the root: publishes the ACL refused}}
 
 Everything the broker reads is written into the run folder's mqtt/:
 mosquitto.conf (one listener on `listen` only, no anonymous login, no
@@ -16,17 +18,31 @@ the relay or the bridge it belongs to), and acl:
 
 so a robot's login can publish only its own topics and read only its own
 commands and its radio. <root> is ftb/<run id, 16 hex digits>.
+
+Mosquitto says that its ACL refused a publish only in its debug log, which
+also has a line per packet (tens a second). So the broker logs at debug
+level to its stdout, and watch() keeps every line but the per-packet ones
+(PUBLISH, PUBACK, PINGREQ, PINGRESP received or sent) in broker.log and
+counts each "Denied PUBLISH" by the login of the client (from its connect
+line) and the topic; the first of each pair is said through say().
 """
 import getpass
 import os
 import secrets
 import shutil
 import socket
+import re
 import subprocess
+import threading
 import time
 
 USERS_ROBOT_UP = ("status", "radio", "heartbeat")
 USERS_ROBOT_DOWN = ("task", "pose_fix", "peers", "formation")
+
+
+PER_PACKET = re.compile(r"^\S+: (Received|Sending) (PUBLISH|PUBACK|PINGREQ|PINGRESP) ")
+CONNECTED = re.compile(r"New client connected from \S+ as (.+) \(p\d+, c\d+, k\d+(?:, u'([^']*)')?\)")
+DENIED = re.compile(r"Denied PUBLISH from (.+) \(d\d, q\d, r\d, m\d+, '([^']*)'")
 
 
 def topic_root(run_id):
@@ -52,6 +68,8 @@ class Broker:
         self.ids = list(ids)
         self.conf = os.path.join(self.dir, "mosquitto.conf")
         self.log = os.path.join(self.dir, "broker.log")
+        self.denied = {}   # {login: {topic under the root: publishes refused by the ACL}}
+        self.logins = {}   # client id -> login, from the connect lines
         users = ["bridge"] + ["r%02d" % i for i in self.ids]
         self.cred = {}
         plain = os.path.join(self.dir, "passwd")
@@ -85,17 +103,47 @@ class Broker:
                     "password_file %s\n"
                     "acl_file %s\n"
                     "persistence false\n"
-                    "log_dest file %s\n"
-                    "log_type error\nlog_type warning\nlog_type notice\nlog_type information\n"
+                    "log_dest stdout\n"   # read by watch(): into broker.log, the ACL's refusals counted
+                    "log_type error\nlog_type warning\nlog_type notice\nlog_type information\nlog_type debug\n"
                     "connection_messages true\n"
                     "log_timestamp_format %%Y-%%m-%%dT%%H:%%M:%%S\n"
                     "max_packet_size 8192\n"
                     "set_tcp_nodelay true\n"   # a frame goes out at once, not behind the last one's ACK
-                    "listener %d %s\n" % (getpass.getuser(), plain, self.acl, self.log, self.port, listen))
+                    "listener %d %s\n" % (getpass.getuser(), plain, self.acl, self.port, listen))
 
     def argv(self):
         exe = shutil.which("mosquitto", path=os.environ.get("PATH", "") + os.pathsep + "/usr/sbin") or "mosquitto"
         return [exe, "-c", self.conf]
+
+    def watch(self, pipe, say=None):
+        """Read the broker's log from pipe (its stdout) in a thread of its own
+        until it closes: every line but the per-packet ones appended to
+        broker.log, each publish the ACL refused counted in self.denied (the
+        first of each login and topic said through say(line))."""
+        t = threading.Thread(target=self._watch, args=(pipe, say), daemon=True)
+        t.start()
+        return t
+
+    def _watch(self, pipe, say):
+        with open(self.log, "a") as f:
+            for raw in iter(pipe.readline, b""):
+                line = raw.decode("utf-8", "replace")
+                m = CONNECTED.search(line)
+                if m:
+                    self.logins[m.group(1)] = m.group(2) or "(anonymous)"
+                m = DENIED.search(line)
+                if m:
+                    login, topic = self.logins.get(m.group(1), m.group(1)), m.group(2)
+                    topic = topic[len(self.root) + 1:] if topic.startswith(self.root + "/") else topic
+                    per = self.denied.setdefault(login, {})
+                    per[topic] = per.get(topic, 0) + 1
+                    if per[topic] == 1 and say:
+                        say("mqtt-broker: refused a publish by login %s on %s: not in its ACL (counted: "
+                            "summary.json mqtt.acl_denied)\n" % (login, topic))
+                if not PER_PACKET.search(line):
+                    f.write(line)
+                    f.flush()
+        pipe.close()
 
     def wait_ready(self, proc, timeout=10.0):
         """Until a TCP connect to the listener succeeds; RuntimeError if the

@@ -263,21 +263,24 @@ class Procs:
 
     def _copy_stderr(self, name, pipe):
         for raw in iter(pipe.readline, b""):
-            line = raw.decode("utf-8", "replace")
-            with self.lock:
-                sys.stderr.write(line)
-                sys.stderr.flush()
-                if self.stderr_log is not None:
-                    try:
-                        self.stderr_log.write(line)
-                        self.stderr_log.flush()
-                    except OSError as e:   # a full disk: said once, the terminal still gets it all
-                        sys.stderr.write("run: stderr.txt: %s: the rest goes to the terminal only\n"
-                                         % (e.strerror or e))
-                        self.stderr_log = None
-                self.last_lines.setdefault(name, []).append(line.rstrip("\n"))
-                del self.last_lines[name][:-20]
+            self.say(name, raw.decode("utf-8", "replace"))
         pipe.close()
+
+    def say(self, name, line):
+        """A line of process name's on our stderr and in stderr.txt."""
+        with self.lock:
+            sys.stderr.write(line)
+            sys.stderr.flush()
+            if self.stderr_log is not None:
+                try:
+                    self.stderr_log.write(line)
+                    self.stderr_log.flush()
+                except OSError as e:   # a full disk: said once, the terminal still gets it all
+                    sys.stderr.write("run: stderr.txt: %s: the rest goes to the terminal only\n"
+                                     % (e.strerror or e))
+                    self.stderr_log = None
+            self.last_lines.setdefault(name, []).append(line.rstrip("\n"))
+            del self.last_lines[name][:-20]
 
     def flush_stderr(self, timeout=2.0):
         for t in self.readers:
@@ -535,7 +538,7 @@ def run_in_process(a, info, run_dir, scn):
     finish_run(a, info, run_dir, run_id, "in-process", log, failure, code, t_start, interrupted)
 
 
-def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted):
+def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted, broker=None):
     """The run's record from what the arena wrote (or the launcher's own if it
     wrote none), its summary on stdout, the plots; exits with the run's status."""
     summary_path = os.path.join(run_dir, "summary.json")
@@ -567,6 +570,8 @@ def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, inter
         try:
             with open(counts) as f:
                 summary["mqtt"] = json.load(f)
+            if broker is not None:   # publishes the broker's ACL refused, per login and topic
+                summary["mqtt"]["acl_denied"] = broker.denied
         except (OSError, ValueError) as e:
             print("run: warning: %s: %s" % (counts, e), file=sys.stderr)
     summary["layout"] = "in-process" if a.in_process else "processes"
@@ -643,6 +648,14 @@ def check_mqtt(a, info):
     return restart
 
 
+def start_broker(procs, broker, env):
+    """The run's Mosquitto, its log (stdout) read by broker.watch(), until it takes connections."""
+    p = procs.start("mqtt-broker", broker.argv(), cpus=LOGGER_CPUS, env=env, stdout=subprocess.PIPE)
+    broker.watch(p.stdout, lambda line: procs.say("mqtt-broker", line))
+    broker.wait_ready(p)
+    return p
+
+
 def broker_restart(procs, broker, restart, t, env):
     """--broker-restart T,GAP: at T stop the broker (SIGTERM, out of the watched
     processes, so that it is not the run's failure), at T + GAP start it again."""
@@ -657,8 +670,7 @@ def broker_restart(procs, broker, restart, t, env):
                 break
         return [at, gap, "down"]
     if state == "down" and t >= at + gap:
-        p = procs.start("mqtt-broker", broker.argv(), cpus=LOGGER_CPUS, env=env)
-        broker.wait_ready(p)
+        p = start_broker(procs, broker, env)
         print("run: --broker-restart: MQTT broker started again at %.2f s" % t, file=sys.stderr, flush=True)
         return None
     return restart
@@ -793,6 +805,7 @@ def main():
     quiet = ["--quiet"] if a.quiet else []
     stderr_log = open(os.path.join(run_dir, "stderr.txt"), "w")
     procs = Procs(stderr_log)
+    broker = None   # the run's MQTT broker (link: mqtt)
     interrupted = []
 
     def on_signal(sig, frame):
@@ -822,11 +835,9 @@ def main():
             procs.start("viewer", [os.path.join(ROOT, "build", "venv", "bin", "python"),
                                    os.path.join(ROOT, "tools", "viewer", "viewer.py"), "--run", run_dir,
                                    "--port", str(a.view_port)], cpus=LOGGER_CPUS, env=env)
-        broker = None
         if info["mqtt"]:   # paper 003's chain: the broker, the command center's bridge, a relay per robot
             broker = mqtt_broker.Broker(run_dir, run_id, info["mqtt"], a.mqtt_listen)
-            bp = procs.start("mqtt-broker", broker.argv(), cpus=LOGGER_CPUS, env=env)
-            broker.wait_ready(bp)
+            start_broker(procs, broker, env)
             print("run: MQTT broker on %s:%d, topics %s/... (%s)" % (a.mqtt_listen, broker.port, broker.root,
                   os.path.relpath(broker.conf, os.getcwd())), flush=True)
             procs.start("mqtt-bridge", [os.path.join(BIN, "mqtt-bridge"), "--ids", ",".join(map(str, info["mqtt"])),
@@ -948,7 +959,7 @@ def main():
             failure = "%s: %s" % (failure, arena_says)
         print("run: run failed: %s" % failure, file=sys.stderr)
 
-    finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted)
+    finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted, broker)
 
 
 if __name__ == "__main__":

@@ -163,6 +163,14 @@ return [q.x - (r.x + r.width / 2), q.y - (r.y + r.height / 2)];
 """
 
 
+def sim_control_actions(controls):
+    """The SIM_CONTROL actions seen, in order, by name."""
+    import ftb
+    names = {ftb.sim_control_t.ACTION_PAUSE: "pause", ftb.sim_control_t.ACTION_RESUME: "resume",
+             ftb.sim_control_t.ACTION_SPEED: "speed"}
+    return [names.get(a, "action %d" % a) for _, a in sorted(controls)]
+
+
 def live_checks(drv, runs):
     """A run at speed 1: the page follows it; pause holds the ticks, resume restarts them;
     formation switch, a refused task, a robot moved by a click."""
@@ -179,7 +187,7 @@ def live_checks(drv, runs):
                                      if os.path.exists(os.path.join(runs, d, "run.id"))), None))
     with open(os.path.join(run_dir, "bus.url")) as f:
         url = f.read().strip()
-    seen = {"ticks": [], "controls": 0, "formation": [], "requests": [], "truth": {}, "status": {}}
+    seen = {"ticks": [], "controls": [], "formation": [], "requests": [], "truth": {}, "status": {}}
     lc = lcm.LCM(url)
 
     def on_tick(ch, data):
@@ -189,7 +197,7 @@ def live_checks(drv, runs):
         seen["target"] = next(((t.x_mm, t.y_mm, t.theta_rad) for t in m.truth if t.robot_id == 1), None)
 
     def on_control(ch, data):
-        seen["controls"] += 1
+        seen["controls"].append((time.time(), ftb.sim_control_t.decode(data).action))
 
     def on_formation(ch, data):
         seen["formation"].append(ftb.formation_cmd_t.decode(data))
@@ -213,6 +221,7 @@ def live_checks(drv, runs):
         drv.get(vurl)
         t0 = wait_for(lambda: int(drv.execute_script("return document.body.dataset.tick || 0")) > 100, 20)
         check(t0 is not None, "live: the page follows the run (tick > 100)")
+        t_pause = time.time()
         drv.find_element("id", "pause").click()
         time.sleep(1.0)
         k0 = max(t for _, t in seen["ticks"])
@@ -224,12 +233,20 @@ def live_checks(drv, runs):
         drv.find_element("id", "set-speed").click()
         msg = drv.find_element("id", "message").text
         check("nothing sent" in msg, "live: speed -3 refused on the page: %r" % msg)
+        t_resume = time.time()
         drv.find_element("id", "resume").click()
         time.sleep(2.0)
         k2 = max(t for _, t in seen["ticks"])
         check(k2 >= k1 + 100, "live: resumed, the ticks go on (%d -> %d in 2 s at speed 1)" % (k1, k2))
-        check(seen["controls"] == 2, "live: exactly the pause and the resume went out on SIM_CONTROL "
-              "(%d messages; the refused speed sent nothing)" % seen["controls"])
+        # A pause lasts while its controller repeats it (the viewer: every second while paused), so
+        # SIM_CONTROL carries one pause and its repeats, then one resume, and no speed (refused on the page).
+        ctl = sim_control_actions(seen["controls"])
+        n_pause, n_resume, n_speed = ctl.count("pause"), ctl.count("resume"), ctl.count("speed")
+        paused_s = t_resume - t_pause
+        check(1 <= n_pause <= paused_s + 2 and n_resume == 1 and n_speed == 0 and ctl[-1] == "resume",
+              "live: SIM_CONTROL carried the pause with its repeats (%d in %.1f s paused, at most one a second), "
+              "one resume last (%d) and no speed (%d: the refused speed sent nothing): %s"
+              % (n_pause, paused_s, n_resume, n_speed, ctl))
         formation_checks(drv, seen, Select)
         task_checks(drv, seen, ActionChains)
     finally:
@@ -241,11 +258,17 @@ def live_checks(drv, runs):
 
 def formation_checks(drv, seen, Select):
     """Switch line -> column from the page: one FORMATION_CMD, numbered after the newest heard."""
+    def slot_errors():   # each follower's true distance to its column slot behind the true target [mm]
+        t = seen["target"]
+        return {rid: math.hypot(seen["truth"][rid][0] - (t[0] + math.cos(t[2]) * fwd),
+                                seen["truth"][rid][1] - (t[1] + math.sin(t[2]) * fwd))
+                for rid, fwd in ((2, -300), (3, -600))}
     n0 = len(seen["formation"])
     last = max([m.seq for m in seen["formation"]], default=0)
     Select(drv.find_element("id", "shape")).select_by_value("column")
     drv.find_element("id", "switch").click()
     got = wait_for(lambda: [m for m in seen["formation"][n0:] if m.seq == last + 1], 5)
+    e0 = slot_errors()   # as the command goes out, before the page's own checks let the followers move
     m = got[0] if got else None
     check(m is not None and m.formation == 2 and m.n_slots == 2 and list(m.robot_id[:2]) == [2, 3] and
           list(m.forward_mm[:2]) == [-300, -600] and list(m.left_mm[:2]) == [0, 0],
@@ -259,12 +282,7 @@ def formation_checks(drv, seen, Select):
     check(roles()[1:] == ["follower slot 0", "follower slot 1"],
           "live: the panel shows what the robots broadcast: %s" % roles())
 
-    def slot_errors():   # each follower's true distance to its column slot behind the true target [mm]
-        t = seen["target"]
-        return {rid: math.hypot(seen["truth"][rid][0] - (t[0] + math.cos(t[2]) * fwd),
-                                seen["truth"][rid][1] - (t[1] + math.sin(t[2]) * fwd))
-                for rid, fwd in ((2, -300), (3, -600))}
-    t0, e0 = time.time(), slot_errors()
+    t0 = time.time()
     # A10 step 6: with the target standing, a follower within 100 mm of its slot stands still
     wait_for(lambda: max(slot_errors().values()) < 130, 40)
     e = slot_errors()

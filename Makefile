@@ -126,7 +126,7 @@ HOST_LIBS := $(BUILD)/lib/libplanner.a $(BUILD)/lib/libcommon.a $(BUILD)/lib/lib
 -include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)
 
 # ---- top-level targets ----
-.PHONY: help deps build sim test unit integration spy replay bench bench-planner calibrate exp-drift exp-grid exp-003 exp-002-kin exp-002 exp-001 exp-004 report docs-img view viewer-test clean
+.PHONY: help deps build sim test unit integration spy replay bench bench-planner calibrate exp-drift exp-grid exp-003 exp-002-kin exp-002 exp-001 exp-004 report docs-img view viewer-test sweep clean
 help: ## list every target and variable
 	@echo "formation testbed: make TARGET [VARIABLE=value ...]"
 	@echo
@@ -150,6 +150,12 @@ help: ## list every target and variable
 	    "ROBOT_MODES=a,b" "make firmware: the image's controller modes ($(subst $(eval) ,$(comma),$(MODES_ALL)); docs/modes.md)" \
 	    "LF=1" "make firmware: ROBOT_MODES=lf, the ATmega328P image with the leader-follower mode instead of paper 000's" \
 	    "KIN=1" "make exp-001 / exp-004: sim-lf (kinematic) instead of the ODE arena" \
+	    "SCENARIOS=a.yaml b.yaml" "make sweep: the grid's scenarios (default scenarios/default.yaml)" \
+	    "SEEDS=1-20" "make sweep: the grid's seeds, a list and ranges (default 1)" \
+	    "SET='k=v1,v2 ...'" "make sweep: parameter axes, dotted scenario keys (e.g. radio.loss_probability=0,0.05)" \
+	    "OUT=<dir>" "make sweep: its folder (results.csv, summary.txt); the same OUT again skips what is done" \
+	    "SCHEDULER=<address>" "make sweep: on this Dask scheduler (tcp://host:8786 or a scheduler file)" \
+	    "JOBS=<n>" "make sweep: runs at once on this machine (default: every core)" \
 	    "QUICK=1" "make report: the same tables on fewer seeds" \
 	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr" \
 	    "BUILD=$(BUILD)" "output folder"
@@ -220,6 +226,10 @@ exp-002-kin: build $(VENV)/.ok ## paper 002 laws on ideal unicycles: S002-1/-2 b
 
 exp-002: build $(VENV)/.ok ## paper 002 in the arena (firmware on the radio): S002-1/-2 beside the paper's, ODE lab scale, N = 5..50, plots
 	@$(VENV)/bin/python tools/exp/exp_002.py --arena
+
+sweep: build $(VENV)/.ok ## a grid SCENARIOS x SEEDS x SET in one process per run, over the local cores or on a Dask SCHEDULER: OUT/results.csv, summary.txt (tools/exp/sweep.py)
+	@$(VENV)/bin/python tools/exp/sweep.py $(or $(SCENARIOS),scenarios/default.yaml) --seeds $(or $(SEEDS),1) \
+	    $(foreach s,$(SET),--set $(s)) $(if $(OUT),--out $(OUT)) $(if $(SCHEDULER),--scheduler $(SCHEDULER)) $(if $(JOBS),--jobs $(JOBS))
 
 view: build $(VENV)/.ok ## browser map of a run: LOG=runs/<run>/bus.lcmlog replays it, RUN=runs/<run> attaches live
 	@$(VENV)/bin/python tools/viewer/viewer.py $(if $(LOG),--log $(LOG),$(if $(RUN),--run $(RUN),--help))

@@ -14,8 +14,9 @@
  * lockstep (tests/integration/it_batch.py checks it).
  *
  * What cannot run in one process is refused before the run, naming it
- * (exit 2): a robot on its AVR image (firmware:, simavr) and the camera
- * emulator (camera:, its own process with OpenCV). --check does only that.
+ * (exit 2): a robot on its AVR image (firmware:, simavr) or behind a bridge
+ * (link: mqtt), and the camera emulator (camera:, its own process with
+ * OpenCV). --check does only that.
  *
  * --log FILE writes every message to an LCM event log (what lcm-logger
  * writes; make replay, export and the viewer read it), stamped with the
@@ -62,7 +63,12 @@ static void on_signal(int sig) { (void)sig; interrupted = 1; }
 static int refuse(const scenario_t *s)
 {
     for (int i = 0; i < s->n_robots; i++)
-        if (s->robots[i].firmware[0]) {
+        if (s->robots[i].link == SCN_LINK_MQTT) {
+            fprintf(stderr, "batch: %s: robot R%02d is behind a bridge (link: mqtt: its AVR image's UART through "
+                            "an ESP8266 relay, the MQTT broker and mqtt-bridge, on the wall clock): not in one "
+                            "process (run it without --in-process)\n", s->file, s->robots[i].id);
+            return 2;
+        } else if (s->robots[i].firmware[0]) {
             fprintf(stderr, "batch: %s: robot R%02d runs its AVR image (firmware: %s) under simavr, "
                             "a process of its own: not in one process (run it without --in-process)\n",
                     s->file, s->robots[i].id, s->robots[i].firmware);

@@ -72,10 +72,13 @@ def test_batch_log():
 
 def test_batch_refuses():
     """What one process cannot run is refused before a run folder is made, naming it (exit 2): a
-    robot on its AVR image under simavr, the camera; and the flags that need a bus."""
+    robot on its AVR image under simavr, a robot behind
+    the MQTT bridge (paper 003's Wi-Fi chain), the camera; and the flags that need a bus."""
     runs = os.path.join(ROOT, "build", "test-runs", "batch-refused")
     cases = [([scn("avr_square"), "--in-process"], "robot R01 runs its AVR image"),
              ([os.path.join(ROOT, "scenarios", "paper003_drill.yaml"), "--in-process"], "the camera"),
+             ([os.path.join(ROOT, "scenarios", "paper003_drill_mqtt.yaml"), "--in-process"],
+              "robot R01 is behind a bridge (link: mqtt"),
              ([os.path.join(ROOT, "scenarios", "default.yaml"), "--in-process", "--speed", "1"], "--speed 1 needs the bus"),
              ([os.path.join(ROOT, "scenarios", "default.yaml"), "--in-process", "--view"], "--view needs the bus")]
     for argv, says in cases:

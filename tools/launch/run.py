@@ -31,8 +31,9 @@ sim/batch/main.c): the arena's engine, every robot's firmware and the
 command center stepped in turn with no bus in between, for experiments and
 sweeps. The run folder is the same (summary.json with the same fields and
 truth hash, bus.lcmlog written from inside the process unless --no-log,
-stderr.txt, plots); a scenario it cannot run (a robot on its AVR image, the
-camera) is refused before the folder is made, naming it (exit 2).
+stderr.txt, plots); a scenario it cannot run (a robot on its AVR image or
+behind a bridge, the camera) is refused before the folder is made, naming
+it (exit 2).
 
 Exit status: 0 ok, 1 run failed (a process died or stalled, or
 the run's result is not ok), 2 bad input, 130 interrupted. The last line
@@ -717,7 +718,7 @@ def main():
     ap.add_argument("--in-process", action="store_true",
                     help="the whole run in one process (build/bin/batch): the arena's engine, every robot's "
                          "firmware and the command center with no bus in between; the same truth hash, much faster; "
-                         "refused (exit 2) for a robot on its AVR image or the camera")
+                         "refused (exit 2) for a robot on its AVR image or behind a bridge, or the camera")
     ap.add_argument("--no-log", action="store_true", help="--in-process: write no bus.lcmlog (faster)")
     ap.add_argument("--private-bus", action="store_true",
                     help="(the default now; kept so that older commands still work)")

@@ -135,8 +135,8 @@ def test_sweep_dask():
               % (sw.returncode, [r["verdict"] for r in rows], se.strip()[-300:]))
         redone = [r for r in rows if int(r["attempts"] or 0) >= 2]
         check(redone and all(r["worker"] == addr.get("b") for r in redone) and
-              re.search(r"started on %s, its worker lost, redone on %s" % (re.escape(addr.get("a", "?")),
-                                                                           re.escape(addr.get("b", "?"))), so),
+              re.search(r"1 attempt\(s\) lost with their worker \(started on (%s|a worker that died before saying so)"
+                        r"\), redone on %s" % (re.escape(addr.get("a", "?")), re.escape(addr.get("b", "?"))), so),
               "the killed worker's run(s) redone on b: %s" % [(r["seed"], r["attempts"], r["worker"]) for r in redone])
         local = getattr(test_sweep_local, "hashes", None)
         if local is None:   # run alone: the local cores' hashes of the same runs first

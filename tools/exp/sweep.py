@@ -16,7 +16,8 @@ its run folder under DIR/runs/. Its row in DIR/results.csv: the run's key, scena
 parameters, verdict (the run's result: ok / failed / interrupted, or error with the reason),
 end reason, simulated time, ticks, contacts, minimum separation, the worst end error and
 odometry error over the robots, the truth hash, the run's wall time and real-time factor, the
-worker that ran it and the run folder. Rows are written as runs end, so a rerun of the same
+worker that ran it, its attempts (1 + the times a worker died holding it) and the run folder.
+Rows are written as runs end, so a rerun of the same
 command (the same DIR) skips every run that has a row and runs only the rest. DIR/summary.txt
 (and summary.json): per scenario and parameters, the verdicts, the metrics' ranges, how many
 truth hashes; the sweep's wall time.
@@ -279,6 +280,12 @@ def run_local(todo, jobs, table, progress):
             raise
 
 
+def lost_workers(dask_scheduler, key):
+    """On the scheduler: how many times the task's worker died while it ran it."""
+    ts = dask_scheduler.tasks.get(key)
+    return ts.suspicious if ts is not None else 0
+
+
 def run_dask(todo, address, table, progress):
     try:
         from distributed import Client, as_completed
@@ -296,14 +303,17 @@ def run_dask(todo, address, table, progress):
         futs = [client.submit(one_run, s, key="sweep-run-" + s["key"], pure=False) for s in todo]
         for fut in as_completed(futs):
             row = fut.result()
-            starts = [e for _, e in client.get_events("sweep-start") if e.get("key") == row["key"]]
-            row["attempts"] = max(1, len(starts))
+            # the scheduler's own count of the workers that died while they ran it (TaskState.suspicious);
+            # the workers' start records name them when they reached the scheduler before the worker died
+            lost = client.run_on_scheduler(lost_workers, key=fut.key)
+            starts = [e["worker"] for _, e in client.get_events("sweep-start") if e.get("key") == row["key"]]
+            row["attempts"] = 1 + lost
             table.add(row)
             progress(row)
-            if row["attempts"] > 1:
-                print("sweep: %s seed %s: started on %s, its worker lost, redone on %s" % (
-                    row["scenario"], row["seed"], ", ".join(e["worker"] for e in starts[:-1]), row["worker"]),
-                    flush=True)
+            if lost:
+                print("sweep: %s seed %s: %d attempt(s) lost with their worker (started on %s), redone on %s" % (
+                    row["scenario"], row["seed"], lost, ", ".join(starts[:-1]) or "a worker that died before "
+                    "saying so", row["worker"]), flush=True)
     finally:
         client.close()
 

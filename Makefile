@@ -149,7 +149,7 @@ help: ## list every target and variable
 	    "ROBOT_ID=1" "robot number of the firmware image (build/avr/<board>/r<n>/)" \
 	    "ROBOT_MODES=a,b" "make firmware: the image's controller modes ($(subst $(eval) ,$(comma),$(MODES_ALL)); docs/modes.md)" \
 	    "LF=1" "make firmware: ROBOT_MODES=lf, the ATmega328P image with the leader-follower mode instead of paper 000's" \
-	    "KIN=1" "make exp-001 / exp-004: sim-lf (kinematic) instead of the ODE arena" \
+	    "KIN=1" "make exp-001 / exp-004: on the arena's kinematic engine (run.py --kinematic) instead of ODE" \
 	    "SCENARIOS=a.yaml b.yaml" "make sweep: the grid's scenarios (default scenarios/default.yaml)" \
 	    "SEEDS=1-20" "make sweep: the grid's seeds, a list and ranges (default 1)" \
 	    "SET='k=v1,v2 ...'" "make sweep: parameter axes, dotted scenario keys (e.g. radio.loss_probability=0,0.05)" \
@@ -247,7 +247,7 @@ exp-000: build $(VENV)/.ok ## paper 000 S000-1 in the arena: shares within 8/10 
 exp-000-kin: build $(VENV)/.ok ## paper 000 S000-1 on the arena's kinematic engine (ideal unicycles), the same lines, in one process, PNG
 	@$(VENV)/bin/python tools/exp/exp_000.py kin
 
-exp-001: build $(VENV)/.ok ## paper 001 in the ODE arena: Table 1, role-switch times and settling beside the paper's, PNG; KIN=1: sim-lf (kinematic)
+exp-001: build $(VENV)/.ok ## paper 001 in the ODE arena: Table 1, role-switch times and settling beside the paper's, PNG; KIN=1: the arena's kinematic engine
 	@$(VENV)/bin/python tools/exp/exp_001.py $(if $(KIN),--kinematic)
 
 report: build $(VENV)/.ok ## every paper's experiment and one report: runs/report-<time>/index.html, Markdown beside it (QUICK=1: fewer seeds)
@@ -256,7 +256,7 @@ report: build $(VENV)/.ok ## every paper's experiment and one report: runs/repor
 docs-img: build $(VENV)/.ok ## the full report, and its figures copied into the tracked docs/img (the only target that rewrites them)
 	@DOCS_IMG=1 $(VENV)/bin/python tools/exp/report.py
 
-exp-004: build $(VENV)/.ok ## paper 004 in the ODE arena: wedge/column (S004-1) and l-psi/l-l (S004-2), both modes, PNG; KIN=1: sim-lf (kinematic)
+exp-004: build $(VENV)/.ok ## paper 004 in the ODE arena: wedge/column (S004-1) and l-psi/l-l (S004-2), both modes, PNG; KIN=1: the arena's kinematic engine
 	@$(VENV)/bin/python tools/exp/exp_004.py $(if $(KIN),--kinematic)
 
 clean: ## remove build/ (runs/ is kept)

@@ -41,7 +41,3 @@ $(BUILD)/test/test_hal_host: $(call OBJ,host/robot/hal_host.c)
 $(BUILD)/test/%: $(BUILD)/obj/tests/unit/%.o $(HOST_LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(filter %.o,$^) $(HOST_LIBS) $(HOST_LDLIBS) -lcmocka -o $@
-
-# papers 001 and 004 in closed loop on kinematic unicycles (issue 11): make exp-001, exp-004
-$(BIN)/sim-lf: $(call OBJ,tools/sim_lf.c) $(HOST_LIBS)
-HOST_BINS += $(BIN)/sim-lf

@@ -1,6 +1,6 @@
 """Papers 001 and 004 (issue 11) in the arena: paper 001's role switching over the radio (S001-E2, and two
 followers asking at once), read back from each run's log with tools/log/lf_log.py."""
-from itest import ROOT, HERE, RUNS, check, run, scn  # noqa: F401
+from itest import ROOT, HERE, RUN, RUNS, check, run, scn  # noqa: F401
 
 import os
 
@@ -33,8 +33,12 @@ def test_lf_role_switch():
     """Paper 001's role switching over the arena's radio (S001-E2): R2 asks for the lead at each obstacle
     (near the paper's 8.4 s and 26 s), R1 grants within a tick and follows at the remapped bearing, R2 hands
     it back; never two leaders, every switch completed, separation settled within 9 s after each, no contact."""
-    rc, out, err, run_dir, s = run(scenario("paper001_e2"))
-    check(rc == 0 and s is not None, "paper001_e2 exits 0 (%d) %s" % (rc, err.strip()[-300:]))
+    role_switch_checks(*run(scenario("paper001_e2")))
+
+
+def role_switch_checks(rc, out, err, run_dir, s, label="paper001_e2"):
+    """test_lf_role_switch's checks of one run of paper001_e2 (either engine)."""
+    check(rc == 0 and s is not None, "%s exits 0 (%d) %s" % (label, rc, err.strip()[-300:]))
     if not s:
         return
     log = os.path.join(run_dir, "bus.lcmlog")
@@ -181,7 +185,57 @@ def test_lf_table_theta():
     check(m > 400 and the < 5.0, "re-derived theta_e (%d samples of 0.2 s): %.2f deg < 5" % (m, the))
 
 
-TESTS = [test_lf_table_theta, test_lf_role_switch, test_lf_e1, test_lf_two_requests, test_lf_centralized, test_lf_wedge]
+def test_lf_kinematic():
+    """Papers 001/004 on the arena's kinematic engine in one process (run.py --kinematic, make exp-001/004 KIN=1;
+    sim-lf's place): S001-E2's switches as on ODE; S001-T1 within the paper's mean bars (%l < 2.81, %phi < 0.82),
+    same seed same truth hash, another seed another; S004-2's check values within 1 % in both modes; S004-1's
+    column and wedge; a scenario with pushable objects refused by file and field (exit 2)."""
+    from exp_004 import CHECK, arena_final, arena_s1_run
+    kin = ("--in-process", "--kinematic")
+    role_switch_checks(*run(scenario("paper001_e2"), *kin), label="paper001_e2 --kinematic")
+    t1 = [run(scenario("paper001_t1"), *kin, "--seed", sd) for sd in ("1", "1", "2")]
+    if all(r[4] for r in t1):
+        h = [r[4]["truth_hash"] for r in t1]
+        check(h[0] == h[1] and h[1] != h[2], "T1: same seed same truth hash, another seed another: %s" % h)
+        dl, dphi, _, n = lf_log.follow_errors(os.path.join(t1[0][3], "bus.lcmlog"), 1, 2, 900, 270,
+                                              lf_log.scenario_h_mm(scenario("paper001_t1")), 30.0)
+        check(n > 8000 and 100 * dl / 900 < 2.81 and 100 * dphi / 270 < 0.82,
+              "T1 over 30-120 s (%d ticks): %%l %.2f < 2.81, %%phi %.2f < 0.82" % (n, 100 * dl / 900, 100 * dphi / 270))
+    else:
+        check(False, "T1 --kinematic ran three times (%s)" % [r[0] for r in t1])
+    copies = os.path.join(RUNS, "lf_kinematic")
+    os.makedirs(copies, exist_ok=True)
+    if not os.path.exists(os.path.join(copies, "models")):
+        os.symlink(os.path.join(ROOT, "scenarios", "models"), os.path.join(copies, "models"))
+    text = open(scenario("paper004_s2")).read()
+    cen = os.path.join(copies, "paper004_s2_centralized.yaml")
+    with open(cen, "w") as f:
+        f.write(text.replace("  predict: true\n", "  predict: true\n  mode: centralized\n"))
+    for mode, path in (("distributed", scenario("paper004_s2")), ("centralized", cen)):
+        rc, out, err, run_dir, s = run(path, *kin)
+        r = arena_final(os.path.join(run_dir, "bus.lcmlog")) if s else {}
+        far = {k: round(r.get(k, 0), 2) for k, want in CHECK.items() if abs(r.get(k, 0) - want) > 0.01 * want}
+        check(rc == 0 and r and not far, "S004-2 %s: L_12 %s, psi_12 %s, L_13 %s, L_23 %s within 1 %% of 1000, 135, "
+              "1000, 1200 (outside: %s)" % (mode, *[round(r.get(k, 0), 1) for k in CHECK], far or "none"))
+    import runlib
+    runlib.KINEMATIC = True
+    try:
+        w = arena_s1_run(scenario("paper004_s1"), copies, 1)
+    finally:
+        runlib.KINEMATIC = False
+    check(len(w["col"]) == 1 and 20 < w["col"][0] < 28 and len(w["wed"]) == 1 and w["col"][0] < w["wed"][0] < 50,
+          "S004-1: one column at %s s, the wedge again at %s s (contacts of the engine's body discs: %d)"
+          % (w["col"], w["wed"], w["collisions"]))
+    import subprocess
+    p = subprocess.run(RUN + [scn("push"), "--kinematic", "--in-process", "--quiet", "--runs-dir", copies],
+                       capture_output=True, text=True, timeout=60)
+    check(p.returncode == 2 and "push.yaml as run (--kinematic):" in p.stderr and "objects: needs the ODE engine" in
+          p.stderr, "pushable objects --kinematic: exit 2 naming the file and field (%d: %s)"
+          % (p.returncode, p.stderr.strip()[-200:]))
+
+
+TESTS = [test_lf_table_theta, test_lf_role_switch, test_lf_e1, test_lf_two_requests, test_lf_centralized, test_lf_wedge,
+         test_lf_kinematic]
 
 if __name__ == "__main__":
     print("usage: it_lf is a module of tests/integration/run_all.py: run_all.py " +

@@ -1042,14 +1042,12 @@ def test_docs_stand_alone():
 
 
 def test_paper000_kinematic():
-    """Paper 000's coord loop (issue 10) on the arena's kinematic engine (make exp-000-kin: the walls and O1 as
-    its static obstacles), in one process: S000-1's switches, tracking, determinism, the bus's truth hash."""
+    """Paper 000's coord loop (issue 10) on the arena's kinematic engine (make exp-000-kin, run.py --kinematic: the
+    walls and O1 as its static obstacles), in one process: S000-1's switches, tracking, determinism, the bus's truth hash."""
     sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
     import exp_000
-    path = os.path.join(RUNS, "paper000_kinematic.yaml")
-    with open(exp_000.SCENARIO) as f, open(path, "w") as g:
-        g.write(f.read().replace("\nstatus_period_ms:", "\n" + exp_000.KINEMATIC + "status_period_ms:", 1))
-    runs = [run(path, "--in-process", "--seed", seed) for seed in ("1", "1", "2")]
+    path = exp_000.SCENARIO
+    runs = [run(path, "--in-process", "--kinematic", "--seed", seed) for seed in ("1", "1", "2")]
     for rc, out, err, run_dir, s in runs:
         check(rc in (0, 1) and s is not None and s["end_reason"].startswith("duration reached"),
               "runs to its duration in one process (exit %d) %s" % (rc, err.strip()[-200:]))
@@ -1057,7 +1055,7 @@ def test_paper000_kinematic():
         return
     h = [r[4]["truth_hash"] for r in runs]
     check(h[0] == h[1] and h[1] != h[2], "same seed same truth hash, another seed another: %s" % h)
-    rc, out, err, run_dir, bus = run(path, "--seed", "1")
+    rc, out, err, run_dir, bus = run(path, "--kinematic", "--seed", "1")
     check(bus is not None and bus["truth_hash"] == h[0], "over the bus the same truth hash: %s and %s"
           % (bus and bus["truth_hash"], h[0]))
     sw = exp_000.switches(os.path.join(runs[0][3], "bus.lcmlog"), path)
@@ -1382,55 +1380,6 @@ def test_p3dx_model():
     check("wheel_radius_mm: 97.5" in text, "the run folder's scenario.yaml has the model written out")
 
 
-SIM_LF = os.path.join(ROOT, "build", "bin", "sim-lf")
-
-
-def sim_lf(*args):
-    p = subprocess.run([SIM_LF] + [str(a) for a in args], capture_output=True, text=True, timeout=120)
-    return p.returncode, (json.loads(p.stdout) if p.stdout.strip().startswith("{") else None), p.stderr
-
-
-def test_sim_lf():
-    """Papers 001/004 laws in closed loop (sim-lf: kinematic, no arena): switches, bars, check values, bad input."""
-    p = subprocess.run([SIM_LF, "--help"], capture_output=True, text=True)
-    check(p.returncode == 0 and "usage: sim-lf" in p.stdout, "sim-lf --help exits 0 with usage (%d)" % p.returncode)
-    rc, r, err = sim_lf("t9")
-    check(rc == 2 and "unknown setup 't9'" in err, "unknown setup: exit 2 naming it (%d: %s)" % (rc, err.strip()))
-    rc, r, err = sim_lf("t1", "--loss", "2")
-    check(rc == 2 and "--loss: '2' is not a number in [0, 0.99]" in err,
-          "bad --loss: exit 2 naming the option and range (%d: %s)" % (rc, err.strip()))
-    rc, r, err = sim_lf("e2", "--predict", "--loss", "0.05")
-    check(rc == 0 and r is not None, "S001-E2 exits 0 (%d)" % rc)
-    if r:
-        check(len(r["grant_s"]) == 2 and len(r["release_s"]) == 2,
-              "two leadership switches, both handed back (grants %s, releases %s; paper 8.4/26 s, 14/30 s)"
-              % (r["grant_s"], r["release_s"]))
-        check(r["contacts"] == 0, "no contact (%d), min distance to an obstacle %.0f mm"
-              % (r["contacts"], r["min_obstacle_mm"]))
-        check(max(r["settling_s"]) <= 9.0, "settling after start and each switch <= 9 s: %s" % r["settling_s"])
-    rc, r, err = sim_lf("t1", "--predict", "--loss", "0.05", "--seed", 1)
-    if r:
-        check(100 * r["dl_mm"] / 900 < 2.81 and 100 * r["dphi_deg"] / 270 < 0.82,
-              "T1: %%l %.2f < 2.81, %%phi %.2f < 0.82" % (100 * r["dl_mm"] / 900, 100 * r["dphi_deg"] / 270))
-        rc2, r2, _ = sim_lf("t1", "--predict", "--loss", "0.05", "--seed", 1)
-        rc3, r3, _ = sim_lf("t1", "--predict", "--loss", "0.05", "--seed", 2)
-        check(r2 and r2["truth_hash"] == r["truth_hash"], "same seed, same truth hash (%s)" % r["truth_hash"])
-        check(r3 and r3["truth_hash"] != r["truth_hash"], "another seed, another truth hash (%s)"
-              % (r3 and r3["truth_hash"]))
-    for mode in ("distributed", "centralized"):
-        rc, r, err = sim_lf("s004-2", "--mode", mode, "--predict")
-        if r:
-            f = r["final"]
-            worst = max(abs(f["L12_mm"] - 1000) / 10, abs(f["psi12_deg"] - 135) / 1.35,
-                        abs(f["L13_mm"] - 1000) / 10, abs(f["L23_mm"] - 1200) / 12)
-            check(worst <= 1.0, "S004-2 %s: final values within 1 %% of the check values (%s)" % (mode, f))
-        rc, r, err = sim_lf("s004-1", "--mode", mode, "--predict", "--loss", "0.05")
-        if r:
-            check(rc == 0 and r["contacts"] == 0 and r["to_column_s"] and len(r["to_wedge_s"]) == len(r["to_column_s"]),
-                  "S004-1 %s: column at %s s, wedge again at %s s, collisions: %d"
-                  % (mode, r["to_column_s"], r["to_wedge_s"], r["contacts"]))
-
-
 def first_image(run_dir):
     """Gray pixels (list of rows) of the first CAMERA_IMAGE of a run."""
     code = ("import sys, io, json; sys.path.insert(0, sys.argv[2]); import lcm; from ftb import camera_image_t\n"
@@ -1661,7 +1610,7 @@ def test_lf_arena():
 TESTS = [test_square, test_log_readable, test_spy_decodes, test_straight_and_turn, test_determinism, test_process_layouts_agree, test_rfid_geometry,
          test_noise_determinism, test_bad_scenarios,
          test_robot_dies, test_garbage_messages, test_camera, test_camera_master,
-         test_paper002_kinematic, test_kinematic_arena, test_paper000_kinematic, test_p3dx_model, test_sim_lf]
+         test_paper002_kinematic, test_kinematic_arena, test_paper000_kinematic, test_p3dx_model]
 TESTS += [test_radio_broadcast]   # the robots' radio broadcasts
 TESTS += [test_lf_arena]   # paper 001's leader and follower in the arena
 # every program's --help, export, replay, firmware rebuilds

@@ -25,8 +25,8 @@ run, the figures (the paths like the paper's Fig. 8, the slot error over
 time, both for seed 1 of the paper's laws and of our best line), also
 copied into docs/img/. Exit 1 when the issue's bar is missed by every line
 (each miss printed), 0 when a line holds it.
-The kin mode is the same with `physics: {engine: kinematic, step_ms: 1}`
-written into each line's scenario: ideal unicycles (the wheels turn at
+The kin mode is the same with `physics: {engine: kinematic}` (1 ms steps)
+written into each run's scenario (tools/launch/run.py --kinematic): ideal unicycles (the wheels turn at
 their commanded speed at once), bodies as discs kept off each other, the
 walls and O1, the same firmware, radio medium, tags, disturbance and
 command center, the robots deciding the switches; build/exp000-kin/<time>/, figures docs/img/paper000_kin_*.png.
@@ -282,9 +282,6 @@ def report_arena(label, per_seed, seeds, bound=False):
     return missed
 
 
-KINEMATIC = "physics: {engine: kinematic, step_ms: 1}   # exp_000.py kin: the arena's kinematic engine\n"
-
-
 def arena(a, kinematic=False):
     """make exp-000: every line of ARENA_LINES in the arena (kinematic: on its kinematic engine, make
     exp-000-kin); the paper's line and our last (best) line over --seeds, the others over --side-seeds."""
@@ -296,8 +293,7 @@ def arena(a, kinematic=False):
     out = os.path.join(ROOT, "build", "exp000-kin" if kinematic else "exp000", stamp)
     os.makedirs(out, exist_ok=True)
     text = open(SCENARIO).read()
-    if kinematic:
-        text = text.replace("\nstatus_period_ms:", "\n" + KINEMATIC + "status_period_ms:", 1)
+    runlib.KINEMATIC = kinematic   # run.py --kinematic: physics: {engine: kinematic} in each run's scenario
     print("S000-1 in the arena (%s, each robot's firmware, %s); paper figures in ()"
           % ("kinematic engine: ideal unicycles" if kinematic else "ODE",
              "lockstep LCM" if a.bus else "one process, the lockstep's order"))

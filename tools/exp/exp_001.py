@@ -3,7 +3,7 @@
 the paper's (Kuppan Chetty, Singaperumal & Nagarajan).
 
     build/venv/bin/python tools/exp/exp_001.py [--out DIR]                 (make exp-001)
-    build/venv/bin/python tools/exp/exp_001.py --kinematic [--loss P] [--noise F] [--out DIR]   (make exp-001 KIN=1)
+    build/venv/bin/python tools/exp/exp_001.py --kinematic [--out DIR]      (make exp-001 KIN=1)
 
 By default in the lockstep ODE arena (in-process, tools/launch/run.py
 --in-process), each robot running its own firmware in the leader-follower
@@ -23,28 +23,24 @@ The comparison as data in the run folder's results.json (tools/exp/
 results.py, read by make report); plots of E2 into the run folder (into
 docs/img too with DOCS_IMG=1).
 
---kinematic runs build/bin/sim-lf instead (the firmware laws in closed loop
-on kinematic unicycles, firmware odometry with noise, 5 Hz radio with a
-one-sample delay and loss) for S001-T1..T7 (seed = row number), the extra
-in-line row (180 deg), S001-E2 and S001-E1, in the distributed mode with our
-state prediction, without it, and centralized.
+--kinematic runs the same scenarios on the arena's kinematic engine instead
+(tools/launch/run.py --kinematic: ideal unicycles, the same firmware, radio
+medium, slip and loss), in one process, and adds Table 1's mean line without
+our state prediction (predict: false) and in the centralized mode (mode:
+centralized: the leader computes the follower's command and sends it).
 
 Exit 1 if a bar (docs/paper001_004.md) is missed (each miss is printed), 0
 otherwise.
 """
 import argparse
 import datetime
-import json
-import math
 import os
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
 import results  # noqa: E402  (tools/exp, beside this file)
-SIM = os.path.join(ROOT, "build", "bin", "sim-lf")
-H_MM = 100.0   # front point (sim-lf, docs/paper001_004.md)
+ENGINE = "ODE arena"   # or the arena's kinematic engine (--kinematic: make exp-001 KIN=1)
 
 # Table 1 [paper]: row, topology, l^d, phi^d, theta_e, |dl|, |dphi|, %l, %phi, %theta
 PAPER = [
@@ -62,98 +58,8 @@ PAPER_SETTLING_S = 9.0
 E2_DURATION_S = 45   # S001-E2's 40 s and 5 s more: the last release (~32 s) gets 9 s and more to settle
 
 
-def sim(setup, *args, csv=None):
-    cmd = [SIM, setup] + [str(a) for a in args]
-    if csv:
-        cmd += ["--csv", csv]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode == 2 or not p.stdout.strip():
-        sys.exit("exp_001: %s failed (%d): %s" % (" ".join(cmd), p.returncode, p.stderr.strip()))
-    return json.loads(p.stdout), p.returncode
-
-
 def pct(x, ref):
     return 100.0 * x / ref
-
-
-def table(mode, predict, noise, loss, extra=()):
-    """Rows T1..T7 (+ the in-line row); returns the list of result dicts."""
-    out = []
-    for i, row in enumerate(PAPER + [("T180", "in-line", 1000, 180, None, None, None, None, None, None)]):
-        args = ["--seed", i + 1, "--noise", noise, "--loss", loss, "--mode", mode] + list(extra)
-        if predict:
-            args.append("--predict")
-        r, _ = sim(row[0].lower(), *args)
-        out.append(r)
-    return out
-
-
-def print_table(title, rows):
-    print(title)
-    print("  row  topology     l^d phi^d |   |dl| mm     |dphi| deg        %l          %phi        %theta"
-          "     theta_e deg")
-    print("                              |  ours paper   ours paper   ours paper   ours paper   ours paper"
-          "   ours paper")
-    sums = [0.0, 0.0, 0.0]
-    for r, p in zip(rows, PAPER + [None]):
-        ld, phid = r["ld_mm"], r["phid_deg"]
-        pl, pp, pt = pct(r["dl_mm"], ld), pct(r["dphi_deg"], phid), pct(r["theta_e_deg"], 360.0)
-        geometric = phid not in (270,)
-        mark = "*" if geometric else " "
-        if p is None:
-            print("  %-4s %-10s %5.0f %5.0f | %5.1f   --   %5.2f   --   %5.2f   --   %5.2f   --   %5.2f%s  --"
-                  "   %5.2f%s  --   (extra: in-line, named in the text)"
-                  % ("T180", "in-line", ld, phid, r["dl_mm"], r["dphi_deg"], pl, pp, pt, mark,
-                     r["theta_e_deg"], mark))
-            continue
-        print("  %-4s %-10s %5.0f %5.0f | %5.1f %5.0f   %5.2f %5.2f  %5.2f %5.2f  %5.2f %5.2f  %5.2f%s %5.2f"
-              "  %5.2f%s %5.1f"
-              % (p[0], p[1], ld, phid, r["dl_mm"], p[5], r["dphi_deg"], p[6], pl, p[7], pp, p[8],
-                 pt, mark, p[9], r["theta_e_deg"], mark, p[4]))
-        sums[0] += pl
-        sums[1] += pp
-    n = len(PAPER)
-    mean_t = sum(pct(r["theta_e_deg"], 360.0) for r in rows[:n]) / n   # all seven rows, as the paper's mean line
-    means = (sums[0] / n, sums[1] / n, mean_t)
-    print("  mean: l %.2f %% (paper %.2f %%)  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%)"
-          % (means[0], PAPER_MEAN[0], means[1], PAPER_MEAN[1], means[2], PAPER_MEAN[2]))
-    return means
-
-
-def plot_run(csv, png_path, png_err, boxes, ld, title):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    rows = [list(map(float, l.split(","))) for l in open(csv)]
-    n = (len(rows[0]) - 1) // 3
-    fig, ax = plt.subplots(figsize=(6, 6))
-    for i in range(n):
-        ax.plot([r[1 + 3 * i] for r in rows], [r[2 + 3 * i] for r in rows], label="R%d (truth)" % (i + 1))
-    for (cx, cy, hx, hy) in boxes:
-        ax.add_patch(plt.Rectangle((cx - hx, cy - hy), 2 * hx, 2 * hy, color="gray"))
-    ax.set_aspect("equal")
-    ax.set_xlabel("x [mm]")
-    ax.set_ylabel("y [mm]")
-    ax.set_title(title)
-    ax.legend()
-    fig.savefig(png_path, dpi=80)
-    plt.close(fig)
-    # separation of R2's front point from R1's axle (the measured pair of the formation)
-    t, dl = [], []
-    for r in rows:
-        x1, y1, x2, y2, th2 = r[1], r[2], r[4], r[5], r[6]
-        t.append(r[0])
-        dl.append(math.hypot(x2 + H_MM * math.cos(th2) - x1, y2 + H_MM * math.sin(th2) - y1) - ld)
-    fig, ax = plt.subplots(figsize=(7, 3))
-    ax.plot(t, dl)
-    ax.axhline(0.02 * ld, color="gray", ls=":")
-    ax.axhline(-0.02 * ld, color="gray", ls=":")
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("l - l^d [mm] (R2 front from R1 axle)")
-    ax.set_title(title + ": separation error, 2 % band dotted")
-    fig.tight_layout()
-    fig.savefig(png_err, dpi=80)
-    plt.close(fig)
 
 
 def arena_stats(log, ld, phid, h_mm, t0_s=30.0):
@@ -195,7 +101,7 @@ def arena_rows(out, scenarios, paper_rows=PAPER):
     from runlib import measured_run
     rows = []
     for p, path in zip(paper_rows, scenarios):
-        run_dir, summary = measured_run(path, "--in-process", runs_dir=out)
+        run_dir, summary = measured_run(path, runs_dir=out)
         log = os.path.join(run_dir, "bus.lcmlog")
         h = lf_log.scenario_h_mm(path)
         dl, dphi, the_lf = arena_stats(log, p[2], p[3], h)
@@ -226,8 +132,9 @@ THETA_NOTE = ("theta_e re-derived (ours): the angle between the direction the re
 
 def arena_table(out, res):
     """Table 1 in the ODE arena beside the paper's, the seven-row mean line; the missed bars."""
-    print("paper 001, Table 1 (S001-T1..T7) in the ODE arena (in-process), scenarios/paper001_t<row>.yaml, seed = row.")
-    print("conditions: " + TABLE_CONDITIONS)
+    print("paper 001, Table 1 (S001-T1..T7) in the %s (in-process), scenarios/paper001_t<row>.yaml, seed = row."
+          % ENGINE)
+    print("conditions: " + TABLE_CONDITIONS.replace("P3-DX on ODE", "P3-DX on the " + ENGINE.replace(" arena", "")))
     print("* " + THETA_NOTE + "\n")
     rows = arena_rows(out, [scenario_path("paper001_%s" % p[0].lower()) for p in PAPER])
     t = res.table("Table 1: formation errors (S001-T1..T7)", TABLE_CONDITIONS)
@@ -267,7 +174,7 @@ def arena_table(out, res):
     for r in rows:
         res.hash("paper001_%s" % r[0][0].lower(), r[3])
     from runlib import measured_run
-    _, again = measured_run(scenario_path("paper001_t1"), "--in-process", runs_dir=out)
+    _, again = measured_run(scenario_path("paper001_t1"), runs_dir=out)
     same = again.get("truth_hash") == rows[0][3]
     print("T1 again: truth hash %s (%s)" % (again.get("truth_hash"), "the same" if same else "DIFFERENT"))
     t.row("T1 run twice: truth hash", None, again.get("truth_hash"), "same seed", "",
@@ -303,7 +210,7 @@ def arena_switch(out, res, seeds):
     import lf_log
     from runlib import measured_run
     missed = []
-    print("\nrole switch (S001-E2) in the arena: scenarios/paper001_e2.yaml, l^d 900 mm, phi^d 270 deg, ideal")
+    print("\nrole switch (S001-E2) in the %s: scenarios/paper001_e2.yaml, l^d 900 mm, phi^d 270 deg, ideal" % ENGINE)
     print("odometry, no radio loss; run for %d s (the scenario's 40 s and 5 s more, so the last release has its"
           " 9 s to settle)" % E2_DURATION_S)
     print("the obstacles are placed (ours) so that R2 meets them near 8.4 s and 26 s: the request times match by")
@@ -311,7 +218,7 @@ def arena_switch(out, res, seeds):
     print("deadlock (one leader at a time, the team never without one)")
     t = res.table("Experiment 2: role switch (S001-E2)", E2_CONDITIONS)
     h_mm = lf_log.scenario_h_mm(scenario_path("paper001_e2"))
-    run_dir, summary = measured_run(scenario_path("paper001_e2"), "--duration", str(E2_DURATION_S), "--in-process",
+    run_dir, summary = measured_run(scenario_path("paper001_e2"), "--duration", str(E2_DURATION_S),
                                     runs_dir=out)
     log = os.path.join(run_dir, "bus.lcmlog")
     req, grant, rel = switch_times(log)
@@ -351,7 +258,7 @@ def arena_switch(out, res, seeds):
         ("loss_probability: 0,", "loss_probability: 0.05,"), ("robot_model: p3dx\n", "robot_model: p3dx\nfaults: {slip_std: 0.01}\n")])
     settled = 0
     for seed in range(1, seeds + 1):
-        run_dir, summary = measured_run(noisy, "--seed", str(seed), "--duration", str(E2_DURATION_S), "--in-process",
+        run_dir, summary = measured_run(noisy, "--seed", str(seed), "--duration", str(E2_DURATION_S),
                                         runs_dir=out)
         log = os.path.join(run_dir, "bus.lcmlog")
         req, grant, rel = switch_times(log)
@@ -421,7 +328,7 @@ def arena_e1(out, res):
     import lf_log
     from runlib import measured_run
     path = scenario_path("paper001_e1")
-    run_dir, summary = measured_run(path, "--in-process", runs_dir=out)
+    run_dir, summary = measured_run(path, runs_dir=out)
     log = os.path.join(run_dir, "bus.lcmlog")
     dl, dphi, the, n = lf_log.follow_errors(log, 1, 2, 1000, 270, lf_log.scenario_h_mm(path))
     t = res.table("Experiment 1: wander among obstacles (S001-E1)", "1000 mm, 270 deg [paper], role switching, 90 s, "
@@ -432,8 +339,8 @@ def arena_e1(out, res):
     req, grant, rel = switch_times(log)
     v = summary["validator"]
     contacts = v["robot_robot_contacts"] + v["robot_obstacle_contacts"] + v["robot_wall_contacts"]
-    print("\nwander among obstacles (S001-E1) in the arena: scenarios/paper001_e1.yaml, (1000 mm, 270 deg), role"
-          " switching, 90 s, ideal odometry (paper: qualitative)")
+    print("\nwander among obstacles (S001-E1) in the %s: scenarios/paper001_e1.yaml, (1000 mm, 270 deg), role"
+          " switching, 90 s, ideal odometry (paper: qualitative)" % ENGINE)
     print("while R2 follows R1, after 10 s: mean |dl| %.1f mm, |dphi| %.2f deg, theta_e %.2f deg; R2 asked at %s s,"
           " granted %s, released %s; contacts %d; truth hash %s"
           % (dl, dphi, the, fmt(req), fmt(grant), fmt(rel), contacts, summary.get("truth_hash")))
@@ -441,102 +348,61 @@ def arena_e1(out, res):
     return ["E1: %d contacts" % contacts] if contacts else []
 
 
-def arena(out, quick):
+def kinematic_modes(out, res):
+    """--kinematic only: Table 1's mean line without our state prediction and in the centralized mode
+    (on the kinematic engine they cost seconds); nothing judged: the paper has neither."""
+    t = res.table("Table 1, other modes (S001-T1..T7, kinematic engine)", "as Table 1; predict: false (the law "
+                  "on the state as heard), or mode: centralized (the leader computes the follower's command from "
+                  "its heard state and sends it: two radio hops)")
+    for tag, label, edit in (("plain", "without state prediction (predict: false)", ("  predict: true\n", "  predict: false\n")),
+                             ("cen", "centralized (mode: centralized), with prediction",
+                              ("  predict: true\n", "  predict: true\n  mode: centralized\n"))):
+        rows = arena_rows(out, [variant(out, "paper001_%s" % p[0].lower(), tag=tag, replace=[edit]) for p in PAPER])
+        m = means(rows)
+        print("      %s: l %.2f %% (paper %.2f %%)  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%)"
+              % (label, m[0], PAPER_MEAN[0], m[1], PAPER_MEAN[1], m[2], PAPER_MEAN[2]))
+        for name, i in (("%l", 0), ("%phi", 1), ("%theta", 2)):
+            t.row("mean %s over T1-T7, %s" % (name, label), PAPER_MEAN[i], round(m[i], 2), label, "ours",
+                  "not judged")
+
+
+def arena(out, quick, kinematic=False):
     res = results.Results("001", "Kuppan Chetty, Singaperumal & Nagarajan: leader-follower formation with role "
                           "switching (P3-DX)")
-    res.note("Every robot runs its own firmware in the lockstep ODE arena, in-process (tools/launch/run.py "
-             "--in-process); measured from the truth in each run's log.")
+    res.note("Every robot runs its own firmware in the lockstep %s, in-process (tools/launch/run.py "
+             "--in-process%s); measured from the truth in each run's log."
+             % (ENGINE, " --kinematic: ideal unicycles" if kinematic else ""))
     missed = arena_table(out, res)
+    if kinematic:
+        kinematic_modes(out, res)
     missed += arena_switch(out, res, 2 if quick else 5)
     missed += arena_e1(out, res)
     res.write(out)
     from runlib import finish
-    return finish(out, missed, "001", [("e2_path.png", "paper001_arena_e2_path.png"),
-                                       ("e2_error.png", "paper001_arena_e2_error.png")])
+    tag = "kin" if kinematic else "arena"
+    return finish(out, missed, "001", [("e2_path.png", "paper001_%s_e2_path.png" % tag),
+                                       ("e2_error.png", "paper001_%s_e2_error.png" % tag)])
 
 
 def main():
+    global ENGINE
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--noise", type=float, default=0.01, help="odometry noise (sim-lf --noise), default 0.01")
-    ap.add_argument("--loss", type=float, default=0.05, help="radio loss per receiver, default 0.05")
     ap.add_argument("--out", default=None, help="run folder (default runs/<time>-exp-001)")
     ap.add_argument("--arena", action="store_true", help="the default: the lockstep ODE arena")
     ap.add_argument("--quick", action="store_true", help="fewer seeds (E2 with noise: 2 instead of 5)")
     ap.add_argument("--kinematic", action="store_true",
-                    help="sim-lf instead (kinematic unicycles): Table 1 in both modes, E1, E2")
+                    help="the same on the arena's kinematic engine (ideal unicycles), and Table 1 without "
+                         "prediction and centralized")
     ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/launch/run.py without --in-process; the same truth hashes, slower)")
     a = ap.parse_args()
     import runlib  # noqa: E402
     runlib.IN_PROCESS = not a.bus   # in one process (tools/launch/run.py --in-process) unless --bus
-    if not os.access(SIM, os.X_OK):
-        sys.exit("exp_001: %s missing: run make build" % SIM)
+    runlib.KINEMATIC = a.kinematic  # on the arena's kinematic engine (tools/launch/run.py --kinematic)
+    if a.kinematic:
+        ENGINE = "arena's kinematic engine"
     out = a.out or os.path.join(ROOT, "runs", datetime.datetime.now().strftime("%Y%m%d-%H%M%S") + "-exp-001")
     os.makedirs(out, exist_ok=True)
-    missed = []
-    if not a.kinematic:
-        return arena(out, a.quick)
-
-    print("paper 001, Table 1 (S001-T1..T7): leader on its 2292 mm circle, 120 s, statistics over 30-120 s")
-    print("ours: sim-lf, kinematic unicycles, firmware odometry (noise %g), 5 Hz radio, one-sample delay,"
-          " loss %g; seed = row number" % (a.noise, a.loss))
-    print("%l = 100 |dl| / l^d, %phi = 100 |dphi| / phi^d (the table's convention); %theta = 100 theta_e / 360"
-          " (ours: the paper's formula is not recoverable)")
-    print("* theta_e here is theta_L - theta_F, geometric on this circle for phi^d != 270 (atan(h/R) = 4.4 deg at 90;"
-          " 20-29 deg collateral), so the theta mean over all seven rows is no like-for-like comparison (the arena's"
-          " table re-derives theta_e)\n")
-    main_rows = table("distributed", True, a.noise, a.loss)
-    m = print_table("distributed, with state prediction (ours; the main line):", main_rows)
-    for name, ours, paper in zip(("l", "phi", "theta"), m, PAPER_MEAN):
-        if not ours < paper:
-            missed.append("Table 1 mean %%%s %.2f >= paper %.2f (distributed, prediction)" % (name, ours, paper))
-    print()
-    plain = table("distributed", False, a.noise, a.loss)
-    print_table("distributed, the paper's law as printed (state used as heard, no prediction):", plain)
-    print()
-    small_h = table("distributed", True, a.noise, a.loss, ("--h", 50))
-    print_table("distributed, with prediction, h = 50 mm (ours: the paper gives no h; a smaller h shrinks the"
-                " geometric theta_e, atan(h/R)):", small_h)
-    print()
-    cen = table("centralized", True, a.noise, a.loss)
-    print_table("centralized (a PC computes the follower's command; two radio hops), with prediction:", cen)
-
-    print("\nrole switch (S001-E2): l^d 900 mm, phi^d 270 deg; obstacles placed (ours) so R2 meets them near"
-          " 8.4 s and 26 s")
-    boxes_e2 = [(2755, -218, 275, 200), (2000, 3415, 100, 90)]
-    for mode in ("distributed", "centralized"):
-        csv = os.path.join(out, "e2_%s.csv" % mode)
-        r, rc = sim("e2", "--predict", "--mode", mode, "--noise", a.noise, "--loss", a.loss, csv=csv)
-        with open(os.path.join(out, "e2_%s.json" % mode), "w") as f:
-            json.dump(r, f)
-        print("  %-11s request %-12s grant %-12s release %-12s (paper: request/grant %s, release %s)"
-              % (mode, r["request_s"], r["grant_s"], r["release_s"], PAPER_SWITCH[0], PAPER_SWITCH[1]))
-        worst = max(r["settling_s"]) if r["settling_s"] else float("nan")
-        print("  %-11s settling: %.1f s (paper %.0f s); per segment (start, after each switch): %s s;"
-              " contacts %d, min distance to an obstacle %.0f mm, truth hash %s"
-              % (mode, worst, PAPER_SETTLING_S, r["settling_s"], r["contacts"], r["min_obstacle_mm"],
-                 r["truth_hash"]))
-        if rc != 0 or len(r["grant_s"]) != len(r["release_s"]) or not r["grant_s"]:
-            missed.append("E2 %s: a role switch did not complete (grants %s, releases %s)"
-                          % (mode, r["grant_s"], r["release_s"]))
-        if worst > PAPER_SETTLING_S:
-            missed.append("E2 %s: settling %.1f s > 9 s" % (mode, worst))
-        if len(r["grant_s"]) < 2:
-            missed.append("E2 %s: %d switch(es), the paper has 2" % (mode, len(r["grant_s"])))
-        if mode == "distributed":
-            plot_run(csv, os.path.join(out, "e2_path.png"), os.path.join(out, "e2_error.png"), boxes_e2, 900,
-                     "S001-E2 (ours, sim-lf)")
-
-    csv = os.path.join(out, "e1.csv")
-    r, rc = sim("e1", "--predict", "--noise", a.noise, "--loss", a.loss, csv=csv)
-    print("\nwander among obstacles (S001-E1, paper: qualitative): mean |dl| %.1f mm, |dphi| %.2f deg,"
-          " theta_e %.2f deg after 10 s; contacts %d, min distance to an obstacle %.0f mm"
-          % (r["dl_mm"], r["dphi_deg"], r["theta_e_deg"], r["contacts"], r["min_obstacle_mm"]))
-    if r["contacts"]:
-        missed.append("E1: %d contacts" % r["contacts"])
-    plot_run(csv, os.path.join(out, "e1_path.png"), os.path.join(out, "e1_error.png"),
-             [(2257, 1894, 275, 200), (-1473, 4048, 100, 90)], 1000, "S001-E1 (ours, sim-lf)")
-    from runlib import finish
-    return finish(out, missed, "001", [(f, "paper001_" + f) for f in ("e1_path.png", "e2_path.png", "e2_error.png")])
+    return arena(out, a.quick, a.kinematic)
 
 
 if __name__ == "__main__":

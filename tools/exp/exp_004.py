@@ -4,48 +4,33 @@ an obstacle (S004-1) and the l-psi plus l-l check (S004-2), in the
 distributed and the centralized mode (Chikurtev & Grueva; the laws in the
 form of Desai, Ostrowski & Kumar).
 
-    build/venv/bin/python tools/exp/exp_004.py [--seeds N] [--loss P] [--noise F] [--out DIR]
+    build/venv/bin/python tools/exp/exp_004.py [--seeds N] [--out DIR] [--kinematic] [--bus]
 
-Runs build/bin/sim-lf (the firmware laws in closed loop on kinematic
-unicycles, firmware odometry with noise, 10 Hz radio with a one-sample
-delay and loss; not the ODE arena) and prints, per mode, the steady-state
-|L^d - L| and |psi^d - psi| of each follower in the wedge and in the column,
-the switch times, the minimum separation between robot bodies and to the
-obstacle, `collisions: N`, over seeds 1..N; then S004-2's final values
-against our check values (docs/paper001_004.md). Paper 004 reports no numbers, so
-every figure here is ours. Exit 1 if a bar (docs/paper001_004.md) is missed (printed).
-
---arena (make exp-004 ARENA=1) runs S004-2 in the lockstep arena instead:
-scenarios/paper004_s2.yaml, each robot's own firmware in the
-leader-follower mode (robot 2 l-psi, robot 3 l-l, on the states heard at
-10 Hz), on ODE (P3-DX) in the distributed and the centralized mode (robot 1
-computes the followers' commands and sends them) and on the arena's
-kinematic engine (the same file with physics: {engine: kinematic}), and
-prints the final L_12, psi_12, L_13, L_23 of the truth in each log against
-the check values.
+In the lockstep arena, in one process (tools/launch/run.py --in-process;
+--bus: the processes on LCM, the same truth hashes), each robot's own
+firmware in the leader-follower mode on ODE (P3-DX): S004-1
+(scenarios/paper004_s1.yaml) in both modes over seeds 1..N, per follower the
+steady-state |L^d - L| and |psi^d - psi| in the wedge and in the column, the
+switch times, the minimum separation and the distance to the box,
+`collisions: N`; then S004-2 (scenarios/paper004_s2.yaml: robot 2 l-psi,
+robot 3 l-l, on the states heard at 10 Hz) distributed, centralized (robot 1
+computes the followers' commands and sends them) and distributed on the
+arena's kinematic engine, the final L_12, psi_12, L_13, L_23 of the truth
+against our check values. --kinematic (make exp-004 KIN=1) runs all of it on
+the arena's kinematic engine (run.py --kinematic: ideal unicycles, the same
+firmware, radio, slip and loss). Paper 004 reports no numbers, so every
+figure here is ours. Exit 1 if a bar (docs/paper001_004.md) is missed (printed).
 """
 import argparse
 import datetime
-import json
 import math
 import os
-import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
-SIM = os.path.join(ROOT, "build", "bin", "sim-lf")
+ENGINE = "ODE"   # or the arena's kinematic engine (--kinematic: make exp-004 KIN=1)
 CHECK = {"L12_mm": 1000.0, "psi12_deg": 135.0, "L13_mm": 1000.0, "L23_mm": 1200.0}   # S004-2 check values (ours)
-
-
-def sim(setup, *args, csv=None):
-    cmd = [SIM, setup] + [str(a) for a in args]
-    if csv:
-        cmd += ["--csv", csv]
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode == 2 or not p.stdout.strip():
-        sys.exit("exp_004: %s failed (%d): %s" % (" ".join(cmd), p.returncode, p.stderr.strip()))
-    return json.loads(p.stdout), p.returncode
 
 
 def plot_paths(paths, png, box, title, dot_every):
@@ -76,12 +61,6 @@ def finish_plot(fig, ax, png, xlabel, ylabel, title):
     plt.close(fig)
 
 
-def csv_paths(csv):
-    """sim-lf's CSV (every 100 ms: t, then x, y, theta per robot) as [(xs, ys)] per robot."""
-    rows = [list(map(float, l.split(","))) for l in open(csv)]
-    return [([r[1 + 3 * i] for r in rows], [r[2 + 3 * i] for r in rows]) for i in range((len(rows[0]) - 1) // 3)]
-
-
 def arena_final(log, h_mm=100.0):
     """The last SIM_TICK's true L_12, psi_12 [deg], L_13, L_23: robot j's front point (h_mm ahead) from
     robot i's axle centre, psi against robot i's heading."""
@@ -107,24 +86,25 @@ def arena_s2(out):
     """S004-2 in the arena, ODE and kinematic engine; the missed bars."""
     from runlib import measured_run
     src = os.path.join(ROOT, "scenarios", "paper004_s2.yaml")
-    kin = os.path.join(out, "paper004_s2_kinematic.yaml")
     cen = os.path.join(out, "paper004_s2_centralized.yaml")
     with open(src) as f:
         text = f.read()
-    with open(kin, "w") as g:
-        g.write(text.replace("tick_ms: 10\n", "tick_ms: 10\nphysics: {engine: kinematic}\n").replace(", substep_ms: 2}", "}"))
     with open(cen, "w") as g:
         g.write(text.replace("  predict: true\n", "  predict: true\n  mode: centralized\n"))
     if not os.path.exists(os.path.join(out, "models")):   # robot_model: p3dx is read next to the file
         os.symlink(os.path.join(ROOT, "scenarios", "models"), os.path.join(out, "models"))
-    print("paper 004, S004-2 in the lockstep arena: scenarios/paper004_s2.yaml, each robot's own firmware;")
+    print("paper 004, S004-2 in the lockstep arena (%s): scenarios/paper004_s2.yaml, each robot's own firmware;"
+          % ENGINE)
     print("robot 1 wanders at 300 mm/s, 0.05 rad/s; robot 2 l-psi (1000 mm, 135 deg) on it, robot 3 l-l (1000 mm to")
     print("robot 1, 1200 mm to robot 2); states heard at 10 Hz; final values after 20 s, truth (ours; check values ours)")
     print("distributed: each follower computes its command from the states it hears; centralized (mode: centralized):")
     print("robot 1 computes both followers' commands from their heard states and sends them (KIND_COMMAND), in turn")
     missed = []
-    for name, path in (("ODE, distributed", src), ("ODE, centralized", cen), ("kinematic, distrib.", kin)):
-        run_dir, summary = measured_run(path, runs_dir=out)
+    rows = [("%s, distributed" % ENGINE, src, ()), ("%s, centralized" % ENGINE, cen, ())]
+    if ENGINE == "ODE":
+        rows.append(("kinematic, distrib.", src, ("--kinematic",)))
+    for name, path, args in rows:
+        run_dir, summary = measured_run(path, *args, runs_dir=out)
         r = arena_final(os.path.join(run_dir, "bus.lcmlog"))
         odo = ", ".join("R%02d %.0f mm" % (x["id"], x["odom_error_mm"]) for x in summary["robots"])
         print("  %-19s L_12 %7.1f  psi_12 %6.2f deg  L_13 %7.1f  L_23 %7.1f mm   (check 1000, 135, 1000, 1200);"
@@ -226,7 +206,8 @@ def arena_s1(out, seeds):
         os.symlink(os.path.join(ROOT, "scenarios", "models"), os.path.join(out, "models"))
     with open(src) as f, open(cen, "w") as g:
         g.write(f.read().replace("  mode: distributed\n", "  mode: centralized\n"))
-    print("paper 004, S004-1 in the lockstep arena: scenarios/paper004_s1.yaml, P3-DX, each robot's own firmware;")
+    print("paper 004, S004-1 in the lockstep arena (%s): scenarios/paper004_s1.yaml, P3-DX, each robot's own firmware;"
+          % ENGINE)
     print("leader on its polyline by pure pursuit at 300 mm/s; followers 1-4 (odd left, even right) in the wedge by")
     print("l-psi; a column on the leader's recorded way while the box is within 1 m; 1 % wheel slip, 10 Hz states,")
     print("5 % lost; 60 s; steady state: 4 s after the column forms to the wedge's return, 8 s after the wedge")
@@ -252,97 +233,40 @@ def arena_s1(out, seeds):
                                                      r["min_sep"], r["min_obst"], r["collisions"], r["hash"]))
             print("          |L^d - L|, |psi^d - psi|: " + "; ".join(cells))
             if not r["col"] or len(r["wed"]) != len(r["col"]):
-                missed.append("S004-1 arena %s seed %d: the column did not form and the wedge re-form (%s, %s)"
-                              % (mode, seed, r["col"], r["wed"]))
+                missed.append("S004-1 %s %s seed %d: the column did not form and the wedge re-form (%s, %s)"
+                              % (ENGINE, mode, seed, r["col"], r["wed"]))
             if seed == 1:
                 plot_s1(r, os.path.join(out, "s1_%s_path.png" % mode), os.path.join(out, "s1_%s_error.png" % mode),
-                        "S004-1 %s, seed 1 (arena, ours)" % mode)
+                        "S004-1 %s, seed 1 (arena, %s, ours)" % (mode, ENGINE))
         print("  collisions: %d (robot-robot and robot-obstacle, %d seeds)" % (total, seeds))
         if total:
-            missed.append("S004-1 arena %s: %d collisions over %d seeds" % (mode, total, seeds))
+            missed.append("S004-1 %s %s: %d collisions over %d seeds" % (ENGINE, mode, total, seeds))
     return missed
 
 
 def main():
+    global ENGINE
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--seeds", type=int, default=3, help="S004-1 seeds 1..N (default 3)")
-    ap.add_argument("--noise", type=float, default=0.01, help="odometry noise (sim-lf --noise), default 0.01")
-    ap.add_argument("--loss", type=float, default=0.05, help="radio loss per receiver, default 0.05")
     ap.add_argument("--out", default=None, help="run folder (default runs/<time>-exp-004)")
     ap.add_argument("--arena", action="store_true", help="the default: the lockstep ODE arena")
-    ap.add_argument("--kinematic", action="store_true", help="sim-lf instead (kinematic unicycles)")
+    ap.add_argument("--kinematic", action="store_true", help="the same on the arena's kinematic engine (ideal unicycles)")
     ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/launch/run.py without --in-process; the same truth hashes, slower)")
     a = ap.parse_args()
     import runlib  # noqa: E402
     runlib.IN_PROCESS = not a.bus   # in one process (tools/launch/run.py --in-process) unless --bus
-    if not os.access(SIM, os.X_OK):
-        sys.exit("exp_004: %s missing: run make build" % SIM)
+    runlib.KINEMATIC = a.kinematic  # on the arena's kinematic engine (tools/launch/run.py --kinematic)
+    if a.kinematic:
+        ENGINE = "kinematic engine"
     out = a.out or os.path.join(ROOT, "runs", datetime.datetime.now().strftime("%Y%m%d-%H%M%S") + "-exp-004")
     os.makedirs(out, exist_ok=True)
-    missed = []
-    if not a.kinematic:
-        missed = arena_s1(out, a.seeds)
-        print()
-        missed += arena_s2(out)
-        from runlib import finish
-        return finish(out, missed, "004", [("s1_distributed_path.png", "paper004_arena_s1_path.png"),
-                                           ("s1_distributed_error.png", "paper004_arena_s1_error.png"),
-                                           ("s1_centralized_path.png", "paper004_arena_s1_centralized_path.png")])
-
-    print("paper 004, S004-1: leader and 4 followers in a wedge (odd left, even right), column at the obstacle;")
-    print("ours: sim-lf, kinematic unicycles, firmware odometry (noise %g), 10 Hz radio, one-sample delay, loss %g,"
-          " state prediction; paper 004 gives no numbers" % (a.noise, a.loss))
-    for mode in ("distributed", "centralized"):
-        print("\n%s (%s):" % (mode, "each follower computes its command from the states it hears"
-                              if mode == "distributed" else "a PC computes every follower's command and sends it"))
-        total_contacts = 0
-        for seed in range(1, a.seeds + 1):
-            csv = os.path.join(out, "s004-1_%s_seed%d.csv" % (mode, seed))
-            r, rc = sim("s004-1", "--predict", "--mode", mode, "--seed", seed, "--noise", a.noise,
-                        "--loss", a.loss, csv=csv)
-            with open(csv[:-4] + ".json", "w") as f:
-                json.dump(r, f)
-            total_contacts += r["contacts"]
-            errs = []
-            for fol in r["followers"]:
-                w, c = fol.get("wedge"), fol.get("column")
-                errs.append("F%d wedge %s column %s" % (
-                    fol["id"] - 1,
-                    "%.0f mm %.1f deg" % (w["dL_mm"], w["dpsi_deg"]) if w else "--",
-                    "%.0f mm %.1f deg" % (c["dL_mm"], c["dpsi_deg"]) if c else "--"))
-            print("  seed %d: to column %s s, to wedge %s s; min separation %.0f mm, min to obstacle %.0f mm;"
-                  " collisions: %d; truth hash %s" % (seed, r["to_column_s"], r["to_wedge_s"], r["min_sep_mm"],
-                                                      r["min_obstacle_mm"], r["contacts"], r["truth_hash"]))
-            print("          |L^d - L|, |psi^d - psi| (steady state: 8 s after a switch to the wedge, 4 s to the"
-                  " column): " + "; ".join(errs))
-            if not r["to_column_s"] or len(r["to_wedge_s"]) != len(r["to_column_s"]):
-                missed.append("S004-1 %s seed %d: the column did not form and the wedge re-form (%s, %s)"
-                              % (mode, seed, r["to_column_s"], r["to_wedge_s"]))
-            if seed == 1 and mode == "distributed":
-                plot_paths(csv_paths(csv), os.path.join(out, "s004-1_path.png"), (8000, 300, 300, 300),
-                           "S004-1 distributed, seed 1 (ours, sim-lf)", 100)
-        print("  collisions: %d (robot-robot and robot-obstacle, %d seeds)" % (total_contacts, a.seeds))
-        if total_contacts:
-            missed.append("S004-1 %s: %d collisions over %d seeds" % (mode, total_contacts, a.seeds))
-
-    print("\nS004-2: l-psi (robot 2 on 1) and l-l (robot 3 on 1 and 2), no noise, control every 10 ms"
-          " (one-sample delay 10 ms), 20 s; check values (ours, not the paper's)")
-    for mode in ("distributed", "centralized"):
-        r, rc = sim("s004-2", "--mode", mode, "--predict")
-        f = r["final"]
-        cells = []
-        for k, want in CHECK.items():
-            got = f[k]
-            rel = abs(got - want) / want * 100.0
-            cells.append("%s %.2f (check %.0f, %.2f %%)" % (k.split("_")[0], got, want, rel))
-            if rel > 1.0:
-                missed.append("S004-2 %s: %s %.2f is %.2f %% from %.0f" % (mode, k, got, rel, want))
-        print("  %-11s %s; collisions: %d" % (mode, "; ".join(cells), r["contacts"]))
-    print("  (the exact integration, dt = 1 ms with no delay, is the unit test tests/unit/test_lfdok.c:"
-          " within 0.1 mm and 0.01 deg)")
-
-    from runlib import finish
-    return finish(out, missed, "004", [("s004-1_path.png", "paper004_s004-1_path.png")])
+    missed = arena_s1(out, a.seeds)
+    print()
+    missed += arena_s2(out)
+    tag = "kin" if a.kinematic else "arena"
+    return runlib.finish(out, missed, "004", [("s1_distributed_path.png", "paper004_%s_s1_path.png" % tag),
+                                              ("s1_distributed_error.png", "paper004_%s_s1_error.png" % tag),
+                                              ("s1_centralized_path.png", "paper004_%s_s1_centralized_path.png" % tag)])
 
 
 if __name__ == "__main__":

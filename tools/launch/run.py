@@ -92,12 +92,13 @@ def fail(msg, code):
     sys.exit(code)
 
 
-def scenario_info(path):
-    """Validate with the same C loader the processes use; return its info."""
+def scenario_info(path, shown=None):
+    """Validate with the same C loader the processes use; return its info.
+    shown: the name its errors give the file (a temporary copy's)."""
     p = subprocess.run([os.path.join(BIN, "scenario-check"), "--info", path],
                        capture_output=True, text=True)
     if p.returncode != 0:
-        sys.stderr.write(p.stderr)
+        sys.stderr.write(p.stderr.replace(path, shown) if shown else p.stderr)
         sys.exit(2)
     info = dict(line.split("=", 1) for line in p.stdout.splitlines() if "=" in line)
     info["robots"] = [int(x) for x in info["robots"].split()]
@@ -132,10 +133,17 @@ def build_avr_images(info, scenario):
     return images
 
 
-def scenario_as_run(text, seed, duration, scenario_dir="."):
+KINEMATIC = "physics: {engine: kinematic}   # --kinematic on the command line: the arena's kinematic engine\n"
+
+
+def scenario_as_run(text, seed, duration, scenario_dir=".", kinematic=False):
     """The scenario text with the command-line overrides written in, and a
     named robot model (robot_model: p3dx, from models/p3dx.yaml next to the
-    scenario) written out, so the run folder's copy stands on its own."""
+    scenario) written out, so the run folder's copy stands on its own;
+    kinematic: its physics section (if any) replaced by the kinematic engine's."""
+    if kinematic:
+        text = re.sub(r"(?m)^physics:[^\n]*(\n[ \t]+[^\n]*)*\n?", "", text)
+        text = text.rstrip("\n") + "\n" + KINEMATIC
     m = re.search(r"(?m)^robot_model:[ \t]*([a-z0-9_]+)[ \t]*(#[^\n]*)?$", text)
     model = os.path.join(scenario_dir, "models", m.group(1) + ".yaml") if m else None
     if model and os.path.isfile(model):
@@ -719,6 +727,10 @@ def main():
                     help="the whole run in one process (build/bin/batch): the arena's engine, every robot's "
                          "firmware and the command center with no bus in between; the same truth hash, much faster; "
                          "refused (exit 2) for a robot on its AVR image or behind a bridge, or the camera")
+    ap.add_argument("--kinematic", action="store_true",
+                    help="the arena's kinematic engine instead of ODE (physics: {engine: kinematic}, 1 ms steps, "
+                         "written into the run's scenario.yaml): ideal unicycles, the same firmware, radio and "
+                         "command center; refused (exit 2) for a scenario with pushable objects")
     ap.add_argument("--no-log", action="store_true", help="--in-process: write no bus.lcmlog (faster)")
     ap.add_argument("--private-bus", action="store_true",
                     help="(the default now; kept so that older commands still work)")
@@ -738,12 +750,15 @@ def main():
     restart = check_mqtt(a, info)
     avr_images = build_avr_images(info, a.scenario)
     with open(a.scenario, encoding="utf-8", errors="replace") as f:
-        as_run = scenario_as_run(f.read(), a.seed, a.duration, os.path.dirname(os.path.abspath(a.scenario)))
+        as_run = scenario_as_run(f.read(), a.seed, a.duration, os.path.dirname(os.path.abspath(a.scenario)),
+                                 a.kinematic)
     # The as-run copy must be as valid as the original: checked before the folder exists.
     with tempfile.NamedTemporaryFile("w", suffix=".yaml", prefix="ftb-as-run-", delete=False) as f:
         f.write(as_run)
     try:
-        scenario_info(f.name)
+        scenario_info(f.name, "%s as run (%s)" % (a.scenario, " ".join(
+            x for x, on in (("--kinematic", a.kinematic), ("--seed", a.seed is not None),
+                            ("--duration", a.duration is not None)) if on) or "its robot model written out"))
     finally:
         os.unlink(f.name)
     run_dir = make_run_dir(a.runs_dir, info["name"])

@@ -7,7 +7,8 @@
 
 Always SPEED=max, --quiet, --no-plots, each run on a bus of its own (the
 launcher's default: parallel runs never meet), or with in_process=True in one
-process (tools/launch/run.py --in-process: the same truth hash, for experiments);
+process (tools/launch/run.py --in-process: the same truth hash, for experiments),
+and with KINEMATIC on the arena's kinematic engine (run.py --kinematic);
 runs_dir defaults to build/test-runs.
 """
 import json
@@ -21,12 +22,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 
 IN_PROCESS = False   # the default of in_process: experiments set it (tests keep the processes)
+KINEMATIC = False    # every run on the arena's kinematic engine (run.py --kinematic): make exp-001/004 KIN=1
 
 
 def run_scenario(path, *args, runs_dir=None, env=None, timeout=900, in_process=None):
     in_process = IN_PROCESS if in_process is None else in_process
     runs_dir = runs_dir or os.path.join(ROOT, "build", "test-runs")
-    layout = ["--in-process"] if in_process else ["--speed", "max"]
+    layout = (["--in-process"] if in_process else ["--speed", "max"]) + (["--kinematic"] if KINEMATIC else [])
     p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), path, "--quiet",
                         "--no-plots", "--runs-dir", runs_dir] + layout + list(args),
                        capture_output=True, text=True, timeout=timeout, env=dict(os.environ, **(env or {})))

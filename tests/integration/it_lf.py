@@ -116,12 +116,10 @@ def test_lf_two_requests():
           % (v["robot_robot_contacts"], v["robot_obstacle_contacts"], v["min_separation_mm"]))
 
 
-def test_lf_centralized():
-    """S004-2 on ODE in the centralized mode: robot 1 computes both followers' commands (l-psi, l-l) from their
-    heard states and sends them; the check values are reached within 1 %; a bad mode is refused by
-    file:line:field."""
-    from exp_004 import CHECK, arena_final
-    copies = os.path.join(RUNS, "lf_central")
+def s2_centralized(folder):
+    """build/test-runs/<folder> (the robot models linked in it), paper004_s2.yaml's text and the path of its
+    copy there with mode: centralized."""
+    copies = os.path.join(RUNS, folder)
     os.makedirs(copies, exist_ok=True)
     if not os.path.exists(os.path.join(copies, "models")):
         os.symlink(os.path.join(ROOT, "scenarios", "models"), os.path.join(copies, "models"))
@@ -129,6 +127,15 @@ def test_lf_centralized():
     cen = os.path.join(copies, "paper004_s2_centralized.yaml")
     with open(cen, "w") as f:
         f.write(text.replace("  predict: true\n", "  predict: true\n  mode: centralized\n"))
+    return copies, text, cen
+
+
+def test_lf_centralized():
+    """S004-2 on ODE in the centralized mode: robot 1 computes both followers' commands (l-psi, l-l) from their
+    heard states and sends them; the check values are reached within 1 %; a bad mode is refused by
+    file:line:field."""
+    from exp_004 import CHECK, arena_final
+    copies, text, cen = s2_centralized("lf_central")
     rc, out, err, run_dir, s = run(cen)
     check(rc == 0 and s is not None, "S004-2 centralized exits 0 (%d) %s" % (rc, err.strip()[-300:]))
     if not s:
@@ -203,14 +210,7 @@ def test_lf_kinematic():
               "T1 over 30-120 s (%d ticks): %%l %.2f < 2.81, %%phi %.2f < 0.82" % (n, 100 * dl / 900, 100 * dphi / 270))
     else:
         check(False, "T1 --kinematic ran three times (%s)" % [r[0] for r in t1])
-    copies = os.path.join(RUNS, "lf_kinematic")
-    os.makedirs(copies, exist_ok=True)
-    if not os.path.exists(os.path.join(copies, "models")):
-        os.symlink(os.path.join(ROOT, "scenarios", "models"), os.path.join(copies, "models"))
-    text = open(scenario("paper004_s2")).read()
-    cen = os.path.join(copies, "paper004_s2_centralized.yaml")
-    with open(cen, "w") as f:
-        f.write(text.replace("  predict: true\n", "  predict: true\n  mode: centralized\n"))
+    copies, _, cen = s2_centralized("lf_kinematic")
     for mode, path in (("distributed", scenario("paper004_s2")), ("centralized", cen)):
         rc, out, err, run_dir, s = run(path, *kin)
         r = arena_final(os.path.join(run_dir, "bus.lcmlog")) if s else {}

@@ -156,6 +156,7 @@ help: ## list every target and variable
 	    "OUT=<dir>" "make sweep: its folder (results.csv, summary.txt); the same OUT again skips what is done" \
 	    "SCHEDULER=<address>" "make sweep: on this Dask scheduler (tcp://host:8786 or a scheduler file)" \
 	    "JOBS=<n>" "make sweep: runs at once on this machine (default: every core)" \
+	    "EXP=all" "make bench-scale: also time every make exp-* (or EXP=exp-002,exp-004) beside issue 26's goals" \
 	    "QUICK=1" "make report: the same tables on fewer seeds" \
 	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr" \
 	    "BUILD=$(BUILD)" "output folder"

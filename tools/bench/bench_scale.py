@@ -3,7 +3,7 @@
 of robots, in both process layouts, beside the bare lockstep protocol.
 
     tools/bench/bench_scale.py [--robots 1,3,10,20,50,100,200] [--duration S] [--repeat K]
-                         [--one-process-only-above N] [--no-plot]
+                         [--one-process-only-above N] [--no-plot] [--experiments LIST|all [--no-grid]]
 
 For each N it makes a scenario of N robots on a 600 mm grid, each driving
 300 mm squares (grid_scenario()), and runs it through the real launcher
@@ -27,6 +27,12 @@ wall time). Then issue 26's two batch goals, each beside its figure: the
 tick, 1 ms radio) in one process and over LCM, and the largest kinematic
 run the robot ids allow (200 robots: ids are 8-bit and SCN_MAX_ROBOTS is
 200, so the goal's 1000 cannot be run) with its cost per robot-step.
+
+--experiments LIST (make bench-scale EXP=all, or EXP=exp-002,exp-004) then
+times each make exp-* target (in one process, the experiments' default)
+beside issue 26's goals: make exp-002 in <= 3 min, every other in <= 5 min
+(--no-grid: only that). Each target's output goes to a log beside the
+benchmark's scenarios.
 
 physics and protocol: shares of the one-process run's wall time per tick
 (summary.json time_per_tick_us: physics, publish_and_wait_for_acks); a
@@ -230,6 +236,32 @@ def plot(rows, png, substep_ms):
     fig.savefig(png, dpi=100)
 
 
+# Issue 26: every make exp-* in <= 5 min, make exp-002 in <= 3 min (the experiments' runs in one process)
+EXPERIMENTS = ["exp-000", "exp-000-kin", "exp-001", "exp-001:KIN=1", "exp-002", "exp-002-kin", "exp-003", "exp-004",
+               "exp-004:KIN=1", "exp-drift", "exp-grid"]
+EXP_GOAL_S = {"exp-002": 180}
+
+
+def experiments(names):
+    """Time each make target (TARGET or TARGET:VAR=value) beside its goal; [(name, wall s, exit)]."""
+    out = []
+    os.makedirs(OUT, exist_ok=True)
+    for name in names:
+        target, _, var = name.partition(":")
+        log = os.path.join(OUT, "%s.log" % name.replace(":", "_").replace("=", ""))
+        t0, load0 = time.monotonic(), load()
+        with open(log, "w") as f:
+            rc = subprocess.call(["make", "--no-print-directory", "-C", ROOT, target] + ([var] if var else []),
+                                 stdout=f, stderr=subprocess.STDOUT)
+        wall = time.monotonic() - t0
+        goal = EXP_GOAL_S.get(name, 300)
+        print("make %-18s %3d min %02d s, exit %d, load %s -> %s  [goal <= %d min: %s]  (its output: %s)" % (
+            name.replace(":", " "), wall // 60, wall % 60, rc, load0, load(), goal // 60,
+            "met" if wall <= goal else "missed", os.path.relpath(log, ROOT)), flush=True)
+        out.append({"name": name, "wall_s": round(wall, 1), "exit": rc, "goal_s": goal})
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--robots", default="1,3,10,20,50,100,200", help="robot counts, comma separated")
@@ -245,7 +277,22 @@ def main():
                     help="simulated seconds of each goal run (default 10)")
     ap.add_argument("--no-goals", action="store_true", help="skip issue 26's goal runs")
     ap.add_argument("--no-bus-goal", action="store_true", help="skip the 50-robot paper 002 run over LCM")
+    ap.add_argument("--experiments", metavar="LIST", default=None,
+                    help="also time these make targets (comma list, TARGET or TARGET:VAR=value; 'all': %s) beside "
+                         "issue 26's goals (exp-002 <= 3 min, the others <= 5 min)" % ",".join(EXPERIMENTS))
+    ap.add_argument("--no-grid", action="store_true", help="skip the robot-count lines and the goal runs "
+                                                           "(with --experiments: only time the experiments)")
     a = ap.parse_args()
+    exps = EXPERIMENTS if a.experiments == "all" else [x for x in (a.experiments or "").split(",") if x]
+    bad = [x for x in exps if x.partition(":")[0] not in {e.partition(":")[0] for e in EXPERIMENTS}]
+    if bad:
+        launcher.fail("--experiments: %s not one of %s" % (", ".join(bad), ",".join(EXPERIMENTS)), 2)
+    if a.no_grid:
+        print("bench-scale: the experiments only, load %s" % load(), flush=True)
+        timed = experiments(exps)
+        with open(os.path.join(OUT, "experiments.json"), "w") as f:
+            json.dump(timed, f, indent=1)
+        return
     try:
         ns = [int(x) for x in a.robots.split(",")]
         if not ns or min(ns) < 1 or max(ns) > 200:
@@ -300,9 +347,10 @@ def main():
             print("             one-process CPU us/tick: %s" % "  ".join(
                 "%s %.0f" % (k, cpu[k]) for k in ("arena", "robots", "cc", "lcm-logger") if k in cpu), flush=True)
     extra = goals(a) if not a.no_goals else {}
+    timed = experiments(exps)
     print("bench-scale: %.0f s wall, load %s at the end" % (time.monotonic() - t_start, load()))
     with open(os.path.join(OUT, "scale.json"), "w") as f:
-        json.dump({"rows": rows, "goals": extra}, f, indent=1)
+        json.dump({"rows": rows, "goals": extra, "experiments": timed}, f, indent=1)
     if not a.no_plot:
         if a.png is None:
             import datetime

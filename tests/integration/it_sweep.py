@@ -59,13 +59,20 @@ def test_sweep_local():
     test_sweep_local.hashes = {r["seed"]: r["truth_hash"] for r in rows2 if r["params"] == "faults.slip_std=0.02"}
 
 
-def children(pid):
-    """The processes pid's threads started (a Dask worker starts its runs from a thread of its own)."""
+def runs_of(pid):
+    """The runs (tools/launch/run.py processes) pid's threads started (a Dask worker starts its tasks from a
+    thread of its own, and has other children of its own)."""
     kids = []
     try:
         for tid in os.listdir("/proc/%d/task" % pid):
             with open("/proc/%d/task/%s/children" % (pid, tid)) as f:
-                kids += [int(x) for x in f.read().split()]
+                for kid in f.read().split():
+                    try:
+                        with open("/proc/%s/cmdline" % kid, "rb") as c:
+                            if b"run.py" in c.read():
+                                kids.append(int(kid))
+                    except OSError:
+                        pass
     except OSError:
         pass
     return kids
@@ -114,7 +121,7 @@ def test_sweep_dask():
                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         killed_runs = []
         for _ in range(1200):   # kill worker a while a run of it is in progress (run.py its child)
-            kids = children(procs["a"].pid)
+            kids = runs_of(procs["a"].pid)
             if kids:
                 procs["a"].send_signal(signal.SIGKILL)
                 procs["a"].wait()

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 #include <stdio.h>
+#include <string.h>
 
 #define CHANNEL_LEN 24   /* room for any of our channel names */
 
@@ -16,6 +17,25 @@ static inline char *channel_robot(char *buf, size_t len, const char *prefix, int
 {
     snprintf(buf, len, "%sR%02d", prefix, id);
     return buf;
+}
+
+/* The robot id of channel "<prefix>Rnn" spelled as channel_robot() spells
+ * it (1..999: R07, R123; not R7 or R007), or -1. */
+static inline int channel_robot_id(const char *channel, const char *prefix)
+{
+    size_t n = strlen(prefix);
+    int id = 0, digits = 0;
+    char want[CHANNEL_LEN + 8];
+    if (strncmp(channel, prefix, n) != 0 || channel[n] != 'R')
+        return -1;
+    for (const char *c = channel + n + 1; *c; c++, digits++) {
+        if (*c < '0' || *c > '9' || digits == 3)
+            return -1;
+        id = id * 10 + (*c - '0');
+    }
+    if (digits < 2 || id < 1 || strcmp(channel_robot(want, sizeof want, prefix, id), channel) != 0)
+        return -1;
+    return id;
 }
 
 #endif

@@ -159,7 +159,7 @@ AVR_OPT = -Os -flto -ffat-lto-objects -mstrict-X \
 AVR_CFLAGS_BASE = -mmcu=$(AVR_MMCU) -DF_CPU=$(F_CPU) -DAVR_BOARD_H='"$(AVR_BOARD_H)"' $(AVR_OPT) -std=c99 \
                   -ffunction-sections -fdata-sections -mcall-prologues -mrelax \
                   -iquote . -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr \
-                  -isystem $(AVR_INC) $(AVR_SIZES_D)
+                  -I$(BUILD)/proto -isystem $(AVR_INC) $(AVR_SIZES_D)
 AVR_CFLAGS  = $(AVR_CFLAGS_BASE) -Wall -Wextra -Werror
 AVR_LDFLAGS = -mmcu=$(AVR_MMCU) $(AVR_OPT) -mcall-prologues -mrelax -Wl,--gc-sections
 
@@ -172,7 +172,7 @@ AVR_FORBIDDEN := malloc calloc realloc free strdup \
 
 AVR_CORE_SRC   = $(CORE_BASE_SRC) $(call modes_src,$(AVR_MODES))
 # main_avr.c is built per robot (below); the frame codec is proto/'s
-AVR_PORT_SRC  := $(filter-out firmware/port/avr/main_avr.c,$(sort $(wildcard firmware/port/avr/*.c))) proto/avr_frame.c
+AVR_PORT_SRC  := $(filter-out firmware/port/avr/main_avr.c,$(sort $(wildcard firmware/port/avr/*.c))) proto/avr_frame.c proto/msg.c
 AVR_LOOP_SRC  := $(wildcard firmware/shell/*.c)
 AVR_OBJ        = $(patsubst %.c,$(AVR_BOARD_DIR)/obj/%.o,$(1))
 AVR_CORE_OBJ  := $(call AVR_OBJ,$(AVR_CORE_SRC))
@@ -254,13 +254,13 @@ $(AVR_SIM_CHECK): tests/avr/avr_sim_check.c sim/avrsim/avrsim.c sim/avrsim/avrsi
                   proto/avr_frame.c proto/avr_frame.h $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -DAVR_FRAME_MAX_PAYLOAD=255 -Wall -Wextra -Werror \
-	    -I/usr/include/simavr -Isim/avrsim -Icommon -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) \
+	    -I/usr/include/simavr -Isim/avrsim -Icommon -Iproto -I$(BUILD)/proto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) \
 	    -c tests/avr/avr_sim_check.c -o $@.o
 	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -I/usr/include/simavr -Icommon \
 	    -c sim/avrsim/avrsim.c -o $@-avrsim.o
 	$(CC) -std=c99 -O1 -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Icommon -I$(BUILD)/gen -c common/board.c -o $@-board.o
-	$(CC) -std=c99 -O1 -DAVR_FRAME_MAX_PAYLOAD=255 -w -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core \
-	    -I$(AVR_LCMC) $@.o $@-avrsim.o $@-board.o proto/avr_frame.c $(AVR_SIM_LCM_C) -lsimavr -o $@
+	$(CC) -std=c99 -O1 -DAVR_FRAME_MAX_PAYLOAD=255 -w -Iproto -I$(BUILD)/proto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core \
+	    -I$(AVR_LCMC) $@.o $@-avrsim.o $@-board.o proto/avr_frame.c proto/msg.c $(AVR_SIM_LCM_C) -lsimavr -o $@
 
 .PHONY: avr-sim-check
 avr-sim-check: $(AVR_SIM_CHECK)
@@ -271,18 +271,10 @@ avr-sim-check: $(AVR_SIM_CHECK)
 	  $(AVR_SIM_CHECK) $(BUILD)/avr/$(b)/r1/robot.elf $(call avr_board_field,$(b),MCU) $(call avr_board_field,$(b),F_CPU) $(b) \
 	    formation 2>&1 | { grep -v '^Loaded' || true; };)
 
-# The LCM type hashes of the radio messages (proto/radio_table.h)
-# as constants (robot_loop.c on the AVR): printed by a host program from
-# lcm-gen's __<type>_get_hash(),
-# regenerated whenever lcm-gen runs, so a .lcm change changes them. The AVR
-# image links none of lcm-gen's C.
-AVR_HASHES_H := $(AVR_INC)/ftb_hashes.h
-$(AVR_HASHES_H): proto/hashgen_host.c proto/radio_table.h $(LCM_STAMP)
-	@mkdir -p $(dir $@) $(BUILD)/avr/hashgen
-	$(AVR_SAY)echo "  hashgen  $@ (the radio types' LCM hashes)"
-	$(Q)$(CC) -std=c99 -O1 -w -Iproto -Ifirmware/shell -Ifirmware/core -I$(AVR_LCMC) $< \
-	    $(patsubst lcmtypes/%.lcm,$(AVR_LCMC)/ftb_%.c,$(LCM_SRC)) -o $(BUILD)/avr/hashgen/hashgen
-	$(Q)$(BUILD)/avr/hashgen/hashgen > $@.tmp && mv $@.tmp $@
+# The radio messages' code (fingerprints, lengths, codecs) is generated
+# from lcmtypes/ by proto/msggen.py with lcm-gen's (the LCM stamp): every
+# object waits for it.
+AVR_HASHES_H := $(LCM_STAMP)
 
 # The flags of this board's build and of this robot's, each rewritten only
 # when it changes (a make variable such as F_CPU or ROBOT_ID): the objects

@@ -1,6 +1,6 @@
 # ESP8266 firmware build (Debian's gcc-xtensa-lx106 and picolibc, no vendor
 # SDK). Included by the top-level Makefile, which defines BUILD, CORE_SRC and
-# ROBOT_ID; the radio hash constants come from mk/avr.mk's ftb_hashes.h.
+# ROBOT_ID; the radio messages' code is proto/msggen.py's (build/proto).
 #
 #   make firmware TARGET=esp8266 [ROBOT_ID=n]   build/esp8266/robot.elf, its size, and
 #        build/esp8266/robot.bin, the flashable image (esptool.py write_flash 0x0 robot.bin)
@@ -27,11 +27,11 @@ ESP_DRAM_MAX := 81920
 ESP_MODES := $(call modes_words,$(if $(filter undefined,$(origin ROBOT_MODES)),$(MODES_ALL),$(ROBOT_MODES)))
 ESP_CFLAGS = --specs=$(ESP_SPECS) -mlongcalls -Os -std=c99 -ffunction-sections -fdata-sections \
              -DESP_ROBOT_ID=$(ROBOT_ID) -DNEIGH_MAX=8 -DROBOT_RADIO_RX_MAX=4 -DROBOT_MAX_RANGES=4 $(call modes_d,$(ESP_MODES)) \
-             -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr -isystem $(AVR_INC) \
+             -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -I$(BUILD)/proto -Ifirmware/port/avr -isystem $(AVR_INC) \
              -Wall -Wextra -Werror
 ESP_LDFLAGS = --specs=$(ESP_SPECS) -nostartfiles -T firmware/port/esp8266/esp8266.ld -Wl,--gc-sections \
               -Wl,-Map,$(ESP_DIR)/robot.map
-ESP_SRC  := $(CORE_BASE_SRC) $(call modes_src,$(ESP_MODES)) $(wildcard firmware/shell/*.c) proto/avr_frame.c \
+ESP_SRC  := $(CORE_BASE_SRC) $(call modes_src,$(ESP_MODES)) $(wildcard firmware/shell/*.c) proto/avr_frame.c proto/msg.c \
             $(wildcard firmware/port/esp8266/*.c) firmware/port/esp8266/rom_thunks.S
 ESP_OBJ  := $(patsubst %.S,$(ESP_DIR)/obj/%.o,$(patsubst %.c,$(ESP_DIR)/obj/%.o,$(ESP_SRC)))
 

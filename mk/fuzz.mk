@@ -10,7 +10,7 @@ FUZZ_CFLAGS := -std=c99 -O1 -g -D_DEFAULT_SOURCE -fsanitize=address,undefined -f
                -Ifirmware/core -Ifirmware/hal -Ifirmware/shell -Iproto -Ifirmware/port/avr -Icommon \
                -I$(BUILD)/lcmtypes/c -I$(BUILD)/proto -I$(BUILD)/gen
 FUZZ_LCM_C := $(LCM_C)
-FUZZ_CORE  := $(CORE_SRC)
+FUZZ_CORE  := $(CORE_SRC) $(PROTO_SRC)
 
 FUZZ_LOADER_SRC := $(filter-out common/participant.c common/bus_filter.c common/transport.c common/bus_auth.c,$(COMMON_SRC))   # the LCM-free part of common/
 $(FUZZ_DIR)/fuzz_scenario: tests/fuzz/fuzz_scenario.c tests/fuzz/driver.c $(FUZZ_LOADER_SRC) $(FUZZ_CORE) $(LCM_STAMP) $(BOARD_LIST_H)
@@ -40,7 +40,7 @@ $(FUZZ_DIR)/seeds/cc.bin:
 
 $(FUZZ_DIR)/seeds/.ok: tests/fuzz/make_seeds.c proto/avr_frame.c $(LCM_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) -std=c99 -O1 -Iproto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(BUILD)/lcmtypes/c tests/fuzz/make_seeds.c \
+	$(CC) -std=c99 -O1 -Iproto -I$(BUILD)/proto -Ifirmware/port/avr -Ifirmware/shell -Ifirmware/core -I$(BUILD)/lcmtypes/c tests/fuzz/make_seeds.c \
 	    proto/avr_frame.c $(FUZZ_LCM_C) -w -llcm -o $(FUZZ_DIR)/make_seeds
 	$(FUZZ_DIR)/make_seeds $(dir $@)
 	@touch $@

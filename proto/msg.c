@@ -7,20 +7,46 @@
 #define PROTO_RD(p) pgm_read_byte(p)
 #endif
 
-/* One walk for both directions (one copy in flash): each primitive is read
- * whole, then written byte-reversed, so in place works too. */
+#if PROTO_IN_PLACE
 __attribute__((noinline))
-static uint8_t *proto_swap(uint8_t *wire, uint8_t *mem, const uint8_t *desc, uint8_t n, uint8_t to_wire)
+int proto_finite(float f)
 {
-    uint16_t off = 0;
+    union { float f; uint32_t u; } v;
+    v.f = f;
+    return (v.u & 0x7f800000UL) != 0x7f800000UL;
+}
+
+/* The AVR: the struct is the wire layout, so each field is reversed where
+ * it is (one byte fields stay) */
+void proto_reverse(uint8_t *p, const uint8_t *desc, uint8_t n)
+{
     while (n-- > 0) {
         uint8_t b = PROTO_RD(desc);
         uint8_t size = (uint8_t)(1u << (b & 3u)), cnt = (uint8_t)((b >> 2) + 1u);
         desc++;
-        if (PROTO_MAX_ALIGN > 1u) {
-            uint8_t a = size < PROTO_MAX_ALIGN ? size : (uint8_t)PROTO_MAX_ALIGN;
-            off = (uint16_t)((off + a - 1u) & ~(unsigned)(a - 1u));
+        while (cnt-- > 0) {
+            uint8_t *lo = p, *hi = p + size - 1u;
+            p += size;
+            while (lo < hi) {
+                uint8_t t = *lo;
+                *lo++ = *hi;
+                *hi-- = t;
+            }
         }
+    }
+}
+#else
+/* One walk for both directions: each primitive is read whole, then
+ * written byte-reversed, at C's alignment in the struct. */
+static uint8_t *proto_swap(uint8_t *wire, uint8_t *mem, const uint8_t *desc, uint8_t n, uint8_t to_wire)
+{
+    unsigned off = 0;
+    while (n-- > 0) {
+        uint8_t b = PROTO_RD(desc);
+        uint8_t size = (uint8_t)(1u << (b & 3u)), cnt = (uint8_t)((b >> 2) + 1u);
+        uint8_t a = size < PROTO_MAX_ALIGN ? size : (uint8_t)PROTO_MAX_ALIGN;
+        desc++;
+        off = (off + a - 1u) & ~(unsigned)(a - 1u);
         while (cnt-- > 0) {
             uint8_t t[8], i;
             uint8_t *from = to_wire ? mem + off : wire, *to = to_wire ? wire : mem + off;
@@ -29,22 +55,26 @@ static uint8_t *proto_swap(uint8_t *wire, uint8_t *mem, const uint8_t *desc, uin
             for (i = 0; i < size; i++)
                 to[i] = t[size - 1u - i];
             wire += size;
-            off = (uint16_t)(off + size);
+            off += size;
         }
     }
     return wire;
 }
 
-void proto_unpack(void *dst, const uint8_t *src, const uint8_t *desc, uint8_t n)
+void proto_unpack(void *dst, const uint8_t *src, const uint8_t *desc, uint8_t n, uint16_t bytes)
 {
+    (void)bytes;
     proto_swap((uint8_t *)(uintptr_t)src, dst, desc, n, 0);
 }
 
-uint8_t *proto_pack(uint8_t *dst, const void *src, const uint8_t *desc, uint8_t n)
+uint8_t *proto_pack(uint8_t *dst, const void *src, const uint8_t *desc, uint8_t n, uint16_t bytes)
 {
+    (void)bytes;
     return proto_swap(dst, (uint8_t *)(uintptr_t)src, desc, n, 1);
 }
+#endif
 
+__attribute__((noinline))   /* one copy (AVR flash) */
 uint8_t *proto_put_be(uint8_t *p, uint32_t v, uint8_t n)
 {
     while (n-- > 0)
@@ -52,6 +82,7 @@ uint8_t *proto_put_be(uint8_t *p, uint32_t v, uint8_t n)
     return p;
 }
 
+__attribute__((noinline))
 uint32_t proto_get_be(const uint8_t *p, uint8_t n)
 {
     uint32_t v = 0;

@@ -41,12 +41,33 @@
 #define PROTO_BAD_LENGTH (-1)        /* shorter than the type's encoded length */
 #define PROTO_BAD_HASH   (-2)        /* another type's fingerprint */
 
-/* Fields from the wire at src into the struct at dst (may be src: in place
- * when the layouts agree), by the descriptor desc[0..n-1] (in flash on
- * the AVR). */
-void proto_unpack(void *dst, const uint8_t *src, const uint8_t *desc, uint8_t n);
-/* The struct at src onto the wire at dst (may be src); returns dst's end. */
-uint8_t *proto_pack(uint8_t *dst, const void *src, const uint8_t *desc, uint8_t n);
+/* Fields from the wire at src (bytes long) into the struct at dst, by the
+ * descriptor desc[0..n-1] (in flash on the AVR); where the struct is the
+ * wire layout (PROTO_IN_PLACE) dst may be src, which the generated code
+ * does: the fields are then byte-reversed where they are. */
+/* The struct at src onto the wire at dst (bytes long); returns dst's end. */
+#if PROTO_IN_PLACE
+#include <string.h>
+void proto_reverse(uint8_t *p, const uint8_t *desc, uint8_t n);
+__attribute__((always_inline))   /* so that dst == src is known and no copy is made */
+static inline void proto_unpack(void *dst, const uint8_t *src, const uint8_t *desc, uint8_t n, uint16_t bytes)
+{
+    if (dst != (const void *)src)
+        memcpy(dst, src, bytes);
+    proto_reverse((uint8_t *)dst, desc, n);
+}
+__attribute__((always_inline))
+static inline uint8_t *proto_pack(uint8_t *dst, const void *src, const uint8_t *desc, uint8_t n, uint16_t bytes)
+{
+    if ((const void *)dst != src)
+        memcpy(dst, src, bytes);
+    proto_reverse(dst, desc, n);
+    return dst + bytes;
+}
+#else
+void proto_unpack(void *dst, const uint8_t *src, const uint8_t *desc, uint8_t n, uint16_t bytes);
+uint8_t *proto_pack(uint8_t *dst, const void *src, const uint8_t *desc, uint8_t n, uint16_t bytes);
+#endif
 
 /* The low n bytes of v at p, most significant first; returns p + n. */
 uint8_t *proto_put_be(uint8_t *p, uint32_t v, uint8_t n);
@@ -59,13 +80,17 @@ int proto_hash_is(const uint8_t *p, uint32_t hi, uint32_t lo);
 uint8_t *proto_put_utime_ms(uint8_t *p, uint32_t now_ms);
 
 /* 1 if f is neither NaN nor infinite (its exponent bits not all set):
- * integer operations only. */
+ * integer operations only; one copy on the AVR. */
+#if PROTO_IN_PLACE
+int proto_finite(float f);
+#else
 static inline int proto_finite(float f)
 {
     union { float f; uint32_t u; } v;
     v.f = f;
     return (v.u & 0x7f800000UL) != 0x7f800000UL;
 }
+#endif
 static inline int proto_finite_d(double f) { return f == f && f - f == 0.0; }
 
 /* n (1, 2 or 4) bytes at p as a signed big-endian integer (host walks). */

@@ -333,7 +333,31 @@ def checks_of(schema, s):
 def check_body(schema, s, ptr):
     """C statements returning the first failing check's code, else 0"""
     lines = []
-    for code, f, kind, args in checks_of(schema, s):
+    checks = checks_of(schema, s)
+    run = []   # a run of plain [finite] float fields side by side: one loop (small on the AVR)
+
+    def plain_finite(c):
+        f = c[1]
+        return c[2] == 'finite' and not c[3] and f.type == 'float' and not f.dims and len(f.checks) == 1
+
+    def flush():
+        if len(run) > 1:
+            lines.append('    for (i = 0; i < %d; i++)   /* %s..%s, side by side */\n'
+                         '        if (!proto_finite((&%s->%s)[i]))\n'
+                         '            return %s + i;' % (len(run), run[0][1].name, run[-1][1].name, ptr,
+                                                        run[0][1].name, run[0][0]))
+        elif run:
+            lines.append('    if (!proto_finite(%s->%s))\n        return %s;' % (ptr, run[0][1].name, run[0][0]))
+        del run[:]
+    for c in checks:
+        if plain_finite(c) and (not run or s.fields.index(c[1]) == s.fields.index(run[-1][1]) + 1):
+            run.append(c)
+            continue
+        flush()
+        if plain_finite(c):
+            run.append(c)
+            continue
+        code, f, kind, args = c
         n = f.count()
         var = f.name if n is None else None
         if f.dims:
@@ -362,6 +386,7 @@ def check_body(schema, s, ptr):
         elif kind == 'max':
             cond = '%s < 0 || %s > %s' % (elem, elem, args)
         lines.append('%s    if (%s)\n        %sreturn %s;' % (pre, cond, ind, code))
+    flush()
     return lines
 
 
@@ -451,7 +476,7 @@ def emit_type(schema, s, code_base):
               '#if PROTO_IN_PLACE',
               '    m = (msg_%s_t *)(void *)(buf + 8);' % short,
               '#endif',
-              '    proto_unpack(m, buf + 8, msg_%s_desc, MSG_%s_NDESC);' % (short, up),
+              '    proto_unpack(m, buf + 8, msg_%s_desc, MSG_%s_NDESC, MSG_%s_SIZE - 8u);' % (short, up, up),
               '    return m;',
               '}', '',
               '/* Where to fill a message to send from buf (in place or *m). */',
@@ -469,7 +494,7 @@ def emit_type(schema, s, code_base):
               'static inline uint16_t msg_%s_pack(uint8_t *buf, const msg_%s_t *m)' % (short, short),
               '{',
               '    proto_put_be(proto_put_be(buf, MSG_%s_HASH_HI, 4), MSG_%s_HASH_LO, 4);' % (up, up),
-              '    proto_pack(buf + 8, m, msg_%s_desc, MSG_%s_NDESC);' % (short, up),
+              '    proto_pack(buf + 8, m, msg_%s_desc, MSG_%s_NDESC, MSG_%s_SIZE - 8u);' % (short, up, up),
               '    return MSG_%s_SIZE;' % up,
               '}', '']
         body = check_body(schema, s, 'm')
@@ -489,7 +514,7 @@ def emit_type(schema, s, code_base):
               '        return PROTO_BAD_LENGTH;',
               '    if (!proto_hash_is(buf, MSG_%s_HASH_HI, MSG_%s_HASH_LO))' % (up, up),
               '        return PROTO_BAD_HASH;',
-              '    proto_unpack(m, buf + 8, msg_%s_desc, MSG_%s_NDESC);' % (short, up),
+              '    proto_unpack(m, buf + 8, msg_%s_desc, MSG_%s_NDESC, MSG_%s_SIZE - 8u);' % (short, up, up),
               '    return msg_%s_check(m);' % short,
               '}', '']
     h += ['#endif', '']
@@ -555,7 +580,17 @@ def emit_lcm_side(schema, s):
           ' * it checks its bytes and leaks on a later failure). */',
           'static inline int msg_%s_fits(const uint8_t *d, long size)' % short, '{',
           '    return size >= 8 && proto_hash_is(d, MSG_%s_HASH_HI, MSG_%s_HASH_LO) &&' % (up, up),
-          '           msg_%s_walk(d, 8, size) >= 0;' % short, '}', '', '#endif', '']
+          '           msg_%s_walk(d, 8, size) >= 0;' % short, '}', '']
+    if not schema.fixed(s):
+        h += ['/* The one checked decoder of a %s for every host: the counts first' % s.name,
+              ' * (msg_%s_fits), then lcm-gen\'s decoder; 0, or -1 with nothing' % short,
+              ' * allocated. Trailing bytes after the message are allowed. Free a',
+              ' * decoded one with ftb_%s_decode_cleanup(). */' % s.name,
+              'static inline int msg_%s_decode_lcm(ftb_%s *m, const void *data, int len)' % (short, s.name), '{',
+              '    if (len < 0 || !msg_%s_fits((const uint8_t *)data, len))' % short,
+              '        return -1;',
+              '    return ftb_%s_decode(data, 0, len, m) < 0 ? -1 : 0;' % s.name, '}', '']
+    h += ['#endif', '']
     return '\n'.join(h)
 
 
@@ -670,10 +705,8 @@ def main(argv):
             ap.error('--out or --check-doc')
         os.makedirs(a.out, exist_ok=True)
         files = {}
-        code = 1
         for s in sorted(schema.types.values(), key=lambda t: t.name):
-            text = emit_type(schema, s, code)
-            code += 100
+            text = emit_type(schema, s, 1)   # codes 1, 2, ... per type: small on the AVR
             files['msg_%s.h' % s.short] = text
             files['msg_%s_lcm.h' % s.short] = emit_lcm_side(schema, s)
         files['msg_radio.h'] = emit_radio(schema, rows, a.radio_table)

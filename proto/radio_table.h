@@ -3,20 +3,24 @@
  * One row per message kind:
  *   X(NAME, "CHANNEL_PREFIX", lcm type, direction, encoded length [bytes],
  *     taken per step, handler)
- * The channel is the prefix and the robot id, "%s%02d" (TASK_R03). The
- * encoded length is LCM's (8-byte type hash, then the fields, fixed size);
- * test_robot_loop checks it against lcm-gen's _encoded_size(). Per step:
- * at most this many are taken in one control step; the rest wait in the
- * HAL for the next. The handler (robot_loop.c) unpacks an incoming kind
- * from its LCM bytes; 0 for a kind the robot only sends.
+ * The channel is the prefix and the robot id, channel_robot() of
+ * common/channel.h (TASK_R03). The encoded length is the generated
+ * MSG_<TYPE>_SIZE (proto/msggen.py reads these rows and lcmtypes/: 8-byte
+ * fingerprint, then the fields, fixed size); test_msg holds it to lcm-gen's.
+ * Per step: at most this many are taken in one control step; the rest wait
+ * in the HAL for the next. The handler (robot_loop.c) acts on an incoming
+ * kind, decoded by the generated msg_<type>_unpack(); 0 for a kind the
+ * robot only sends.
  *
- * What reads the table: hal.h (hal_channel_t: HAL_CH_<NAME>, also the
- * channel byte of an AVR serial frame), robot_loop.c (receive loop, type
- * hashes), hal_host.c (subscriptions, publishing, checks), avr_frame.h
- * (largest frame taken), hashgen_host.c (the AVR's type hash constants,
- * RADIO_HASH_<NAME>), the fuzz target fuzz_radio.c (one channel per row).
- * Adding a message: its lcmtypes/<type>.lcm, a row here, its handler in
- * robot_loop.c (README "Adding a radio message").
+ * What reads the table: proto/msggen.py (msg_radio.h: RADIO_LEN_<NAME>,
+ * RADIO_HASH_HI/LO_<NAME>; docs/channels.md), hal.h (hal_channel_t:
+ * HAL_CH_<NAME>, also the channel byte of an AVR serial frame),
+ * robot_loop.c (receive loop), hal_host.c (subscriptions, publishing,
+ * checks), avr_frame.h (largest frame taken), the bridge and avrsim
+ * (channels), the fuzz target fuzz_radio.c (one channel per row).
+ * Adding a message: its lcmtypes/<type>.lcm (with its field checks as
+ * annotations), a row here, its handler in robot_loop.c (docs/channels.md,
+ * "Adding a radio message").
  *
  * Directions:
  *   RADIO_FROM_CC  the command center sends it to one robot (host: the HAL
@@ -36,16 +40,17 @@
 #ifndef RADIO_TABLE_H
 #define RADIO_TABLE_H
 
+#include "msg_radio.h"   /* generated from this table and lcmtypes/: MSG_<TYPE>_SIZE, fingerprints, codecs */
 #include "robot.h"
 
 enum { RADIO_FROM_CC = 0, RADIO_TO_CC = 1, RADIO_PEER = 2, RADIO_FROM_CC_ALL = 3 };
 
 #define RADIO_TABLE(X)                                                                \
-    X(TASK,     "TASK_R",     task_t,         RADIO_FROM_CC, 25, 255, rx_task)         \
-    X(STATUS,   "STATUS_R",   robot_status_t, RADIO_TO_CC,   61, 0,   0)               \
-    X(POSE_FIX, "POSE_FIX_R", pose_fix_t,     RADIO_FROM_CC, 37, 255, rx_pose_fix)     \
-    X(PEER,     "RADIO_R",    radio_msg_t,    RADIO_PEER,    48, ROBOT_RADIO_RX_MAX, rx_peer)      \
-    MODE_IF_formation(X(FORMATION, "FORMATION_CMD", formation_cmd_t, RADIO_FROM_CC_ALL, 78, 4, rx_formation))
+    X(TASK,     "TASK_",     task_t,         RADIO_FROM_CC, MSG_TASK_SIZE,         255, rx_task)     \
+    X(STATUS,   "STATUS_",   robot_status_t, RADIO_TO_CC,   MSG_ROBOT_STATUS_SIZE, 0,   0)           \
+    X(POSE_FIX, "POSE_FIX_", pose_fix_t,     RADIO_FROM_CC, MSG_POSE_FIX_SIZE,     255, rx_pose_fix) \
+    X(PEER,     "RADIO_",    radio_msg_t,    RADIO_PEER,    MSG_RADIO_MSG_SIZE,    ROBOT_RADIO_RX_MAX, rx_peer) \
+    MODE_IF_formation(X(FORMATION, "FORMATION_CMD", formation_cmd_t, RADIO_FROM_CC_ALL, MSG_FORMATION_CMD_SIZE, 4, rx_formation))
 
 /* Encoded length of the longest kind a robot takes [bytes] */
 typedef union {

@@ -15,6 +15,8 @@
 
 #include <stdint.h>
 
+#include "msg_radio_msg.h"
+
 /* Peers remembered. RAM: sizeof(neigh_entry_t) each, 28 B on the host, 25
  * on the AVR. 64: every peer of paper 002's runs (up to 64 robots,
  * robot002.h, all heard by all). The AVR build sets 2 (mk/avr.mk) to fit
@@ -23,17 +25,18 @@
 #define NEIGH_MAX 64
 #endif
 
-/* radio_msg_t.KIND_* and ROLE_* (lcmtypes/radio_msg_t.lcm) */
-#define NEIGH_KIND_STATE        1
-#define NEIGH_KIND_LEAD_REQUEST 2
-#define NEIGH_KIND_LEAD_GRANT   3
-#define NEIGH_KIND_LEAD_RELEASE 4
-#define NEIGH_KIND_COMMAND      5   /* a leader's command to peer_id (v, w); not stored here */
-#define NEIGH_KIND_FORMATION    6   /* paper 000: a robot's formation decision (mode_formation.h); not stored here */
-#define NEIGH_ROLE_NONE     0
-#define NEIGH_ROLE_LEADER   1
-#define NEIGH_ROLE_FOLLOWER 2
-#define NEIGH_ROLE_TARGET   3
+/* radio_msg_t.KIND_* and ROLE_*: their one definition is
+ * lcmtypes/radio_msg_t.lcm (generated into msg_radio_msg.h, proto/msggen.py) */
+#define NEIGH_KIND_STATE        MSG_RADIO_MSG_KIND_STATE
+#define NEIGH_KIND_LEAD_REQUEST MSG_RADIO_MSG_KIND_LEAD_REQUEST
+#define NEIGH_KIND_LEAD_GRANT   MSG_RADIO_MSG_KIND_LEAD_GRANT
+#define NEIGH_KIND_LEAD_RELEASE MSG_RADIO_MSG_KIND_LEAD_RELEASE
+#define NEIGH_KIND_COMMAND      MSG_RADIO_MSG_KIND_COMMAND   /* a leader's command to peer_id (v, w); not stored here */
+#define NEIGH_KIND_FORMATION    MSG_RADIO_MSG_KIND_FORMATION /* paper 000: a robot's formation decision (mode_formation.h); not stored here */
+#define NEIGH_ROLE_NONE     MSG_RADIO_MSG_ROLE_NONE
+#define NEIGH_ROLE_LEADER   MSG_RADIO_MSG_ROLE_LEADER
+#define NEIGH_ROLE_FOLLOWER MSG_RADIO_MSG_ROLE_FOLLOWER
+#define NEIGH_ROLE_TARGET   MSG_RADIO_MSG_ROLE_TARGET
 
 #define NEIGH_ID_MAX 255    /* robot ids are 1..255 (SCN_MAX_ROBOT_ID): every uint8 but 0 */
 

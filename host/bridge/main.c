@@ -49,8 +49,7 @@
 #include "bus.h"
 #include "bus_auth.h"
 #include "bus_filter.h"
-#include "ftb_radio_msg_t.h"
-#include "ftb_robot_status_t.h"
+#include "channel.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
 #include "serial_line.h"
 
@@ -102,8 +101,8 @@ static struct {
 static volatile sig_atomic_t stop;
 static void on_signal(int sig) { (void)sig; stop = 1; }
 
-/* the robot number nn of an LCM channel "<prefix>nn" of radio_table.h, 0 for
- * a channel of every robot (FORMATION_CMD), or -1 */
+/* the robot number nn of an LCM channel "<prefix>Rnn" of radio_table.h, 0
+ * for a channel of every robot (FORMATION_CMD), or -1 */
 static int channel_id(const char *channel, hal_channel_t *ch)
 {
 #define X_ROW(name, prefix, type, dir, len, per_step, handler)                                  \
@@ -111,12 +110,10 @@ static int channel_id(const char *channel, hal_channel_t *ch)
         *ch = HAL_CH_##name;                                                                     \
         return 0;                                                                                \
     }                                                                                            \
-    if (strncmp(channel, prefix, sizeof prefix - 1) == 0 && strlen(channel) >= sizeof prefix + 1 &&  \
-        strlen(channel) <= sizeof prefix + 2 &&                                                  \
-        strspn(channel + sizeof prefix - 1, "0123456789") == strlen(channel) - (sizeof prefix - 1)) { \
-        int n = atoi(channel + sizeof prefix - 1);                                               \
+    if ((dir) != RADIO_FROM_CC_ALL && channel_robot_id(channel, prefix) > 0) {                  \
+        int n = channel_robot_id(channel, prefix);                                               \
         *ch = HAL_CH_##name;                                                                     \
-        return n >= 1 && n <= MAX_ID ? n : -1;                                                   \
+        return n <= MAX_ID ? n : -1;                                                             \
     }
     RADIO_TABLE(X_ROW)
 #undef X_ROW
@@ -158,13 +155,15 @@ static void on_frame(int id, const avr_frame_parser_t *p, const struct sockaddr_
 {
     if (p->ch == HAL_CH_STATUS || p->ch == HAL_CH_PEER) {
         int said = -1;
+        /* the generated decoders (proto/msggen.py): >= 0 when it is the
+         * type (a field check may fail: the bus's readers check it) */
         if (p->ch == HAL_CH_STATUS) {
-            ftb_robot_status_t s;
-            if (ftb_robot_status_t_decode(p->buf, 0, p->len, &s) == p->len)
+            msg_robot_status_t s;
+            if (msg_robot_status_decode(&s, p->buf, p->len) >= 0)
                 said = s.robot_id;
         } else {
-            ftb_radio_msg_t m;
-            if (ftb_radio_msg_t_decode(p->buf, 0, p->len, &m) == p->len)
+            msg_radio_msg_t m;
+            if (msg_radio_msg_decode(&m, p->buf, p->len) >= 0)
                 said = m.from_id;
         }
         if (id < 0)
@@ -190,9 +189,9 @@ static void on_frame(int id, const avr_frame_parser_t *p, const struct sockaddr_
                 r->known = 1;
             }
             char name[24];
-            snprintf(name, sizeof name, "%s%02d", p->ch == HAL_CH_STATUS ? "STATUS_R" : "RADIO_R", id);
+            channel_robot(name, sizeof name, p->ch == HAL_CH_STATUS ? "STATUS_" : "RADIO_", id);
             char robot[8];
-            snprintf(robot, sizeof robot, "R%02d", id);
+            channel_robot(robot, sizeof robot, "", id);
             bus_auth_publish_as(B.lcm, name, p->buf, p->len, robot);   /* signed as the robot it carries */
             r->up++;
             return;

@@ -11,7 +11,8 @@
  *               receiver, with a known kind and finite values (a bad
  *               delivery is dropped alone, the rest of the tick is used)
  *   TASK_Rnn, POSE_FIX_Rnn, FORMATION_CMD (radio_table.h's RADIO_FROM_CC
- *               and RADIO_FROM_CC_ALL rows): the row's exact length and type
+ *               and RADIO_FROM_CC_ALL rows): at least the row's length (a
+ *               trailer after the message is not passed on) and its type
  *               hash; a task robot_task_check() accepts; a fix with finite
  *               values and has_heading 0 or 1; a formation command with a
  *               known kind, 1..8 slots, a target 1..255 and robot ids 0..255
@@ -27,16 +28,13 @@
 #include <string.h>
 
 #include "bus.h"
+#include "channel.h"
 #include "err.h"
-#include "ftb_encoder_t.h"
-#include "ftb_formation_cmd_t.h"
-#include "ftb_object_pose_t.h"
-#include "ftb_pose_fix_t.h"
-#include "ftb_radio_msg_t.h"
 #include "ftb_sim_ack_t.h"
-#include "ftb_sim_tick_t.h"
-#include "ftb_task_t.h"
-#include "ftb_truth_pose_t.h"
+#include "msg_formation_cmd_lcm.h"   /* generated (proto/msggen.py): the field checks */
+#include "msg_pose_fix_lcm.h"
+#include "msg_sim_tick_lcm.h"
+#include "msg_task_lcm.h"
 
 /* Messages one robot's channel holds between two steps: every peer's
  * broadcast of one tick fits (SCN_MAX_ROBOTS). RAM: RX_SLOTS * RX_BYTES
@@ -119,27 +117,17 @@ static void reject(const char *channel, const char *fmt, ...)
     bus_reject(H.name, channel, why);
 }
 
-static int finite_all(const float *v, int n)
-{
-    for (int i = 0; i < n; i++)
-        if (!isfinite(v[i]))
-            return 0;
-    return 1;
-}
+typedef char limits_agree[MSG_RADIO_MSG_FROM_ID_MAX == NEIGH_ID_MAX &&
+                          MSG_SIM_ROBOT_SENSORS_N_RANGES_MAX == ROBOT_MAX_RANGES ? 1 : -1];
 
-/* Why a peer's radio message cannot be used by robot `to`, or NULL. */
+/* Why a peer's radio message cannot be used by robot `to`, or NULL: the
+ * type's checks (from_id, kind, finite values), and not its own. */
 static const char *radio_msg_bad(const ftb_radio_msg_t *m, int to)
 {
-    float v[5] = { m->x_mm, m->y_mm, m->theta_rad, m->v_mm_s, m->w_rad_s };
-    if (m->from_id < 1 || m->from_id > NEIGH_ID_MAX)
-        return "from_id out of 1..255";
-    if (m->from_id == to)
-        return "delivered to its own sender";
-    if (m->kind < FTB_RADIO_MSG_T_KIND_STATE || m->kind > FTB_RADIO_MSG_T_KIND_FORMATION)
-        return "unknown kind";
-    if (!finite_all(v, 5))
-        return "a pose or speed is not finite";
-    return NULL;
+    int bad = msg_radio_msg_check_lcm(m);
+    if (bad)
+        return msg_radio_msg_why(bad);
+    return m->from_id == to ? "delivered to its own sender" : NULL;
 }
 
 static void enqueue(rx_queue_t *q, const void *data, int len, const char *channel)
@@ -199,77 +187,14 @@ static int check_sensors(const ftb_sim_tick_t *t, int idx[])
             return -1;
         }
         const ftb_sim_robot_sensors_t *s = &t->robots[idx[k]];
-        if (s->encoder.left_ticks < 0 || s->encoder.left_ticks > 65535 ||
-            s->encoder.right_ticks < 0 || s->encoder.right_ticks > 65535) {
-            reject("SIM_TICK", "tick %d: %s: encoder counter out of 0..65535", (int)t->tick, H.r[k].name);
-            return -1;
-        }
-        if (s->rfid_tag_id < 0 || s->rfid_tag_id > 65535) {
-            reject("SIM_TICK", "tick %d: %s: rfid_tag_id %d out of 0..65535", (int)t->tick,
-                   H.r[k].name, (int)s->rfid_tag_id);
-            return -1;
-        }
-        if (s->n_ranges > ROBOT_MAX_RANGES || !finite_all(s->range_mm, s->n_ranges)) {
-            reject("SIM_TICK", "tick %d: %s: %d range readings (at most %d, finite)", (int)t->tick,
-                   H.r[k].name, (int)s->n_ranges, ROBOT_MAX_RANGES);
+        int bad = msg_encoder_check_lcm(&s->encoder);   /* 16-bit counters, tag, ranges */
+        const char *why = bad ? msg_encoder_why(bad) : msg_sim_robot_sensors_why(msg_sim_robot_sensors_check_lcm(s));
+        if (why) {
+            reject("SIM_TICK", "tick %d: %s: %s", (int)t->tick, H.r[k].name, why);
             return -1;
         }
     }
     return 0;
-}
-
-static int get_i16(const uint8_t *d) { return (int16_t)(uint16_t)((d[0] << 8) | d[1]); }
-
-/* lcm-gen 1.3's decoders allocate each array before they check that its
- * bytes are there, and leak what they allocated when a later field fails
- * (and ask malloc for a negative count's size), so a stream of forged
- * SIM_TICKs with big counts would eat the process's memory. This walks the
- * wire layout of lcmtypes/sim_tick_t.lcm and holds every count to the bytes
- * left before ftb_sim_tick_t_decode() runs; the sizes of the fixed-size
- * parts come from lcm-gen. 1 if the counts fit the message. */
-static int sim_tick_counts_fit(const uint8_t *d, int size)
-{
-    static const ftb_encoder_t enc0;
-    static const ftb_truth_pose_t truth0;
-    static const ftb_radio_msg_t msg0;
-    static const ftb_object_pose_t obj0;
-    const int enc = __ftb_encoder_t_encoded_array_size(&enc0, 1);
-    const int truth = __ftb_truth_pose_t_encoded_array_size(&truth0, 1);
-    const int msg = __ftb_radio_msg_t_encoded_array_size(&msg0, 1);
-    const int obj = __ftb_object_pose_t_encoded_array_size(&obj0, 1);
-    int pos = 8 + 8 + 8 + 4 + 4;                    /* hash, utime, run_id, tick, period_us */
-    int n_robots, n_radio, n;
-#define FITS(bytes) ((bytes) >= 0 && (long)pos + (long)(bytes) <= (long)size)
-    if (!FITS(2) || (n_robots = get_i16(d + pos)) < 0)
-        return 0;
-    pos += 2;
-    for (int i = 0; i < n_robots; i++) {             /* sim_robot_sensors_t */
-        if (!FITS(2 + enc + 4 + 8 + 2))              /* robot_id, encoder, tag, read utime, n */
-            return 0;
-        pos += 2 + enc + 4 + 8;
-        if ((n = get_i16(d + pos)) < 0 || (pos += 2, !FITS(4L * n)))
-            return 0;
-        pos += 4 * n;                                /* range_mm[] */
-    }
-    if (!FITS((long)n_robots * truth + 2))
-        return 0;
-    pos += n_robots * truth;
-    if ((n_radio = get_i16(d + pos)) < 0)
-        return 0;
-    pos += 2;
-    for (int j = 0; j < n_radio; j++) {              /* sim_radio_rx_t */
-        if (!FITS(msg + 2))
-            return 0;
-        pos += msg;
-        if ((n = get_i16(d + pos)) < 0 || (pos += 2, !FITS(2L * n)))
-            return 0;
-        pos += 2 * n;                                /* to_robot_id[] */
-    }
-    if (!FITS(2) || (n = get_i16(d + pos)) < 0)
-        return 0;
-    pos += 2;
-    return FITS((long)n * obj);
-#undef FITS
 }
 
 static void on_tick(void *user, const char *channel, const void *data, int size)
@@ -277,7 +202,7 @@ static void on_tick(void *user, const char *channel, const void *data, int size)
     (void)user;
     ftb_sim_tick_t t;
     int idx[HAL_HOST_MAX_ROBOTS];
-    if (!sim_tick_counts_fit(data, size) || ftb_sim_tick_t_decode(data, 0, size, &t) < 0) {
+    if (msg_sim_tick_decode_lcm(&t, data, size) < 0) {   /* counts first */
         bus_bad_message(H.name, channel, size);
         return;
     }
@@ -338,11 +263,9 @@ static const char *message_bad(hal_channel_t ch, const void *data, int len, char
         ftb_pose_fix_t f;
         if (ftb_pose_fix_t_decode(data, 0, len, &f) < 0)
             return "does not decode";
-        float v[3] = { f.x_mm, f.y_mm, f.theta_rad };
-        if (!finite_all(v, f.has_heading ? 3 : 2))
-            return "x_mm, y_mm or theta_rad not finite";
-        if (f.has_heading != 0 && f.has_heading != 1)
-            return "has_heading not 0 or 1";
+        const char *bad = msg_pose_fix_why(msg_pose_fix_check_lcm(&f));   /* finite, has_heading 0 or 1 */
+        if (bad)
+            return bad;
         const double *b = H.bounds, m = HAL_HOST_FIX_MARGIN_MM;
         if (H.have_bounds && (f.x_mm < b[0] - m || f.x_mm > b[1] + m || f.y_mm < b[2] - m || f.y_mm > b[3] + m)) {
             snprintf(why, n, "(%g, %g) mm outside the arena [%g, %g] x [%g, %g] mm", (double)f.x_mm,
@@ -358,21 +281,10 @@ static const char *message_bad(hal_channel_t ch, const void *data, int len, char
         ftb_formation_cmd_t m;
         if (ftb_formation_cmd_t_decode(data, 0, len, &m) < 0)
             return "does not decode";
-        if (m.formation < FTB_FORMATION_CMD_T_LINE || m.formation > FTB_FORMATION_CMD_T_CUSTOM)
-            snprintf(why, n, "seq %d: formation %d unknown", (int)m.seq, (int)m.formation);
-        else if (m.n_slots < 1 || m.n_slots > 8)
-            snprintf(why, n, "seq %d: n_slots %d out of 1..8", (int)m.seq, (int)m.n_slots);
-        else if (m.target_id < 1 || m.target_id > NEIGH_ID_MAX)
-            snprintf(why, n, "seq %d: target_id %d out of 1..%d", (int)m.seq, (int)m.target_id, NEIGH_ID_MAX);
-        else {
-            for (int i = 0; i < 8; i++)
-                if (m.robot_id[i] < 0 || m.robot_id[i] > NEIGH_ID_MAX) {
-                    snprintf(why, n, "seq %d: robot_id[%d] %d out of 0..%d", (int)m.seq, i, (int)m.robot_id[i],
-                             NEIGH_ID_MAX);
-                    return why;
-                }
+        int bad = msg_formation_cmd_check_lcm(&m);   /* kind, slots, target, ids */
+        if (!bad)
             return NULL;
-        }
+        snprintf(why, n, "seq %d: %s", (int)m.seq, msg_formation_cmd_why(bad));
         return why;
     }
     return NULL;
@@ -390,7 +302,7 @@ static void on_message(void *user, const char *channel, const void *data, int si
         uint64_t hash = (uint64_t)ROWS[ch].hash();
         int len = size;
         const char *bad = NULL;
-        if (len != ROWS[ch].len)
+        if (len < ROWS[ch].len)   /* a trailer after the message (an envelope's) is not ours */
             snprintf(why, sizeof why, "%d bytes, not %d", len, ROWS[ch].len), bad = why;
         else {
             uint64_t h = 0;
@@ -401,7 +313,7 @@ static void on_message(void *user, const char *channel, const void *data, int si
         if (bad)
             reject(channel, "%s", bad);
         else
-            enqueue(&r->rx[ch], d, len, channel);
+            enqueue(&r->rx[ch], d, ROWS[ch].len, channel);
         return;
     }
 }
@@ -438,16 +350,16 @@ int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double id
         r->id = ids[k];
         if (ids[k] >= 1 && ids[k] <= NEIGH_ID_MAX)
             H.hosted_by_id[ids[k]] = (int16_t)k;
-        snprintf(r->name, sizeof r->name, "R%02d", ids[k]);
+        channel_robot(r->name, sizeof r->name, "", ids[k]);
         for (int ch = 0; ch < HAL_CH_COUNT; ch++) {
             if (ROWS[ch].dir == RADIO_FROM_CC_ALL)   /* one channel for all: each robot subscribes */
                 snprintf(r->ch[ch], sizeof r->ch[ch], "%s", ROWS[ch].prefix);
             else
-                snprintf(r->ch[ch], sizeof r->ch[ch], "%s%02d", ROWS[ch].prefix, ids[k]);
+                channel_robot(r->ch[ch], sizeof r->ch[ch], ROWS[ch].prefix, ids[k]);
             if (from_cc(ch) && tx_subscribe(tx, r->ch[ch], on_message, r, SUB_QUEUE))
                 return -1;
         }
-        snprintf(env, sizeof env, "FTB_FAULT_EXIT_R%02d", ids[k]);
+        channel_robot(env, sizeof env, "FTB_FAULT_EXIT_", ids[k]);
         r->fault_exit_s = getenv(env) ? atof(getenv(env)) : -1.0;
         H.ack_ids[k] = (int16_t)ids[k];
     }

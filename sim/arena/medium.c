@@ -6,6 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "channel.h"
+#include "msg_radio_msg_lcm.h"   /* generated (proto/msggen.py): the field checks */
+
 /* Stream ids of the link rngs: apart from the sensors' (robot index * 8 +
  * source), keyed by robot ids so they do not depend on the robot order. */
 #define LINK_STREAM(from_id, to_id) ((0x5241ULL << 32) | ((uint64_t)(from_id) << 8) | (uint64_t)(to_id))
@@ -38,13 +41,13 @@ void medium_receive(medium_t *m, const char *channel, const void *data, int len,
     (void)tick;
     ftb_radio_msg_t msg;
     char detail[96];
-    int nn = -1, used = 0;
-    if (ftb_radio_msg_t_decode(data, 0, len, &msg) < 0) {
+    int bad;
+    if (ftb_radio_msg_t_decode(data, 0, len, &msg) < 0) {   /* a trailer after it is allowed */
         snprintf(detail, sizeof detail, "%d bytes", len);
         rejects_add(m->rejects, channel, "not a radio_msg_t or truncated", detail);
         return;
     }
-    if (sscanf(channel, "RADIO_R%3d%n", &nn, &used) != 1 || channel[used] != '\0' || nn != msg.from_id) {
+    if (channel_robot_id(channel, "RADIO_") != msg.from_id) {
         snprintf(detail, sizeof detail, "from_id %d", msg.from_id);
         rejects_add(m->rejects, channel, "from_id does not match the channel", detail);
         return;
@@ -54,14 +57,10 @@ void medium_receive(medium_t *m, const char *channel, const void *data, int len,
         rejects_add(m->rejects, channel, "sender not a robot of the scenario", detail);
         return;
     }
-    if (!isfinite(msg.x_mm) || !isfinite(msg.y_mm) || !isfinite(msg.theta_rad) || !isfinite(msg.v_mm_s) ||
-        !isfinite(msg.w_rad_s)) {
-        rejects_add(m->rejects, channel, "a float is NaN or infinite", NULL);
-        return;
-    }
-    if (msg.kind < FTB_RADIO_MSG_T_KIND_STATE || msg.kind > FTB_RADIO_MSG_T_KIND_FORMATION) {
-        snprintf(detail, sizeof detail, "kind %d", msg.kind);
-        rejects_add(m->rejects, channel, "unknown kind", detail);
+    if ((bad = msg_radio_msg_check_lcm(&msg)) != 0) {   /* the type's checks: a known kind, finite values */
+        snprintf(detail, sizeof detail, "kind %d: %s", msg.kind, msg_radio_msg_why(bad));
+        rejects_add(m->rejects, channel, bad == MSG_BAD_RADIO_MSG_KIND ? "unknown kind" : "a float is NaN or infinite",
+                    detail);
         return;
     }
     if (!m->scn->radio.enabled) {

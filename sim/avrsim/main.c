@@ -64,6 +64,7 @@
 #include "board.h"
 #include "bus.h"
 #include "bus_filter.h"
+#include "channel.h"
 #include "cli.h"
 #include "ftb_radio_msg_t.h"
 #include "ftb_sim_ack_t.h"
@@ -391,7 +392,7 @@ int main(int argc, char **argv)
     const char *elf = NULL, *board_path = NULL, *pty_file = NULL, *line_file = NULL;
     parse_args(&cli, argc, argv, &elf, &board_path, &pty_file, &line_file);
     R.id = cli.ids[0];
-    snprintf(R.name, sizeof R.name, "R%02d", R.id);
+    channel_robot(R.name, sizeof R.name, "", R.id);
     cli_load_scenario(&cli, &scn, R.name);
     if (scenario_robot_index(&scn, R.id) < 0) {
         fprintf(stderr, "%s: --id %d is not a robot of %s\n", R.name, R.id, scn.file);
@@ -468,7 +469,7 @@ int main(int argc, char **argv)
     if ((dir) == RADIO_FROM_CC_ALL)                                                                      \
         snprintf(R.ch[HAL_CH_##name], sizeof R.ch[0], "%s", prefix);                                     \
     else                                                                                                 \
-        snprintf(R.ch[HAL_CH_##name], sizeof R.ch[0], "%s%02d", prefix, R.id);                           \
+        channel_robot(R.ch[HAL_CH_##name], sizeof R.ch[0], prefix, R.id);                                \
     if (((dir) == RADIO_FROM_CC || (dir) == RADIO_FROM_CC_ALL) && R.pty < 0)                             \
         lcm_subscription_set_queue_capacity(                                                             \
             bus_subscribe(R.lcm, R.ch[HAL_CH_##name], on_cc_message, (void *)(intptr_t)HAL_CH_##name),   \

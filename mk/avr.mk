@@ -366,7 +366,7 @@ AVRSIM_SRC := sim/avrsim/main.c sim/avrsim/avrsim.c
 AVRSIM_OBJ := $(call OBJ,$(AVRSIM_SRC)) $(BUILD)/obj/avrsim/avr_frame.o
 $(call OBJ,$(AVRSIM_SRC)): HOST_CFLAGS += -I/usr/include/simavr -Isim/avrsim -Ifirmware/port/avr \
                                           -DAVR_FRAME_MAX_PAYLOAD=255
-$(BUILD)/obj/avrsim/avr_frame.o: proto/avr_frame.c
+$(BUILD)/obj/avrsim/avr_frame.o: proto/avr_frame.c $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(HOST_CFLAGS) -DAVR_FRAME_MAX_PAYLOAD=255 -Wno-type-limits -Ifirmware/port/avr -c $< -o $@
 $(BIN)/avr-robot: HOST_LDLIBS += -lsimavr

@@ -22,9 +22,9 @@ $(FUZZ_DIR)/fuzz_radio: tests/fuzz/fuzz_radio.c tests/fuzz/driver.c $(SHELL_SRC)
 $(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/bus.c common/bus_filter.c common/transport.c common/bus_auth.c $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Ihost/robot $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lsodium -lm -o $@
-$(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c proto/avr_frame.c
+$(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c proto/avr_frame.c $(LCM_STAMP)
 	@mkdir -p $(dir $@)
-	$(CC) $(FUZZ_CFLAGS) $^ -o $@
+	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) -o $@
 # the command center's bus handlers (host/cc), on the in-process transport (common/transport.h)
 FUZZ_CC_SRC := $(filter-out host/cc/main.c,$(wildcard host/cc/*.c))
 $(FUZZ_DIR)/fuzz_cc: tests/fuzz/fuzz_cc.c tests/fuzz/driver.c $(FUZZ_CC_SRC) $(COMMON_SRC) $(PROTO_SRC) $(PLANNER_SRC) $(FUZZ_CORE) \

@@ -167,21 +167,14 @@ static void step(void)
 static void test_table_lengths_match_lcm_gen(void **state)
 {
     (void)state;
-    /* GIVEN radio_table.h's encoded lengths THEN they are lcm-gen's */
-    ftb_task_t t; ftb_robot_status_t s; ftb_pose_fix_t f; ftb_radio_msg_t m; ftb_formation_cmd_t c;
-    memset(&t, 0, sizeof t); memset(&s, 0, sizeof s); memset(&f, 0, sizeof f); memset(&m, 0, sizeof m);
-    memset(&c, 0, sizeof c);
-    int got[HAL_CH_COUNT] = { 0 };
-    got[HAL_CH_TASK] = ftb_task_t_encoded_size(&t);
-    got[HAL_CH_STATUS] = ftb_robot_status_t_encoded_size(&s);
-    got[HAL_CH_POSE_FIX] = ftb_pose_fix_t_encoded_size(&f);
-    got[HAL_CH_PEER] = ftb_radio_msg_t_encoded_size(&m);
-    got[HAL_CH_FORMATION] = ftb_formation_cmd_t_encoded_size(&c);
-#define X(name, prefix, type, dir, len, per_step, handler) assert_int_equal(got[HAL_CH_##name], len);
+    /* GIVEN radio_table.h's rows THEN each length is the generated one
+     * (test_msg holds those to lcm-gen's) and the receive buffer takes the
+     * longest a robot takes */
+#define X(name, prefix, type, dir, len, per_step, handler)                          \
+    assert_int_equal((len), RADIO_LEN_##name);                                    \
+    assert_true((dir) == RADIO_TO_CC || RADIO_RX_MAX_LEN >= (len));
     RADIO_TABLE(X)
 #undef X
-    assert_int_equal(HAL_CH_COUNT, 5);
-    assert_int_equal(RADIO_RX_MAX_LEN, 78);
     assert_int_equal(FORMATION_LINE, FTB_FORMATION_CMD_T_LINE);
     assert_int_equal(FORMATION_CUSTOM, FTB_FORMATION_CMD_T_CUSTOM);
     /* AND the firmware's names for the .lcm constants are the same numbers */

@@ -169,8 +169,21 @@ sim: build $(VENV)/.ok ## run SCENARIO (default scenarios/default.yaml) with SPE
 	@python3 tools/launch/run.py $(SCENARIO) $(if $(BATCH),--in-process,--speed $(SPEED)) \
 	    $(if $(DURATION),--duration $(DURATION)) $(if $(SEED),--seed $(SEED)) $(if $(VIEW),--view)
 
-unit: $(DEPS_STAMP) $(UNIT_BINS) ## build and run the CMocka unit tests
+unit: $(DEPS_STAMP) $(UNIT_BINS) channels-doc-check ## build and run the CMocka unit tests (and the channel doc's check)
 	@set -e; for t in $(UNIT_BINS); do echo "== $$t"; $$t; done
+
+# docs/channels.md: the channel and message table, generated from lcmtypes/
+# and the radio table by proto/msggen.py (build/proto/channels.md)
+.PHONY: channels-doc channels-doc-check
+channels-doc: $(LCM_STAMP) ## rewrite docs/channels.md from lcmtypes/*.lcm and proto/radio_table.h
+	cp $(BUILD)/proto/channels.md docs/channels.md
+channels-doc-check: $(LCM_STAMP) ## fail when docs/channels.md is stale or lists a path that does not exist
+	@python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --check-doc docs/channels.md
+	@# the check itself: a stale copy and a tree without the paths must fail
+	@head -n -1 docs/channels.md > $(BUILD)/proto/stale.md
+	@! python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --check-doc $(BUILD)/proto/stale.md 2>/dev/null
+	@! python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --check-doc docs/channels.md \
+	     --root $(BUILD)/proto 2>/dev/null
 
 # Python tools: the PyPI packages of tools/requirements.txt in build/venv.
 $(VENV)/.ok: tools/requirements.txt

@@ -19,6 +19,17 @@ static inline char *channel_robot(char *buf, size_t len, const char *prefix, int
     return buf;
 }
 
+/* The name of a process hosting robots ids[0..n-1] (ascending): "R03", or
+ * "R01-R05" for several (its ack channel is SIM_ACK_<name>). Returns buf. */
+static inline char *channel_process(char *buf, size_t len, const int *ids, int n)
+{
+    char last[CHANNEL_LEN];
+    channel_robot(buf, len, "", ids[0]);
+    if (n > 1)
+        snprintf(buf + strlen(buf), len - strlen(buf), "-%s", channel_robot(last, sizeof last, "", ids[n - 1]));
+    return buf;
+}
+
 /* The robot id of channel "<prefix>Rnn" spelled as channel_robot() spells
  * it (1..999: R07, R123; not R7 or R007), or -1. */
 static inline int channel_robot_id(const char *channel, const char *prefix)

@@ -11,6 +11,7 @@
 #include "ftb_camera_poses_t.h"
 #include "ftb_task_request_t.h"
 #include "ftb_task_t.h"
+#include "msg_robot_status_lcm.h"   /* generated (proto/msggen.py): the field checks */
 
 #define CC_MAX_COORD_MM 1e6   /* |x|, |y| beyond this (1 km) is no pose of ours */
 #define CC_ANGLE_SLACK  1e-3  /* theta may exceed pi by float rounding [rad] */
@@ -24,14 +25,14 @@ static const char *status_problem(const cc_t *c, const char *channel, const ftb_
 {
     int idx = scenario_robot_index(&c->scn, m->robot_id);
     int n_tasks = idx >= 0 ? c->scn.robots[idx].n_tasks : 0;
-    float v[] = { m->x_mm, m->y_mm, m->theta_rad, m->v_left_mm_s, m->v_right_mm_s };
+    int bad = msg_robot_status_check_lcm(m);   /* the type's: id, finite pose and speeds, duties */
     if (idx < 0)
         snprintf(why, n, "robot_id %d is not a robot of the scenario", m->robot_id);
     else if (strcmp(channel, c->robots[idx].ch_status))
         snprintf(why, n, "robot_id %d on another robot's channel (want %s)", m->robot_id,
                  c->robots[idx].ch_status);
-    else if (!bus_all_finite(v, 5))
-        snprintf(why, n, "a pose or speed field is NaN or infinite");
+    else if (bad)
+        snprintf(why, n, "%s", msg_robot_status_why(bad));
     else if (!coord_ok(m->x_mm) || !coord_ok(m->y_mm) || !angle_ok(m->theta_rad))
         snprintf(why, n, "pose x %g y %g mm theta %g rad out of range", m->x_mm, m->y_mm, m->theta_rad);
     else if (m->utime < 0 || m->utime > c->part.latest_utime)
@@ -47,9 +48,6 @@ static const char *status_problem(const cc_t *c, const char *channel, const ftb_
         snprintf(why, n, "active_kind %d is no task kind", m->active_kind);
     else if (m->rejected < 0)
         snprintf(why, n, "rejected %d is negative", m->rejected);
-    else if (abs(m->duty_left_permille) > 1000 || abs(m->duty_right_permille) > 1000)
-        snprintf(why, n, "duty %d, %d permille out of [-1000, 1000]", m->duty_left_permille,
-                 m->duty_right_permille);
     else
         return NULL;
     return why;

@@ -14,6 +14,7 @@
 
 #include "bus_auth.h"
 #include "bus.h"
+#include "channel.h"
 #include "cli.h"
 #include "robots_host.h"
 
@@ -39,10 +40,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "robot: --id is required\n");
         return 2;
     }
-    if (cli.n_ids == 1)
-        snprintf(name, sizeof name, "R%02d", cli.ids[0]);
-    else
-        snprintf(name, sizeof name, "R%02d-R%02d", cli.ids[0], cli.ids[cli.n_ids - 1]);
+    channel_process(name, sizeof name, cli.ids, cli.n_ids);
     cli_load_scenario(&cli, &scn, name);
     if (robots_host_init(robots, &scn, cli.ids, cli.n_ids, name))
         return 2;

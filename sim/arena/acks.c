@@ -1,6 +1,8 @@
 /* acks: see acks.h. */
 #include "acks.h"
 
+#include "channel.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,7 +65,7 @@ int acks_init(acks_t *a, const scenario_t *s, int64_t run_id, const char *owners
     a->rejects = rejects;
     for (int i = 0; i < s->n_robots; i++) {
         char name[8];
-        snprintf(name, sizeof name, "R%02d", s->robots[i].id);
+        channel_robot(name, sizeof name, "", s->robots[i].id);
         add_part(a, name, i, s->tick_ms);
     }
     if (s->camera.enabled)   /* the camera emulator acks the ticks its frames fall in */

@@ -6,9 +6,11 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "channel.h"
+
 static void robot_name(const val_t *v, int i, char *out, size_t n)
 {
-    snprintf(out, n, "R%02d", v->scn->robots[i].id);
+    channel_robot(out, n, "", v->scn->robots[i].id);
 }
 
 static void note(val_event_t *e, double t_s, const char *a, const char *b)

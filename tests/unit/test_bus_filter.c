@@ -17,6 +17,7 @@
 #include <cmocka.h>
 
 #include "bus_filter.h"
+#include "channel.h"
 
 static void ignore(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
@@ -100,7 +101,7 @@ static void test_filter_follows_subscriptions(void **state)
     /* WHEN it subscribes to more than BUS_FILTER_MAX_EXACT single names */
     char name[16];
     for (int id = 10; id < 10 + BUS_FILTER_MAX_EXACT; id++) {
-        snprintf(name, sizeof name, "TASK_R%02d", id);
+        channel_robot(name, sizeof name, "TASK_", id);
         assert_non_null(bus_subscribe(lcm, name, ignore, NULL));
     }
     /* THEN they are folded into TASK_R*: TASK_R08 passes too */

@@ -111,10 +111,8 @@ static int run_echo(lcm_t *lcm, const cli_t *cli, int is_cc)
     char name[16];
     if (is_cc)
         snprintf(name, sizeof name, "CC");
-    else if (cli->n_ids == 1)
-        snprintf(name, sizeof name, "R%02d", cli->ids[0]);
     else
-        snprintf(name, sizeof name, "R%02d-R%02d", cli->ids[0], cli->ids[cli->n_ids - 1]);
+        channel_process(name, sizeof name, cli->ids, cli->n_ids);
     participant_cfg_t cfg = { "bench-lockstep", cli->run_id, scn.tick_ms,
                               is_cc ? scn.status_period_ms : scn.tick_ms };
     static participant_t p;

@@ -65,12 +65,22 @@ $(FUZZ_DIR)/fuzz_arena: tests/fuzz/fuzz_arena.c tests/fuzz/driver.c $(SIMLIB_SRC
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Isim/arena $(filter %.c,$^) $(LCM_C) -w -lode -llcm -lsodium -lyaml -lm -o $@
 FUZZ_BINS += $(FUZZ_DIR)/fuzz_arena
+# the generated message code against lcm-gen's (tests/fuzz/fuzz_msg.c)
+$(FUZZ_DIR)/fuzz_msg: tests/fuzz/fuzz_msg.c tests/fuzz/driver.c $(PROTO_SRC) $(LCM_STAMP)
+	@mkdir -p $(dir $@)
+	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -o $@
+FUZZ_BINS += $(FUZZ_DIR)/fuzz_msg
+# a seed per type: the type's byte, then a message (SIM_TICK: the tick seed)
+$(FUZZ_DIR)/seeds/msg.bin: $(FUZZ_DIR)/seeds/.ok
+	{ printf '\005'; cat $(FUZZ_DIR)/seeds/sim_tick.bin; } > $@
+	{ printf '\004'; cat $(FUZZ_DIR)/seeds/radio.bin $(FUZZ_DIR)/seeds/radio.bin; } > $(FUZZ_DIR)/seeds/msg_long.bin
 define fuzz_run
 	$(FUZZ_DIR)/fuzz_scenario $(1) scenarios/*.yaml tests/integration/scenarios/*.yaml tests/integration/bad/*.yaml
 	$(FUZZ_DIR)/fuzz_radio $(1) $(FUZZ_DIR)/seeds/radio.bin
 	$(FUZZ_DIR)/fuzz_sim_tick $(1) $(FUZZ_DIR)/seeds/sim_tick.bin $(FUZZ_DIR)/seeds/task.bin
 	$(FUZZ_DIR)/fuzz_avr_frame $(1) $(FUZZ_DIR)/seeds/frame.bin
 	$(FUZZ_DIR)/fuzz_relay $(1) $(FUZZ_DIR)/seeds/frame.bin $(FUZZ_DIR)/seeds/relay.bin
+	$(FUZZ_DIR)/fuzz_msg $(1) $(FUZZ_DIR)/seeds/msg.bin $(FUZZ_DIR)/seeds/msg_long.bin $(FUZZ_DIR)/seeds/task.bin
 	$(FUZZ_DIR)/fuzz_cc $(1) $(FUZZ_DIR)/seeds/cc.bin
 	$(FUZZ_DIR)/fuzz_bus_auth $(1) $(FUZZ_DIR)/seeds/sim_tick.bin $(FUZZ_DIR)/seeds/task.bin
 	python3 tests/fuzz/fuzz_viewer_request.py $(1)
@@ -78,7 +88,7 @@ define fuzz_run
 endef
 
 .PHONY: fuzz fuzz-smoke
-fuzz: $(DEPS_STAMP) $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin $(FUZZ_DIR)/seeds/relay.bin ## fuzz every parser of outside bytes (ASan+UBSan), FUZZ_RUNS each
+fuzz: $(DEPS_STAMP) $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin $(FUZZ_DIR)/seeds/relay.bin $(FUZZ_DIR)/seeds/msg.bin ## fuzz every parser of outside bytes (ASan+UBSan), FUZZ_RUNS each
 	$(call fuzz_run,$(FUZZ_RUNS))
-fuzz-smoke: $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin $(FUZZ_DIR)/seeds/relay.bin
+fuzz-smoke: $(FUZZ_BINS) $(FUZZ_DIR)/seeds/.ok $(FUZZ_DIR)/seeds/cc.bin $(FUZZ_DIR)/seeds/relay.bin $(FUZZ_DIR)/seeds/msg.bin
 	@$(call fuzz_run,$(FUZZ_SMOKE_RUNS))

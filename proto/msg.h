@@ -93,6 +93,14 @@ static inline int proto_finite(float f)
 #endif
 static inline int proto_finite_d(double f) { return f == f && f - f == 0.0; }
 
+/* The utime [us] of an encoded radio message: every radio table type has
+ * int64_t utime as its first field, right after the fingerprint
+ * (proto/msggen.py refuses a row whose type does not). Host side. */
+static inline int64_t proto_get_utime(const uint8_t *msg)
+{
+    return (int64_t)((uint64_t)proto_get_be(msg + 8, 4) << 32 | proto_get_be(msg + 12, 4));
+}
+
 /* n (1, 2 or 4) bytes at p as a signed big-endian integer (host walks). */
 static inline long proto_get_be_signed(const uint8_t *p, uint8_t n)
 {

@@ -620,6 +620,9 @@ def emit_radio(schema, rows, path):
             raise SchemaError('%s: row %s: no lcmtypes/%s.lcm' % (path, r['name'], r['type']))
         if not schema.fixed(s):
             raise SchemaError('%s: row %s: %s is not fixed-size' % (path, r['name'], r['type']))
+        if not s.fields or (s.fields[0].name, s.fields[0].type) != ('utime', 'int64_t'):
+            raise SchemaError('%s: row %s: %s does not start with int64_t utime (proto_get_utime)'
+                              % (path, r['name'], s.path))
         h += ['#include "msg_%s.h"' % s.short]
     h.append('')
     for r in rows:

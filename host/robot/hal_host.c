@@ -481,12 +481,7 @@ void hal_motors_set(int16_t duty_left_permille, int16_t duty_right_permille)
  * peers was scheduled by the arena for this tick: taken at once. */
 static int sent_before_this_tick(hal_channel_t ch, const uint8_t *data)
 {
-    int64_t utime = 0;
-    if (!from_cc(ch))
-        return 1;
-    for (int i = 8; i < 16; i++)
-        utime = (int64_t)(((uint64_t)utime << 8) | data[i]);
-    return utime < H.utime;
+    return !from_cc(ch) || proto_get_utime(data) < H.utime;
 }
 
 int hal_radio_recv(hal_channel_t ch, uint8_t *buf, uint16_t max_len)

@@ -193,9 +193,7 @@ static void on_cc_message(const lcm_recv_buf_t *rb, const char *channel, void *u
     m->ch = (uint8_t)ch;
     m->len = (uint8_t)rb->data_size;
     memcpy(m->data, d, rb->data_size);
-    m->utime = 0;
-    for (int i = 8; i < 16; i++)   /* every type: the 8-byte hash, then int64 utime */
-        m->utime = (int64_t)(((uint64_t)m->utime << 8) | d[i]);
+    m->utime = proto_get_utime(d);   /* every radio type: the fingerprint, then int64 utime */
 }
 
 /* Messages due at a tick of utime now (sent before it) go to the UART in

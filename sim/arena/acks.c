@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ftb_sim_ack_t.h"
+#include "msg_sim_ack_lcm.h"   /* generated (proto/msggen.py) */
 #include "lockstep.h"
 
 static part_t *add_part(acks_t *a, const char *name, int robot_index, double period_ms)
@@ -114,32 +114,18 @@ static int owns(const acks_t *a, const char *proc, int idx)
     return 0;
 }
 
-/* lcm-gen's decoder allocates n_robots elements before anything checks the
- * count (a negative one asks malloc for ~2^64 bytes), and leaks them when the
- * message then ends early: check count and size from the wire first, so a
- * decode that starts always completes. Layout: 8 B type hash, utime 8,
- * run_id 8, tick 4, flags 1, n_robots as a big-endian int16 at byte 29,
- * then 2 B per robot id and 12 B per motor_cmd_t (no nested hashes). */
-static int count_ok(const void *data, int len, int16_t *n)
-{
-    const uint8_t *d = data;
-    if (len < 31)
-        return 1;   /* too short to reach an array: the decoder refuses it */
-    *n = (int16_t)(uint16_t)((d[29] << 8) | d[30]);
-    return *n >= 0 && *n <= ACKS_MAX_PARTS && len == 31 + 14 * *n;
-}
-
 void acks_take(acks_t *a, const char *channel, const void *data, int len, int32_t tick)
 {
     ftb_sim_ack_t m;
     char detail[96];
-    int16_t n = 0;
-    if (!count_ok(data, len, &n)) {
-        snprintf(detail, sizeof detail, "n_robots %d", n);
+    /* the generated checked decoder: n_robots against the bytes and its
+     * limit before lcm-gen's decoder allocates (a trailer is allowed) */
+    if (len >= 8 && proto_hash_is(data, MSG_SIM_ACK_HASH_HI, MSG_SIM_ACK_HASH_LO) && !msg_sim_ack_fits(data, len)) {
+        snprintf(detail, sizeof detail, "%d bytes", len);
         rejects_add(a->rejects, channel, "robot count out of range or wrong size", detail);
         return;
     }
-    if (ftb_sim_ack_t_decode(data, 0, len, &m) < 0) {
+    if (msg_sim_ack_decode_lcm(&m, data, len) < 0) {
         snprintf(detail, sizeof detail, "%d bytes", len);
         rejects_add(a->rejects, channel, "not a sim_ack_t or truncated", detail);
         return;

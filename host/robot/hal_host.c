@@ -64,20 +64,18 @@ typedef struct {               /* one hosted robot */
     rx_queue_t rx[HAL_CH_COUNT];   /* per channel it takes */
 } hosted_t;
 
-/* radio_table.h as data: channel prefix, direction, encoded length, type hash */
+/* radio_table.h as data: channel prefix, direction, encoded length, type
+ * fingerprint (the generated RADIO_HASH_HI/LO_<NAME>) */
 typedef struct {
     const char *prefix;
     int dir;
     int len;
-    int64_t (*hash)(void);
+    uint32_t hash_hi, hash_lo;
 } row_t;
 #define HOST_X_ROW(name, prefix, type, dir, len, per_step, handler) \
-    [HAL_CH_##name] = { prefix, dir, len, __ftb_##type##_get_hash },
-#define HOST_X_DECL(name, prefix, type, dir, len, per_step, handler) int64_t __ftb_##type##_get_hash(void);
-RADIO_TABLE(HOST_X_DECL)
+    [HAL_CH_##name] = { prefix, dir, len, RADIO_HASH_HI_##name, RADIO_HASH_LO_##name },
 static const row_t ROWS[HAL_CH_COUNT] = { RADIO_TABLE(HOST_X_ROW) };
 #undef HOST_X_ROW
-#undef HOST_X_DECL
 
 /* a row the command center sends (to one robot or to all) */
 static int from_cc(hal_channel_t ch) { return ROWS[ch].dir == RADIO_FROM_CC || ROWS[ch].dir == RADIO_FROM_CC_ALL; }
@@ -299,17 +297,14 @@ static void on_message(void *user, const char *channel, const void *data, int si
         if (strcmp(channel, r->ch[ch]) != 0)
             continue;
         const uint8_t *d = data;
-        uint64_t hash = (uint64_t)ROWS[ch].hash();
         int len = size;
         const char *bad = NULL;
         if (len < ROWS[ch].len)   /* a trailer after the message (an envelope's) is not ours */
             snprintf(why, sizeof why, "%d bytes, not %d", len, ROWS[ch].len), bad = why;
-        else {
-            uint64_t h = 0;
-            for (int i = 0; i < 8; i++)
-                h = (h << 8) | d[i];
-            bad = h != hash ? "not the channel's type (hash)" : message_bad(ch, d, len, why, sizeof why);
-        }
+        else if (!proto_hash_is(d, ROWS[ch].hash_hi, ROWS[ch].hash_lo))
+            bad = "not the channel's type (hash)";
+        else
+            bad = message_bad(ch, d, len, why, sizeof why);
         if (bad)
             reject(channel, "%s", bad);
         else

@@ -14,10 +14,11 @@ Python 3 standard library only. `make` runs it into build/proto/:
   msg_<type>_lcm.h  host side: the same checks on lcm-gen's ftb_<type>_t,
                     and for a type with variable arrays msg_<type>_fits():
                     every count held to the bytes left and to its limit
-                    before lcm-gen's decoder allocates anything
+                    before lcm-gen's decoder allocates anything, and
+                    msg_<type>_decode_lcm(), the one checked decoder
   msg_radio.h       the radio table's rows (proto/radio_table.h): per row
-                    RADIO_LEN_<NAME> (encoded length) and RADIO_HASH_<NAME>
-  channels-table    the channel and message table, as Markdown for the docs
+                    RADIO_LEN_<NAME> (encoded length), RADIO_HASH_HI/LO_<NAME>
+  channels.md       the channel and message table of docs/channels.md
 
 Annotations, in a field's comment in the .lcm, in brackets:
   [range LO..HI]        an integer field (each element of an array) in LO..HI
@@ -31,7 +32,7 @@ and in the comment lines before the struct:
   @to PATH[, PATH]      the source files that read it
 
   msggen.py --out DIR LCM_FILES... --radio-table proto/radio_table.h
-  msggen.py --check-doc DOC ...   (same inputs): exit 1 if the
+  msggen.py --check-doc docs/channels.md ...   (same inputs): exit 1 if the
             committed doc differs from the generated one or a path it
             lists does not exist
 """
@@ -754,7 +755,7 @@ def main(argv):
             files['msg_%s.h' % s.short] = text
             files['msg_%s_lcm.h' % s.short] = emit_lcm_side(schema, s)
         files['msg_radio.h'] = emit_radio(schema, rows, a.radio_table)
-        files['channels-table'] = doc
+        files['channels.md'] = doc
         for name, text in files.items():
             p = os.path.join(a.out, name)
             old = open(p, encoding='utf-8').read() if os.path.exists(p) else None

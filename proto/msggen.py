@@ -18,7 +18,7 @@ Python 3 standard library only. `make` runs it into build/proto/:
                     msg_<type>_decode_lcm(), the one checked decoder
   msg_radio.h       the radio table's rows (proto/radio_table.h): per row
                     RADIO_LEN_<NAME> (encoded length), RADIO_HASH_HI/LO_<NAME>
-  channels.md       the channel and message table of docs/channels.md
+  the doc           the text of docs/channels.md (the channel and message table)
 
 Annotations, in a field's comment in the .lcm, in brackets:
   [range LO..HI]        an integer field (each element of an array) in LO..HI
@@ -755,7 +755,7 @@ def main(argv):
             files['msg_%s.h' % s.short] = text
             files['msg_%s_lcm.h' % s.short] = emit_lcm_side(schema, s)
         files['msg_radio.h'] = emit_radio(schema, rows, a.radio_table)
-        files['channels.md'] = doc
+        files[os.path.basename('docs/channels.md')] = doc   # build/proto/, for make channels-doc
         for name, text in files.items():
             p = os.path.join(a.out, name)
             old = open(p, encoding='utf-8').read() if os.path.exists(p) else None

@@ -750,8 +750,12 @@ def main(argv):
             ap.error('--out or --check-doc')
         os.makedirs(a.out, exist_ok=True)
         files = {}
+        code = 1
         for s in sorted(schema.types.values(), key=lambda t: t.name):
-            text = emit_type(schema, s, 1)   # codes 1, 2, ... per type: small on the AVR
+            # check codes unique over all types (100 per type), so a code
+            # alone names its check (proto/frame_check.c)
+            text = emit_type(schema, s, code)
+            code += 100
             files['msg_%s.h' % s.short] = text
             files['msg_%s_lcm.h' % s.short] = emit_lcm_side(schema, s)
         files['msg_radio.h'] = emit_radio(schema, rows, a.radio_table)

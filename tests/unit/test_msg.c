@@ -241,6 +241,7 @@ static void test_radio_msg_checks(void **state)
     assert_string_equal(msg_radio_msg_why(MSG_BAD_RADIO_MSG_FROM_ID), "radio_msg_t: from_id out of 1..255");
     assert_null(msg_radio_msg_why(0));
     assert_null(msg_radio_msg_why(MSG_BAD_RADIO_MSG_W_RAD_S + 1));   /* no such check */
+    assert_null(msg_radio_msg_why(MSG_BAD_POSE_FIX_X_MM));           /* another type's: codes are unique */
 }
 
 static void test_formation_and_pose_fix_checks(void **state)

@@ -51,6 +51,7 @@
 #include "bus_filter.h"
 #include "channel.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "radio_channel.h"
 #include "serial_line.h"
 
 #define MAX_ID 255
@@ -101,25 +102,6 @@ static struct {
 static volatile sig_atomic_t stop;
 static void on_signal(int sig) { (void)sig; stop = 1; }
 
-/* the robot number nn of an LCM channel "<prefix>Rnn" of radio_table.h, 0
- * for a channel of every robot (FORMATION_CMD), or -1 */
-static int channel_id(const char *channel, hal_channel_t *ch)
-{
-#define X_ROW(name, prefix, type, dir, len, per_step, handler)                                  \
-    if ((dir) == RADIO_FROM_CC_ALL && strcmp(channel, prefix) == 0) {                          \
-        *ch = HAL_CH_##name;                                                                     \
-        return 0;                                                                                \
-    }                                                                                            \
-    if ((dir) != RADIO_FROM_CC_ALL && channel_robot_id(channel, prefix) > 0) {                  \
-        int n = channel_robot_id(channel, prefix);                                               \
-        *ch = HAL_CH_##name;                                                                     \
-        return n <= MAX_ID ? n : -1;                                                             \
-    }
-    RADIO_TABLE(X_ROW)
-#undef X_ROW
-    return -1;
-}
-
 static void enqueue(int id, hal_channel_t ch, const uint8_t *data, int len)
 {
     link_t *r = &B.r[id];
@@ -137,8 +119,8 @@ static void on_lcm(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
     (void)user;
     hal_channel_t ch;
-    int id = channel_id(channel, &ch);
-    if (id < 0 || ch == HAL_CH_STATUS)
+    int id = radio_channel_parse(channel, &ch);   /* <prefix>Rnn of a row, 0: FORMATION_CMD */
+    if (id < 0 || id > MAX_ID || ch == HAL_CH_STATUS)
         return;
     if (id > 0 && ch != HAL_CH_PEER) {
         if (B.udp || id == B.id)
@@ -189,7 +171,7 @@ static void on_frame(int id, const avr_frame_parser_t *p, const struct sockaddr_
                 r->known = 1;
             }
             char name[24];
-            channel_robot(name, sizeof name, p->ch == HAL_CH_STATUS ? "STATUS_" : "RADIO_", id);
+            radio_channel_name(name, sizeof name, p->ch, id);
             char robot[8];
             channel_robot(robot, sizeof robot, "", id);
             bus_auth_publish_as(B.lcm, name, p->buf, p->len, robot);   /* signed as the robot it carries */

@@ -43,9 +43,11 @@
 #include "avr_frame.h"
 #include "bus.h"
 #include "bus_filter.h"
+#include "channel.h"
 #include "frame_check.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
 #include "mqtt_link.h"
+#include "radio_channel.h"
 
 #define MAX_ID 99
 #define BEAT_MS 200
@@ -99,8 +101,8 @@ static void mqtt_send(int id, int kind, uint8_t ch, const uint8_t *data, int len
     }
     if (B.link.up != 1)
         return;           /* nothing queued across a gap: the command center resends what a status asks */
-    char topic[96];
-    snprintf(topic, sizeof topic, "%s/R%02d/%s", B.root, id, KIND[kind]);
+    char topic[96], robot[CHANNEL_LEN];
+    snprintf(topic, sizeof topic, "%s/%s/%s", B.root, channel_robot(robot, sizeof robot, "", id), KIND[kind]);
     uint16_t n = avr_frame_encode(ch, data, (uint8_t)len, frame);
     if (mqtt_link_publish(&B.link, topic, frame, n) == 0)
         r->msgs[kind]++;
@@ -113,27 +115,23 @@ static void mqtt_send(int id, int kind, uint8_t ch, const uint8_t *data, int len
 static void on_lcm(const lcm_recv_buf_t *rb, const char *channel, void *user)
 {
     (void)user;
-    int len = (int)rb->data_size, n = -1;
-    const char *num = NULL;
-    int kind = -1;
-    uint8_t ch = 0;
-    if (strncmp(channel, "TASK_R", 6) == 0)
-        kind = T_TASK, ch = HAL_CH_TASK, num = channel + 6;
-    else if (strncmp(channel, "POSE_FIX_R", 10) == 0)
-        kind = T_POSE_FIX, ch = HAL_CH_POSE_FIX, num = channel + 10;
-    else if (strncmp(channel, "RADIO_R", 7) == 0)
-        kind = T_PEERS, ch = HAL_CH_PEER, num = channel + 7;
-    else if (strcmp(channel, "FORMATION_CMD") == 0)
-        kind = T_FORMATION, ch = HAL_CH_FORMATION;
-    if (kind < 0)
+    int len = (int)rb->data_size, kind = -1;
+    hal_channel_t ch;
+    int n = radio_channel_parse(channel, &ch);   /* <prefix>Rnn of a row, 0: FORMATION_CMD */
+    if (n < 0 || n > MAX_ID)
         return;
-    if (num) {
-        if (strlen(num) != 2 || num[0] < '0' || num[0] > '9' || num[1] < '0' || num[1] > '9')
-            return;
-        n = atoi(num);
-    }
+    if (ch == HAL_CH_TASK)
+        kind = T_TASK;
+    else if (ch == HAL_CH_POSE_FIX)
+        kind = T_POSE_FIX;
+    else if (ch == HAL_CH_PEER)
+        kind = T_PEERS;
+    else if (ch == HAL_CH_FORMATION)
+        kind = T_FORMATION;
+    else
+        return;   /* a status: up only */
     if (kind == T_TASK || kind == T_POSE_FIX) {
-        if (n >= 1 && n <= MAX_ID && B.r[n].on)
+        if (B.r[n].on)
             mqtt_send(n, kind, ch, rb->data, len);
         return;
     }
@@ -150,12 +148,17 @@ static void on_message(struct mosquitto *m, void *u, const struct mosquitto_mess
     int id = -1, kind = -1;
     if (strncmp(t, B.root, (size_t)B.root_len) == 0 && strcmp(t + B.root_len, "/cc/heartbeat") == 0)
         return;   /* our own (root/+/heartbeat matches it) */
-    if (strncmp(t, B.root, (size_t)B.root_len) == 0 && t[B.root_len] == '/' && t[B.root_len + 1] == 'R' &&
-        t[B.root_len + 2] >= '0' && t[B.root_len + 2] <= '9' && t[B.root_len + 3] >= '0' &&
-        t[B.root_len + 3] <= '9' && t[B.root_len + 4] == '/') {
-        id = (t[B.root_len + 2] - '0') * 10 + t[B.root_len + 3] - '0';
-        for (int k = T_STATUS; k < T_COUNT; k++)
-            if (strcmp(t + B.root_len + 5, KIND[k]) == 0)
+    const char *seg, *end;
+    if (strncmp(t, B.root, (size_t)B.root_len) == 0 && t[B.root_len] == '/' &&
+        (end = strchr(seg = t + B.root_len + 1, '/')) && end - seg < CHANNEL_LEN) {
+        char robot[CHANNEL_LEN];
+        memcpy(robot, seg, (size_t)(end - seg));
+        robot[end - seg] = 0;
+        id = channel_robot_id(robot, "");   /* Rnn as channel_robot() spells it */
+        if (id > MAX_ID)
+            id = -1;
+        for (int k = T_STATUS; k < T_COUNT && id > 0; k++)
+            if (strcmp(end + 1, KIND[k]) == 0)
                 kind = k;
     }
     if (id < 1 || kind < 0 || !B.r[id].on) {
@@ -187,9 +190,9 @@ static void on_message(struct mosquitto *m, void *u, const struct mosquitto_mess
         r->bad[kind]++;
         return;
     }
-    char name[24], robot[8];
-    snprintf(name, sizeof name, "%s%02d", kind == T_STATUS ? "STATUS_R" : "RADIO_R", id);
-    snprintf(robot, sizeof robot, "R%02d", id);
+    char name[CHANNEL_LEN], robot[CHANNEL_LEN];
+    radio_channel_name(name, sizeof name, p.ch, id);
+    channel_robot(robot, sizeof robot, "", id);
     bus_auth_publish_as(B.lcm, name, p.buf, p.len, robot);   /* signed as the robot it carries */
     r->msgs[kind]++;
 }

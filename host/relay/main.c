@@ -24,6 +24,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "channel.h"
 #include "mqtt_link.h"
 #include "relay.h"
 #include "serial_line.h"
@@ -144,7 +145,8 @@ int main(int argc, char **argv)
         return bad_usage("--id, --device, --root and --cred are required");
     if (id < 1 || id > 99 || mo.port < 1 || mo.port > 65535)
         return bad_usage("--id 1..99, --port 1..65535");
-    snprintf(H.name, sizeof H.name, "relay R%02d", id);
+    snprintf(H.name, sizeof H.name, "relay ");
+    channel_robot(H.name + 6, sizeof H.name - 6, "", id);   /* its login: Rnn */
     H.line = -1;
     if (line && (H.line = open(line, O_WRONLY | O_NONBLOCK)) < 0) {
         fprintf(stderr, "%s: --motor-line %s: %s\n", H.name, line, strerror(errno));

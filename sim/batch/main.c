@@ -35,6 +35,7 @@
 #include "arena.h"
 #include "bus.h"
 #include "cc.h"
+#include "channel.h"
 #include "cli.h"
 #include "robots_host.h"
 
@@ -114,10 +115,7 @@ int main(int argc, char **argv)
     char name[24], owners[64 + 4 * SCN_MAX_ROBOTS];
     for (int i = 0; i < scn.n_robots; i++)
         ids[i] = scn.robots[i].id;
-    if (scn.n_robots == 1)
-        snprintf(name, sizeof name, "R%02d", ids[0]);
-    else
-        snprintf(name, sizeof name, "R%02d-R%02d", ids[0], ids[scn.n_robots - 1]);
+    channel_process(name, sizeof name, ids, scn.n_robots);
     int w = snprintf(owners, sizeof owners, "%s=", name);
     for (int i = 0; i < scn.n_robots && w < (int)sizeof owners; i++)
         w += snprintf(owners + w, sizeof owners - (size_t)w, "%s%d", i ? "," : "", ids[i]);

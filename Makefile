@@ -159,6 +159,7 @@ help: ## list every target and variable
 	    "EXP=all" "make bench-scale: also time every make exp-* (or EXP=exp-002,exp-004) beside issue 26's goals" \
 	    "QUICK=1" "make report: the same tables on fewer seeds" \
 	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr" \
+	    "MQTT=1" "make exp-003: the same images over paper 003's Wi-Fi chain (Mosquitto, relays), wall clock" \
 	    "BUILD=$(BUILD)" "output folder"
 
 deps: $(DEPS_STAMP) ## install missing Debian packages (apt-get; asks for sudo if needed)
@@ -232,8 +233,8 @@ exp-drift: build $(VENV)/.ok ## drift experiment (paper 000 A2): calibrates, the
 
 exp-grid: build $(VENV)/.ok ## grid experiment (paper 003): calibrates, then a 7x7 tour with the camera as master and with tags, 20 seeds
 	@$(VENV)/bin/python tools/exp/exp_grid.py
-exp-003: build $(VENV)/.ok ## paper 003's Drill (S003-1): 20 seeds, turn error, camera noise and drops, D1 and the multi-robot planner, figure; AVR=1: every robot on its Spark V image in simavr
-	@nice $(VENV)/bin/python tools/exp/exp_003.py $(if $(filter 1,$(AVR)),--avr)
+exp-003: build $(VENV)/.ok ## paper 003's Drill (S003-1): 20 seeds, turn error, camera noise and drops, D1 and the multi-robot planner, figure; AVR=1: every robot on its Spark V image in simavr; MQTT=1: over the Wi-Fi chain
+	@nice $(VENV)/bin/python tools/exp/exp_003.py $(if $(filter 1,$(AVR)),--avr) $(if $(filter 1,$(MQTT)),--mqtt)
 
 exp-002-kin: build $(VENV)/.ok ## paper 002 laws on ideal unicycles: S002-1/-2 beside the paper's, N = 5..50 x 20 seeds, plots
 	@$(VENV)/bin/python tools/exp/exp_002.py

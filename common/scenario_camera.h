@@ -53,6 +53,10 @@ typedef struct {
     int apriltag;             /* markers: apriltag: tag36h11 tags instead of the shapes (tag id =
                                  robot id; 0 the reference, SCN_CAMERA_TAG_OBJECT the object) */
     double tag_side_mm;       /* a robot's tag: side of its black square (90) */
+    int oracle;               /* calibration: oracle: the tracker takes the renderer's own
+                                 intrinsics and marker height, the pose from the exact image of
+                                 the grid corners + 0.2 px (a comparison, not a result); the
+                                 default, self: calibrated through images (sim/camera/selfcal.h) */
     int has_object;           /* the pushed object (paper 003), static in the frame */
     double object_x_mm, object_y_mm, object_theta_rad;   /* its centre and long axis */
     double object_length_mm, object_width_mm, object_height_mm;   /* box (300 x 140 x 60) */

@@ -98,6 +98,21 @@ static int load_grid_and_reference(yc_t *L, const yaml_node_t *n, scenario_t *s,
     return 0;
 }
 
+/* camera.<key>: one of two words (absent: the first); *second = 1 if it says the second. */
+static int load_either(yc_t *L, const yaml_node_t *n, const char *key, const char *first, const char *second,
+                       int *is_second)
+{
+    yaml_node_t *v;
+    char field[YC_PATH_LEN];
+    if (yc_get_node(L, n, "camera", key, 0, YAML_SCALAR_NODE, &v))
+        return -1;
+    yc_join(field, "camera", key);
+    if (v && strcmp(yc_scalar(v), first) && strcmp(yc_scalar(v), second))
+        return yc_fail(L, v, field, "'%s' must be %s or %s", yc_scalar(v), first, second);
+    *is_second = v && !strcmp(yc_scalar(v), second);
+    return 0;
+}
+
 int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s)
 {
     static const char *const keys[] = {
@@ -105,7 +120,7 @@ int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s)
         "roll_deg", "focal_px", "k1", "k2", "noise_sigma", "blur_sigma_px", "exposure_gain",
         "latency_ms", "drop_probability", "publish_image", "jpeg_quality", "marker_radius_mm",
         "marker_height_mm", "dot_radius_mm", "dot_offset_mm", "cell_mm", "grid_x0_mm",
-        "grid_y0_mm", "ref_col", "ref_row", "ref_side_mm", "object", "master", "markers", "tag_side_mm", NULL };
+        "grid_y0_mm", "ref_col", "ref_row", "ref_side_mm", "object", "master", "markers", "tag_side_mm", "calibration", NULL };
     scn_camera_t *c = &s->camera;
     yaml_node_t *n;
     double w, h, yaw, pitch, roll, q;
@@ -144,12 +159,9 @@ int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s)
         yc_get_num(L, n, p, "tag_side_mm", 0, 90, 20, 1000, &c->tag_side_mm) ||
         load_grid_and_reference(L, n, s, c) || load_object(L, n, c))
         return -1;
-    yaml_node_t *mk;
-    if (yc_get_node(L, n, p, "markers", 0, YAML_SCALAR_NODE, &mk))
+    if (load_either(L, n, "markers", "shapes", "apriltag", &c->apriltag) ||
+        load_either(L, n, "calibration", "self", "oracle", &c->oracle))
         return -1;
-    if (mk && strcmp(yc_scalar(mk), "shapes") && strcmp(yc_scalar(mk), "apriltag"))
-        return yc_fail(L, mk, "camera.markers", "'%s' must be shapes or apriltag", yc_scalar(mk));
-    c->apriltag = mk && !strcmp(yc_scalar(mk), "apriltag");
     c->width_px = (int)w;
     c->height_px = (int)h;
     c->yaw_rad = yaw * DEG;

@@ -18,9 +18,9 @@ $(BUILD)/obj/%.o: %.cpp $(LCM_STAMP)
 
 CAMERA_LIBS := $(BUILD)/lib/libcamera.a $(BUILD)/lib/libtracker.a
 $(BUILD)/lib/libtracker.a: $(BUILD)/obj/host/tracker/tracker.o $(BUILD)/obj/host/tracker/cam_model.o
-$(BUILD)/lib/libcamera.a: $(BUILD)/obj/sim/camera/render.o
+$(BUILD)/lib/libcamera.a: $(BUILD)/obj/sim/camera/render.o $(BUILD)/obj/sim/camera/selfcal.o
 # the C users of the C-style headers
-$(BUILD)/obj/tools/bench/bench_camera.o $(BUILD)/obj/tests/unit/test_tracker.o: HOST_CFLAGS += $(CAM_INC)
+$(BUILD)/obj/tools/bench/bench_camera.o $(BUILD)/obj/tests/unit/test_tracker.o $(BUILD)/obj/sim/camera/selfcal.o: HOST_CFLAGS += $(CAM_INC)
 
 CAM_LINK = $(CXX) $(filter %.o,$^) $(CAMERA_LIBS) $(HOST_LIBS) $(HOST_LDLIBS) $(OPENCV_LINK)
 $(BIN)/camera: $(patsubst %.cpp,$(BUILD)/obj/%.o,sim/camera/main.cpp) $(CAMERA_LIBS) $(HOST_LIBS)

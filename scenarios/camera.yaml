@@ -32,4 +32,5 @@ robots:
       - rotate_deg: 45
       - straight_mm: 250
 camera:
+  calibration: oracle   # the renderer's own intrinsics: the figures documented for this scenario were measured so
   fps: 30

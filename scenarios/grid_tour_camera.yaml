@@ -23,5 +23,6 @@ robots:
     tasks:
       - grid: "FFFFFFRFFFFFFRFFFFFFRFFFFFRFFFFRFFFRFFLS"
 camera:
+  calibration: oracle   # the renderer's own intrinsics: the figures documented for this scenario were measured so
   fps: 30
   master: true

@@ -27,10 +27,12 @@
  * the camera's own seeded generator) publishes nothing; with latency_ms the
  * poses of frame k are published at the first camera tick at or after
  * utime_k + latency (and after utime_k: latency 0 = the next camera tick),
- * still stamped with utime_k. The tracker is calibrated
- * at start as a real set-up would be: intrinsics from the camera model (what
- * cv::calibrateCamera gives), the pose by solvePnP on the grid's corner
- * points as seen in the image (surveyed points, 0.2 px measuring noise).
+ * still stamped with utime_k. The tracker is calibrated at start as a real
+ * set-up is, through images only (selfcal.h: chessboard views, the board
+ * laid on the floor at measured places, the marker height as measured);
+ * with camera.calibration: oracle, for comparison, it takes the renderer's
+ * own intrinsics and the pose from solvePnP on the grid's corner points as
+ * seen in the image (surveyed points, 0.2 px measuring noise).
  *
  * --save-frames DIR writes every rendered frame as DIR/frame_NNNNNN.png
  * with the detections drawn (outline centre, heading, shape and cell).
@@ -68,6 +70,7 @@ extern "C" {   /* C headers without their own guards */
 #include "ftb_sim_ack_t.h"
 #include "ftb_sim_tick_t.h"
 #include "render.h"
+#include "selfcal.h"
 #include "tracker.h"
 
 #define MAX_MARKERS 64
@@ -293,11 +296,27 @@ void report_steady(Camera *c, double wall1, double cpu1)
     fclose(f);
 }
 
-/* Intrinsics from the model; pose by solvePnP on the surveyed grid corners. */
+/* The tracker. calibration: self (the default): calibrated through the
+ * emulator's images and a user's measurements (selfcal.h, make
+ * bench-camera's headline). calibration: oracle, for comparison only: the
+ * renderer's own intrinsics and marker height, the pose by solvePnP on the
+ * surveyed grid corners as seen in the image (their exact image + 0.2 px). */
 int calibrate(Camera *c)
 {
     tracker_cfg_t cfg;
-    char err[256];
+    char err[320];
+    if (!c->scn.camera.oracle) {
+        cam_selfcal_t k;
+        c->tracker = cam_self_calibrated_tracker(&c->scn, c->render, (unsigned long)c->scn.seed, &k, err, sizeof err);
+        if (!c->tracker) {
+            fprintf(stderr, "camera: %s: %s\n", c->scn.file, err);
+            return -1;
+        }
+        fprintf(stderr, "camera: calibration self: %d chessboard views, reprojection %.2f px, f %.1f px "
+                    "(emulator %.1f); pose from the board on the floor at 4 places, %.2f px\n", k.views, k.rms_in_px,
+                    k.got.fx_px, c->scn.camera.focal_px, k.rms_pose_px);
+        return 0;
+    }
     cam_tracker_cfg(&c->scn, TRK_METHOD_CALIBRATED, &cfg);
     c->tracker = tracker_create(&cfg, err, sizeof err);
     if (!c->tracker) {
@@ -310,14 +329,14 @@ int calibrate(Camera *c)
         double u1 = 1.0 - rng_uniform(&c->faults), u2 = rng_uniform(&c->faults);
         image[i] += SURVEY_NOISE_PX * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2);
     }
-    double rms;
+    double rms;   /* its line even with --quiet, as the self-calibration's: the run's record says which */
     if (tracker_calibrate_points(c->tracker, world.data(), image.data(), n, &rms)) {
         fprintf(stderr, "camera: %s: calibration from %d grid corners in view: %s\n",
                 c->scn.file, n, tracker_error(c->tracker));
         return -1;
     }
-    if (!c->quiet)
-        fprintf(stderr, "camera: calibrated on %d grid corners, reprojection %.2f px rms\n", n, rms);
+    fprintf(stderr, "camera: calibration oracle (the renderer's own intrinsics, for comparison): "
+                "pose on %d grid corners, reprojection %.2f px rms\n", n, rms);
     return 0;
 }
 

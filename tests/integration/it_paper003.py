@@ -56,13 +56,21 @@ def check_drill_verdict(s):
           "zero robot-robot (%d) and robot-wall (%d) contacts" % (v["robot_robot_contacts"], v["robot_wall_contacts"]))
 
 
+def check_self_calibrated(err):
+    """The Drill's camera calibrated itself through images (sim/camera/selfcal.h), not on the renderer's intrinsics."""
+    cal = re.search(r"camera: calibration (self|oracle)\b.*", err)
+    check(cal is not None and cal.group(1) == "self",
+          "the camera calibrated itself (chessboard views, the board on the floor): %s" % (cal.group(0) if cal else None))
+
+
 def test_drill():
-    """S003-1's Drill, the camera the command center's only position source: the object ends in the corner cells (0..1, 6), zero cell conflicts, zero contacts."""
+    """S003-1's Drill, the camera (self-calibrated) the command center's only position source: the object ends in the corner cells (0..1, 6), zero cell conflicts, zero contacts."""
     rc, out, err, run_dir, s = run(os.path.join(ROOT, "scenarios", "paper003_drill.yaml"))
     check(rc == 0 and s is not None and s["result"] == "ok", "Drill run exits 0 (%d) %s" % (rc, err.strip()[-400:]))
     if not s:
         return
     check_drill_verdict(s)
+    check_self_calibrated(err)
     done = re.search(r"drill: done at ([\d.]+) s: (\d+) commands \((\d+) heading trims\)", err)
     check(done is not None and int(done.group(2)) - 2 * int(done.group(3)) == 26,
           "the command center reports the Drill done: 26 commands (3 + 4 + 5 moves, 6 turns, 3 x 2 + 2 pushes) and "
@@ -108,6 +116,7 @@ def test_drill_mqtt():
     if not s:
         return
     check_drill_verdict(s)
+    check_self_calibrated(err)
     done = re.search(r"drill: done at ([\d.]+) s: (\d+) commands", err)
     check(done is not None, "the command center reports the Drill done: %s" % (done.group(0) if done else None))
     topics = (s.get("mqtt") or {}).get("topics", {})

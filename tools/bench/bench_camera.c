@@ -37,6 +37,7 @@
 #include <unistd.h>
 
 #include "render.h"
+#include "selfcal.h"
 #include "scenario.h"
 #include "tracker.h"
 
@@ -204,123 +205,25 @@ static tracker_t *make_tracker(const scenario_t *s, cam_render_t *r, int method)
     return t;
 }
 
-/* Self-calibration, as a user would do it with a printed chessboard (9 x 6
- * inner corners, 50 mm squares):
- *   - intrinsics (f, centre, k1, k2) from BOARD_VIEWS emulator images of the
- *     board held at random heights (0-300 mm), tilts (up to 35 deg) and
- *     places (cv::calibrateCamera on the detected corners);
- *   - the camera pose from the board laid flat on the floor at 4 places
- *     whose corners the user measured with a tape: each placement really
- *     off by N(0, PLACE_MM) in x and y (the tracker is told the nominal
- *     place), solvePnP on the detected corners of all 4;
- *   - the marker height as measured with a ruler: MARKER_ERR_MM over the
- *     true one.
- * Nothing of the renderer's model reaches the tracker but through images. */
-#define BOARD_COLS 9
-#define BOARD_ROWS 6
-#define BOARD_SQ_MM 50.0
-#define BOARD_VIEWS 15
-#define PLACE_MM 1.0
-#define MARKER_ERR_MM 1.0
-
-/* R (row-major) = Rz(yaw) Ry(pitch) Rx(roll) */
-static void rotation(double yaw, double pitch, double roll, double R[9])
-{
-    double cy = cos(yaw), sy = sin(yaw), cp = cos(pitch), sp = sin(pitch), cr = cos(roll), sr = sin(roll);
-    double m[9] = { cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,
-                    sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
-                    -sp, cp * sr, cp * cr };
-    memcpy(R, m, sizeof m);
-}
-
+/* Self-calibration, as a user would do it with a printed chessboard
+ * (sim/camera/selfcal.h: the camera process's own). */
 static tracker_t *self_calibrated_tracker(const scenario_t *s, cam_render_t *r, unsigned long seed)
 {
     const scn_camera_t *c = &s->camera;
-    const int n = BOARD_COLS * BOARD_ROWS;
-    const double bw = (BOARD_COLS - 1) * BOARD_SQ_MM, bh = (BOARD_ROWS - 1) * BOARD_SQ_MM;
-    tracker_cfg_t cfg;
-    char err[200];
-    cam_tracker_cfg(s, TRK_METHOD_CALIBRATED, &cfg);
-    /* forget the renderer's model: a placeholder until the calibration */
-    cfg.fx_px = cfg.fy_px = 500;
-    cfg.cx_px = 0.5 * c->width_px, cfg.cy_px = 0.5 * c->height_px;
-    cfg.k1 = cfg.k2 = 0;
-    tracker_t *t = tracker_create(&cfg, err, sizeof err);
+    cam_selfcal_t k;
+    char err[300];
+    tracker_t *t = cam_self_calibrated_tracker(s, r, seed, &k, err, sizeof err);
     if (!t) {
         fprintf(stderr, "bench-camera: %s\n", err);
         exit(1);
     }
-    rng_t g = { seed * 104729 + 7 };
-    static double views[BOARD_VIEWS * 2 * BOARD_COLS * BOARD_ROWS];
-    int nv = 0, tries = 0, stride;
-    double R[9], p[3], rms_in, rms_pose;
-    while (nv < BOARD_VIEWS && tries++ < 10 * BOARD_VIEWS) {
-        double yaw = (rng_uniform(&g) * 2 - 1) * M_PI, tilt = 35 * M_PI / 180;
-        rotation(yaw, (rng_uniform(&g) * 2 - 1) * tilt, (rng_uniform(&g) * 2 - 1) * tilt, R);
-        double cx = s->x_min_mm + 350 + rng_uniform(&g) * (s->x_max_mm - s->x_min_mm - 700);
-        double cy = s->y_min_mm + 300 + rng_uniform(&g) * (s->y_max_mm - s->y_min_mm - 600);
-        double z = 300 * rng_uniform(&g);
-        /* board centre at (cx, cy, z): corner (0, 0) half a board back */
-        for (int k = 0; k < 3; k++)
-            p[k] = (k == 0 ? cx : k == 1 ? cy : z) - 0.5 * (R[3 * k] * bw + R[3 * k + 1] * bh);
-        const uint8_t *px = cam_render_chessboard(r, R, p, BOARD_COLS, BOARD_ROWS, BOARD_SQ_MM, &stride);
-        if (tracker_find_chessboard(t, px, c->width_px, c->height_px, stride, BOARD_COLS, BOARD_ROWS,
-                                    &views[nv * 2 * n]) == n)
-            nv++;   /* a view where the board is partly outside the frame is not found: another */
-    }
-    if (tracker_calibrate_intrinsics(t, views, nv, BOARD_COLS, BOARD_ROWS, BOARD_SQ_MM, &rms_in)) {
-        fprintf(stderr, "bench-camera: %s\n", tracker_error(t));
-        exit(1);
-    }
-    /* the pose: the board flat on the floor at 4 measured places */
-    static double world[4 * 2 * BOARD_COLS * BOARD_ROWS], image[4 * 2 * BOARD_COLS * BOARD_ROWS];
-    const double place[4][2] = { { 100, 100 }, { 650, 100 }, { 100, 800 }, { 650, 800 } };
-    double worst_place = 0;
-    rotation(0, 0, 0, R);
-    for (int q = 0; q < 4; q++) {
-        double ex = PLACE_MM * rng_normal(&g), ey = PLACE_MM * rng_normal(&g);
-        worst_place = fmax(worst_place, hypot(ex, ey));
-        p[0] = place[q][0] + ex, p[1] = place[q][1] + ey, p[2] = 0;
-        const uint8_t *px = cam_render_chessboard(r, R, p, BOARD_COLS, BOARD_ROWS, BOARD_SQ_MM, &stride);
-        double *uv = &image[q * 2 * n];
-        if (tracker_find_chessboard(t, px, c->width_px, c->height_px, stride, BOARD_COLS, BOARD_ROWS, uv) != n) {
-            fprintf(stderr, "bench-camera: the board on the floor at (%g, %g) mm: %s\n", place[q][0], place[q][1],
-                    tracker_error(t));
-            exit(1);
-        }
-        /* OpenCV gives the rows of corners from either end and either side:
-         * put them in board order, board x along world +x (image +u) and
-         * board y along world +y (image -v), as the user laid the board */
-        int flip_i = uv[2] < uv[0], flip_j = uv[2 * BOARD_COLS + 1] > uv[1];
-        double found[2 * BOARD_COLS * BOARD_ROWS];
-        memcpy(found, uv, sizeof found);
-        for (int j = 0; j < BOARD_ROWS; j++)
-            for (int i = 0; i < BOARD_COLS; i++) {
-                int from = (flip_i ? BOARD_COLS - 1 - i : i) + (flip_j ? BOARD_ROWS - 1 - j : j) * BOARD_COLS;
-                uv[2 * (j * BOARD_COLS + i)] = found[2 * from];
-                uv[2 * (j * BOARD_COLS + i) + 1] = found[2 * from + 1];
-            }
-        for (int k = 0; k < n; k++) {
-            world[q * 2 * n + 2 * k] = place[q][0] + (k % BOARD_COLS) * BOARD_SQ_MM;   /* the nominal place */
-            world[q * 2 * n + 2 * k + 1] = place[q][1] + (k / BOARD_COLS) * BOARD_SQ_MM;
-        }
-    }
-    if (tracker_calibrate_points(t, world, image, 4 * n, &rms_pose)) {
-        fprintf(stderr, "bench-camera: %s\n", tracker_error(t));
-        exit(1);
-    }
-    for (int sh = TRK_TRIANGLE; sh < TRK_N_SHAPES; sh++)
-        if (sh != TRK_SQUARE && sh != TRK_RECTANGLE)
-            tracker_set_marker_height(t, sh, c->marker_height_mm + MARKER_ERR_MM);
-    tracker_cfg_t got;
-    tracker_get_cfg(t, &got);
     printf("self-calibration: %d chessboard views (%d x %d inner corners, %.0f mm), reprojection %.3f px: "
            "f %.2f / %.2f px (emulator %.2f), centre (%.2f, %.2f) (%.2f, %.2f), k1 %.4f (%g), k2 %.4f (%g);\n"
            "  pose from the board on the floor at 4 places measured to %.1f mm (worst placement off %.2f mm), "
            "reprojection %.3f px; marker height taken as measured %.1f mm high\n",
-           nv, BOARD_COLS, BOARD_ROWS, BOARD_SQ_MM, rms_in, got.fx_px, got.fy_px, c->focal_px, got.cx_px,
-           got.cy_px, 0.5 * (c->width_px - 1), 0.5 * (c->height_px - 1), got.k1, c->k1, got.k2, c->k2,
-           PLACE_MM, worst_place, rms_pose, MARKER_ERR_MM);
+           k.views, CAM_SELFCAL_COLS, CAM_SELFCAL_ROWS, CAM_SELFCAL_SQ_MM, k.rms_in_px, k.got.fx_px, k.got.fy_px,
+           c->focal_px, k.got.cx_px, k.got.cy_px, 0.5 * (c->width_px - 1), 0.5 * (c->height_px - 1), k.got.k1, c->k1,
+           k.got.k2, c->k2, CAM_SELFCAL_PLACE_MM, k.worst_place_mm, k.rms_pose_px, CAM_SELFCAL_MARKER_ERR_MM);
     return t;
 }
 

@@ -3,7 +3,20 @@
 with the turn error N(0, 3 deg) per turn (the scenario's), camera pixel
 noise raised to sigma 3 gray levels and 10 % of the camera frames dropped:
 
-    build/venv/bin/python tools/exp/exp_003.py [--seeds 1-20] [--planners d1,multi] [--avr] [--out DIR]
+    build/venv/bin/python tools/exp/exp_003.py [--seeds 1-20] [--planners d1,multi] [--avr | --mqtt] [--no-oracle] [--out DIR]
+
+The camera calibrates itself (sim/camera/selfcal.h: chessboard views, the
+board on the floor at measured places, the marker height as measured), as
+the scenario says by default; beside the planners' results one line runs
+the same seeds with planner d1 on the oracle calibration (camera.calibration:
+oracle, the renderer's own intrinsics), labelled so, for comparison only
+(--no-oracle leaves it out).
+
+--mqtt (make exp-003 MQTT=1) runs paper003_drill_mqtt.yaml instead: the
+three ATmega16A images in simavr, each UART behind its relay, through the
+run's Mosquitto broker and the MQTT bridge (docs/mqtt.md), on the wall clock
+(about a minute a seed), and prints per seed the command-to-motion latency
+through the chain (median, worst) and the messages per topic.
 
 --avr (make exp-003 AVR=1) runs every robot on its ATmega16A image (the
 Spark V board, boards/sparkv.h) in simavr in lockstep, and prints each
@@ -33,10 +46,12 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+import chain_log  # noqa: E402  (tools/log/chain_log.py)
 import grid_log  # noqa: E402
 from runlib import finish, run_scenario  # noqa: E402
 
 SCENARIO = os.path.join(ROOT, "scenarios", "paper003_drill.yaml")
+SCENARIO_MQTT = os.path.join(ROOT, "scenarios", "paper003_drill_mqtt.yaml")
 FAULTS = "  noise_sigma: 3\n  drop_probability: 0.1\n"
 
 
@@ -45,22 +60,26 @@ def seeds_of(text):
     return list(range(int(a), int(b or a) + 1))
 
 
-def variant(out, planner, avr):
-    with open(SCENARIO) as f:
+def variant(out, planner, avr, oracle=False, mqtt=False):
+    with open(SCENARIO_MQTT if mqtt else SCENARIO) as f:
         text = f.read()
     text = text.replace("  master: true\n", "  master: true\n" + FAULTS).replace("planner: d1", "planner: " + planner)
+    if oracle:   # the renderer's own intrinsics: the labelled comparison
+        text = text.replace("\ncamera:\n", "\ncamera:\n  calibration: oracle\n", 1)
     if avr:   # every robot on the Spark V's ATmega16A image
         text, n = re.subn(r"^(  - \{id: \d+, )(start: )", r"\1firmware: atmega16, board: sparkv, \2", text, flags=re.M)
         if n != 3:
             sys.exit("exp_003: %s: expected 3 robot lines to put on the AVR, found %d" % (SCENARIO, n))
-    path = os.path.join(out, "drill_%s%s.yaml" % (planner, "_avr" if avr else ""))
+    path = os.path.join(out, "drill_%s%s%s.yaml" % (planner, "_mqtt" if mqtt else "_avr" if avr else "",
+                                                    "_oracle" if oracle else ""))
     with open(path, "w") as f:
         f.write(text)
     return path
 
 
-def one(path, seed, out):
-    rc, stdout, stderr, run_dir, s = run_scenario(path, "--seed", str(seed), runs_dir=out)
+def one(path, seed, out, mqtt=False):
+    rc, stdout, stderr, run_dir, s = run_scenario(path, "--seed", str(seed), *(["--speed", "1"] if mqtt else []),
+                                                  runs_dir=out)
     err = stderr
     if run_dir and os.path.exists(os.path.join(run_dir, "stderr.txt")):
         err = open(os.path.join(run_dir, "stderr.txt")).read()
@@ -78,6 +97,15 @@ def one(path, seed, out):
     # an AVR robot's line (sim/avrsim): "R01: AVR atmega16 (...) ...; robot_step: worst N cycles (x ms), ..."
     r["step_cycles"] = {k: (int(c), float(ms)) for k, c, ms in
                         re.findall(r"^(R\d\d): AVR .*robot_step: worst (\d+) cycles \(([\d.]+) ms\)", err, re.M)}
+    r["chain"] = None
+    if mqtt and run_dir and s and s.get("mqtt"):   # the Wi-Fi chain: latency and messages per topic
+        lat = sorted(x * 1e3 for v in chain_log.latencies(os.path.join(run_dir, "bus.lcmlog"),
+                                                          [1, 2, 3]).values() for x in v)
+        t = s["mqtt"]["topics"]
+        r["chain"] = {"n": len(lat), "median_ms": lat[len(lat) // 2] if lat else None, "worst_ms": lat[-1] if lat else None,
+                      "up": sum(v["messages"] for k, v in t.items() if k.endswith(("/status", "/radio"))),
+                      "down": sum(v["messages"] for k, v in t.items() if k.endswith(("/task", "/pose_fix", "/peers"))),
+                      "bad": sum(v["bad"] for v in t.values())}
     why = re.search(r"drill: failed at .*", err)
     r["cause"] = None if r["ok"] else (why.group(0) if why else (s or {}).get("end_reason", "no summary (exit %d)" % rc))
     return r
@@ -127,39 +155,51 @@ def main():
     ap.add_argument("--planners", default="d1,multi")
     ap.add_argument("--out", default=None)
     ap.add_argument("--avr", action="store_true", help="every robot on its ATmega16A (Spark V) image in simavr")
+    ap.add_argument("--mqtt", action="store_true", help="over paper 003's Wi-Fi chain (paper003_drill_mqtt.yaml, wall clock)")
+    ap.add_argument("--no-oracle", action="store_true",
+                    help="leave out the labelled line on the oracle calibration (planner d1)")
     a = ap.parse_args()
     out = a.out or os.path.join(ROOT, "runs", "exp003-" + datetime.datetime.now().strftime("%Y%m%d-%H%M%S"))
     os.makedirs(out, exist_ok=True)
     seeds, missed, first = seeds_of(a.seeds), [], {}
     print("Drill (S003-1 mirrored): turn error N(0, 3 deg) per turn, camera noise sigma 3, 10 %% frames dropped; "
           "%d seeds%s; every number ours (paper 003 reports none)"
-          % (len(seeds), "; every robot on its ATmega16A image (Spark V) in simavr" if a.avr else ""))
-    for planner in a.planners.split(","):
-        path, res = variant(out, planner, a.avr), []
-        print("\nplanner %s:" % planner)
+          % (len(seeds), "; over the Wi-Fi chain (MQTT, relays, simavr), wall clock" if a.mqtt else
+             "; every robot on its ATmega16A image (Spark V) in simavr" if a.avr else ""))
+    runs = [(p, p, False) for p in a.planners.split(",")] + ([] if a.no_oracle else [("d1-oracle", "d1", True)])
+    for label, planner, oracle in runs:
+        path, res = variant(out, planner, a.avr, oracle, a.mqtt), []
+        print("\nplanner %s%s:" % (planner, ", ORACLE calibration (the renderer's own intrinsics; for comparison, "
+                                               "not a result)" if oracle else ", self-calibrated camera"))
         for seed in seeds:
-            r = one(path, seed, out)
+            r = one(path, seed, out, a.mqtt)
             res.append(r)
-            if r["ok"] and planner not in first:
-                first[planner] = r["run_dir"]
+            if r["ok"] and label not in first and not oracle:
+                first[label] = r["run_dir"]
             print("  seed %2d: %s  commands %s (trims %s)  makespan %s s  cell conflicts %s  contacts rr/wall %s/%s  object end %s%s"
                   % (seed, "ok    " if r["ok"] else "FAILED", r["commands"], r["trims"], r["makespan_s"], r["cell_conflicts"],
                      r["contacts"][0], r["contacts"][1],
                      "(%.0f, %.0f) mm" % tuple(r["object_end"][:2]) if r["object_end"] else "-",
                      "" if r["ok"] else "  cause: " + str(r["cause"])))
-            if a.avr:
+            if r["chain"]:
+                c = r["chain"]
+                print("           chain: command to motion median %s ms, worst %s ms (%d commands); %d frames up, %d down, "
+                      "%d bad" % (c["median_ms"] and "%.1f" % c["median_ms"], c["worst_ms"] and "%.1f" % c["worst_ms"],
+                                  c["n"], c["up"], c["down"], c["bad"]))
+            if a.avr or a.mqtt:
                 print("           robot_step worst: %s" % (", ".join("%s %d cycles (%.2f ms)" % (k, c, ms) for k, (c, ms)
                                                                   in sorted(r["step_cycles"].items())) or "none reported"))
                 if len(r["step_cycles"]) != 3:
                     r["ok"], r["cause"] = False, "%d of 3 AVR robots reported robot_step" % len(r["step_cycles"])
         ok = [r for r in res if r["ok"]]
-        print("drill: %d/%d seeds, object in the corner (planner %s)" % (len(ok), len(res), planner))
+        print("drill: %d/%d seeds, object in the corner (planner %s, %s)"
+              % (len(ok), len(res), planner, "ORACLE calibration" if oracle else "self-calibrated camera"))
         print("  commands %.1f (heading trims %.1f), makespan %.2f s (mean of the seeds that succeeded; max %.2f s), cell conflicts %d in all, "
               "robot-robot contacts %d" % (mean([r["commands"] for r in ok]), mean([r["trims"] for r in ok]), mean([r["makespan_s"] for r in ok]),
                                           max([r["makespan_s"] for r in ok] or [float("nan")]),
                                           sum(r["cell_conflicts"] or 0 for r in res),
                                           sum(r["contacts"][0] or 0 for r in res)))
-        if a.avr:
+        if a.avr or a.mqtt:
             worst = {}
             for r in res:
                 for k, (c, ms) in r["step_cycles"].items():
@@ -172,8 +212,8 @@ def main():
                   % (", ".join("%s %d/%d" % (k, v[0], v[1]) for k, v in sorted(mv.items())), pl.get("d1"), pl.get("multi")))
         for r in res:
             if not r["ok"]:
-                missed.append("planner %s seed %d: %s" % (planner, r["seed"], r["cause"]))
-        with open(os.path.join(out, "results_%s.json" % planner), "w") as f:
+                missed.append("planner %s seed %d: %s" % (label, r["seed"], r["cause"]))
+        with open(os.path.join(out, "results_%s.json" % label), "w") as f:
             json.dump(res, f, indent=1)
     print("\nD1 against BFS on 1000 random grids: make bench-planner (docs/paper003.md)")
     figures = []

@@ -924,7 +924,9 @@ def test_forged_status():
     runs = os.path.join(RUNS, "forged")
     os.makedirs(runs, exist_ok=True)
     before = set(os.listdir(runs))
-    p = subprocess.Popen(RUN + [DEFAULT, "--speed", "8", "--quiet", "--no-plots", "--runs-dir", runs],
+    # speed 3: the run (43 s simulated, ~14 s wall) outlives the forger (a Python start and ~1 s of
+    # sending) even on a loaded machine; at speed 8 (5 s) a CI run ended with 199 forgeries unsent.
+    p = subprocess.Popen(RUN + [DEFAULT, "--speed", "3", "--quiet", "--no-plots", "--runs-dir", runs],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     url, t0 = None, time.monotonic()
     while url is None and time.monotonic() - t0 < 10:
@@ -941,6 +943,8 @@ def test_forged_status():
                         run_id],
                        capture_output=True, text=True, timeout=60)
     check(q.returncode == 0, "forger sent %s messages %s" % (q.stdout.strip(), q.stderr.strip()[-200:]))
+    check(p.poll() is None, "the run was still going when the forger had sent its last message "
+          "(else the counts below cannot hold)")
     out, err = p.communicate(timeout=120)
     check(p.returncode == 0, "run with forged statuses exits 0 (got %d) %s" % (p.returncode, err.strip()[-300:]))
     # (the field checks behind the signature: fuzz_cc and the unit tests; an outsider's message never gets there)

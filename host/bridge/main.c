@@ -50,6 +50,7 @@
 #include "bus_auth.h"
 #include "bus_filter.h"
 #include "channel.h"
+#include "cli.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
 #include "radio_channel.h"
 #include "serial_line.h"
@@ -221,9 +222,7 @@ static int open_udp(int port, const char *bind_addr)
 
 static int bad_usage(const char *what)
 {
-    fprintf(stderr, "serial-bridge: %s\n%.*s", what, (int)(strchr(USAGE, '\n') - USAGE + 1), USAGE);
-    fprintf(stderr, "(serial-bridge --help for more)\n");
-    return 2;
+    return cli_refuse("serial-bridge", USAGE, what);
 }
 
 /* "ID=ADDR[:PORT]" into B.r[ID]; 0, or -1 */
@@ -242,44 +241,30 @@ static int allow_robot(const char *v)
     return 0;
 }
 
+static int n_allowed;
+
+static int allow_one(const char *v)
+{
+    return allow_robot(v) ? -1 : (n_allowed++, 0);
+}
+
 int main(int argc, char **argv)
 {
     const char *device = NULL, *url = getenv("LCM_DEFAULT_URL"), *bind_addr = "127.0.0.1";
-    int port = 0, n_allowed = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(USAGE, stdout);
-            return 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            B.quiet = 1;
-        } else if (!v) {
-            return bad_usage("an option without its value, or an unknown option");
-        } else if (strcmp(a, "--device") == 0) {
-            device = v, i++;
-        } else if (strcmp(a, "--baud") == 0) {
-            B.baud = atoi(v), i++;
-        } else if (strcmp(a, "--id") == 0) {
-            B.id = atoi(v), i++;
-        } else if (strcmp(a, "--udp") == 0) {
-            port = atoi(v), i++;
-        } else if (strcmp(a, "--lcm") == 0) {
-            url = v, i++;
-        } else if (strcmp(a, "--bind") == 0) {
-            bind_addr = v, i++;
-        } else if (strcmp(a, "--robot") == 0) {
-            if (allow_robot(v))
-                return bad_usage("--robot: ID=ADDR or ID=ADDR:PORT, ID 1..255, ADDR an IPv4 address");
-            n_allowed++, i++;
-        } else {
-            return bad_usage("unknown option");
-        }
-    }
+    int port = 0;
+    const cli_opt_t opts[] = {
+        { .name = "--quiet", .flag = &B.quiet }, { .name = "--device", .str = &device },
+        { .name = "--baud", .num = &B.baud, .lo = 1, .hi = 4000000 }, { .name = "--id", .num = &B.id, .lo = 1, .hi = MAX_ID },
+        { .name = "--udp", .num = &port, .lo = 1, .hi = 65535 }, { .name = "--lcm", .str = &url },
+        { .name = "--bind", .str = &bind_addr },
+        { .name = "--robot", .each = allow_one, .why = "ID=ADDR or ID=ADDR:PORT, ID 1..255, ADDR an IPv4 address" },
+        { .name = NULL } };
+    int parsed = cli_options(argc, argv, "serial-bridge", USAGE, opts);
+    if (parsed >= 0)
+        return parsed;
     B.udp = port != 0;
     if (B.udp == (device != NULL))
         return bad_usage("give --device PATH --baud B --id N, or --udp PORT");
-    if (B.udp && (port < 1 || port > 65535))
-        return bad_usage("--udp: a port 1..65535");
     if (!B.udp && (!serial_line_baud_ok(B.baud) || B.id < 1 || B.id > MAX_ID))
         return bad_usage("--baud one of 9600 19200 38400 57600 115200, --id 1..255");
     if (B.udp && n_allowed == 0)

@@ -44,6 +44,7 @@
 #include "bus.h"
 #include "bus_filter.h"
 #include "channel.h"
+#include "cli.h"
 #include "frame_check.h"
 #include "hal.h"   /* hal_channel_t: the frame channel numbers */
 #include "mqtt_link.h"
@@ -231,9 +232,7 @@ static void write_counts(const char *path)
 
 static int bad_usage(const char *what)
 {
-    fprintf(stderr, "mqtt-bridge: %s\n%.*s(mqtt-bridge --help for more)\n", what,
-            (int)(strchr(USAGE, '\n') - USAGE + 1), USAGE);
-    return 2;
+    return cli_refuse("mqtt-bridge", USAGE, what);
 }
 
 int main(int argc, char **argv)
@@ -241,35 +240,17 @@ int main(int argc, char **argv)
     const char *root = NULL, *ids = NULL, *counts = NULL;
     const char *url = getenv("LCM_DEFAULT_URL");
     mqtt_opts_t mo = MQTT_OPTS_DEFAULT;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(USAGE, stdout);
-            return 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            B.quiet = 1;
-        } else if (!v) {
-            return bad_usage("an option without its value, or an unknown option");
-        } else if (mqtt_opt(&mo, a, v)) {
-            i++;
-        } else if (strcmp(a, "--ids") == 0) {
-            ids = v, i++;
-        } else if (strcmp(a, "--root") == 0) {
-            root = v, i++;
-        } else if (strcmp(a, "--counts") == 0) {
-            counts = v, i++;
-        } else if (strcmp(a, "--lcm") == 0) {
-            url = v, i++;
-        } else {
-            return bad_usage("unknown option");
-        }
-    }
+    const cli_opt_t opts[] = {
+        { .name = "--quiet", .flag = &B.quiet }, MQTT_OPT_ROWS(&mo), { .name = "--ids", .str = &ids },
+        { .name = "--root", .str = &root }, { .name = "--counts", .str = &counts }, { .name = "--lcm", .str = &url },
+        { .name = NULL } };
+    int parsed = cli_options(argc, argv, "mqtt-bridge", USAGE, opts);
+    if (parsed >= 0)
+        return parsed;
     if (!ids || !root || !mo.cred)
         return bad_usage("--ids, --root and --cred are required");
     if (strlen(root) == 0 || strlen(root) > 48 || strpbrk(root, "+#"))
         return bad_usage("--root: 1..48 characters, no MQTT wildcards");
-    if (mo.port < 1 || mo.port > 65535)
-        return bad_usage("--port 1..65535");
     for (const char *p = ids; *p;) {
         char *end;
         long n = strtol(p, &end, 10);

@@ -14,19 +14,6 @@ double mqtt_wall_s(void)
     return t.tv_sec + t.tv_nsec * 1e-9;
 }
 
-int mqtt_opt(mqtt_opts_t *o, const char *a, const char *v)
-{
-    if (strcmp(a, "--cred") == 0)
-        o->cred = v;
-    else if (strcmp(a, "--host") == 0)
-        o->host = v;
-    else if (strcmp(a, "--port") == 0)
-        o->port = atoi(v);
-    else
-        return 0;
-    return 1;
-}
-
 static int read_cred(const char *path, char *user, char *pass, size_t cap)
 {
     FILE *f = fopen(path, "r");

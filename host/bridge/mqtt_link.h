@@ -19,8 +19,10 @@ typedef struct {
     "  --host H        the broker (default 127.0.0.1)\n"                          \
     "  --port P        its port (default 1883)\n"
 
-/* Option a with value v if it is one of these: 1 taken, 0 not ours. */
-int mqtt_opt(mqtt_opts_t *o, const char *a, const char *v);
+/* The three options as rows of a cli_opt_t table (common/cli.h). */
+#define MQTT_OPT_ROWS(o)                                                  \
+    { .name = "--cred", .str = &(o)->cred }, { .name = "--host", .str = &(o)->host }, \
+    { .name = "--port", .num = &(o)->port, .lo = 1, .hi = 65535 }
 
 typedef struct {
     struct mosquitto *m;

@@ -25,6 +25,7 @@
 #include <unistd.h>
 
 #include "channel.h"
+#include "cli.h"
 #include "mqtt_link.h"
 #include "relay.h"
 #include "serial_line.h"
@@ -109,8 +110,7 @@ static void on_message(struct mosquitto *m, void *u, const struct mosquitto_mess
 
 static int bad_usage(const char *what)
 {
-    fprintf(stderr, "relay: %s\n%.*s(relay --help for more)\n", what, (int)(strchr(USAGE, '\n') - USAGE + 1), USAGE);
-    return 2;
+    return cli_refuse("relay", USAGE, what);
 }
 
 int main(int argc, char **argv)
@@ -118,33 +118,15 @@ int main(int argc, char **argv)
     const char *device = NULL, *root = NULL, *line = NULL;
     mqtt_opts_t mo = MQTT_OPTS_DEFAULT;
     int id = 0, quiet = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(USAGE, stdout);
-            return 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            quiet = 1;
-        } else if (!v) {
-            return bad_usage("an option without its value, or an unknown option");
-        } else if (mqtt_opt(&mo, a, v)) {
-            i++;
-        } else if (strcmp(a, "--id") == 0) {
-            id = atoi(v), i++;
-        } else if (strcmp(a, "--device") == 0) {
-            device = v, i++;
-        } else if (strcmp(a, "--root") == 0) {
-            root = v, i++;
-        } else if (strcmp(a, "--motor-line") == 0) {
-            line = v, i++;
-        } else {
-            return bad_usage("unknown option");
-        }
-    }
-    if (!device || !root || !mo.cred)
+    const cli_opt_t opts[] = {
+        { .name = "--quiet", .flag = &quiet }, MQTT_OPT_ROWS(&mo), { .name = "--id", .num = &id, .lo = 1, .hi = 99 },
+        { .name = "--device", .str = &device }, { .name = "--root", .str = &root },
+        { .name = "--motor-line", .str = &line }, { .name = NULL } };
+    int parsed = cli_options(argc, argv, "relay", USAGE, opts);
+    if (parsed >= 0)
+        return parsed;
+    if (!id || !device || !root || !mo.cred)
         return bad_usage("--id, --device, --root and --cred are required");
-    if (id < 1 || id > 99 || mo.port < 1 || mo.port > 65535)
-        return bad_usage("--id 1..99, --port 1..65535");
     snprintf(H.name, sizeof H.name, "relay ");
     channel_robot(H.name + 6, sizeof H.name - 6, "", id);   /* its login: Rnn */
     H.line = -1;

@@ -407,6 +407,10 @@ def test_mqtt_bad_input():
          "--ids: robot numbers 1..99"),
         ([os.path.join(BIN, "mqtt-bridge"), "--ids", "1", "--root", "ftb/#", "--cred", "/dev/null"], 2,
          "no MQTT wildcards"),
+        ([os.path.join(BIN, "mqtt-bridge"), "--ids", "1", "--root", "ftb/x", "--cred", "/dev/null", "--port", "99999"],
+         2, "--port 1..65535: got '99999'"),
+        ([os.path.join(BIN, "relay"), "--id", "1", "--bogus", "x"], 2, "unknown option '--bogus'"),
+        ([os.path.join(BIN, "relay"), "--id", "1", "--port"], 2, "--port: its value is missing"),
         ([sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), scn("mqtt_square"), "--speed", "max"], 2,
          "robots on link: mqtt run on the wall clock"),
     ]

@@ -283,6 +283,9 @@ def test_avr_tools_bad_input():
          "--device /dev/nonexistent-tty: No such file or directory"),
         ([bridge, "--device", "/dev/null", "--baud", "12345", "--id", "1"], 2, "--baud one of 9600 19200 38400 57600 115200"),
         ([bridge, "--udp", "9000", "--device", "/dev/null"], 2, "give --device PATH --baud B --id N, or --udp PORT"),
+        ([bridge, "--udp", "0", "--robot", "1=127.0.0.1"], 2, "--udp 1..65535: got '0'"),
+        ([bridge, "--udp", "9000", "--robot", "1=not-an-address"], 2,
+         "--robot: ID=ADDR or ID=ADDR:PORT, ID 1..255, ADDR an IPv4 address"),
         ([sys.executable, os.path.join(ROOT, "tools", "launch", "stk500_target.py"), scn("avr_square"), "1e950f"], 2,
          "avr_square.yaml:1: not an Intel hex record"),
     ]

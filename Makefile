@@ -170,7 +170,7 @@ sim: build $(VENV)/.ok ## run SCENARIO (default scenarios/default.yaml) with SPE
 	@python3 tools/launch/run.py $(SCENARIO) $(if $(BATCH),--in-process,--speed $(SPEED)) \
 	    $(if $(DURATION),--duration $(DURATION)) $(if $(SEED),--seed $(SEED)) $(if $(VIEW),--view)
 
-unit: $(DEPS_STAMP) $(UNIT_BINS) channels-doc-check ## build and run the CMocka unit tests (and the channel doc's check)
+unit: $(DEPS_STAMP) $(UNIT_BINS) channels-doc-check proto-include-check ## build and run the CMocka unit tests (and the channel doc's and proto/'s include checks)
 	@set -e; for t in $(UNIT_BINS); do echo "== $$t"; $$t; done
 
 # docs/channels.md: the channel and message table, generated from lcmtypes/
@@ -185,6 +185,16 @@ channels-doc-check: $(LCM_STAMP) ## fail when docs/channels.md is stale or lists
 	@! python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --check-doc $(BUILD)/proto/stale.md 2>/dev/null
 	@! python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --check-doc docs/channels.md \
 	     --root $(BUILD)/proto 2>/dev/null
+
+# proto/ is below the firmware and the hosts: none of its files includes a
+# header from above it (proto/include_check.py)
+.PHONY: proto-include-check
+proto-include-check: ## fail when a file of proto/ includes a header of firmware/, host/, common/ or sim/
+	@python3 proto/include_check.py proto
+	@# the check itself: a copy of proto/ that includes robot.h must fail
+	@rm -rf $(BUILD)/proto-include && mkdir -p $(BUILD)/proto-include && cp proto/*.c proto/*.h $(BUILD)/proto-include/
+	@echo '#include "robot.h"' >> $(BUILD)/proto-include/radio_table.h
+	@! python3 proto/include_check.py $(BUILD)/proto-include 2>/dev/null
 
 # Python tools: the PyPI packages of tools/requirements.txt in build/venv.
 $(VENV)/.ok: tools/requirements.txt

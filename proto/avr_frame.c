@@ -1,6 +1,6 @@
 /* avr_frame: serial radio framing, parser side (see avr_frame.h). */
 #include "avr_frame.h"
-#include "err.h"
+#include "err_codes.h"
 
 /* parser states in frame order: the summed bytes (channel, length,
  * payload) are the states after ST_SYNC and before ST_C1 */

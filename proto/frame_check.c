@@ -1,7 +1,7 @@
 /* frame_check: see frame_check.h. */
 #include "frame_check.h"
 
-#include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "radio_table.h"   /* hal_channel_t: the frame channel numbers */
 #include "msg_formation_cmd.h"
 #include "msg_pose_fix.h"
 #include "msg_radio_msg.h"

@@ -13,11 +13,11 @@
  * robot only sends.
  *
  * What reads the table: proto/msggen.py (msg_radio.h: RADIO_LEN_<NAME>,
- * RADIO_HASH_HI/LO_<NAME>; docs/channels.md), hal.h (hal_channel_t:
- * HAL_CH_<NAME>, also the channel byte of an AVR serial frame),
+ * RADIO_HASH_HI/LO_<NAME>; docs/channels.md), hal_channel_t below (the
+ * HAL's channels, hal.h, and the channel byte of an AVR serial frame),
  * robot_loop.c (receive loop), hal_host.c (subscriptions, publishing,
- * checks), avr_frame.h (largest frame taken), the bridge and avrsim
- * (channels), the fuzz target fuzz_radio.c (one channel per row).
+ * checks), avr_frame.h (largest frame taken), frame_check.c, the bridges
+ * and avrsim (channels), the fuzz target fuzz_radio.c (one channel per row).
  * Adding a message: its lcmtypes/<type>.lcm (with its field checks as
  * annotations), a row here, its handler in robot_loop.c (docs/channels.md,
  * "Adding a radio message").
@@ -34,14 +34,16 @@
  *                  the prefix alone (FORMATION_CMD)
  *
  * A controller mode's own message is a row only where the image holds the
- * mode (mode_table.h's MODE_IF_<name>): FORMATION (paper 000's formation
- * decisions) with the formation mode.
+ * mode: FORMATION (paper 000's formation decisions) with the formation mode
+ * (RADIO_IF_FORMATION of radio_build.h, from the build's mode list). The
+ * per-step counts the build chooses come from radio_build.h too: proto/ is
+ * below the firmware and includes nothing of it.
  */
 #ifndef RADIO_TABLE_H
 #define RADIO_TABLE_H
 
 #include "msg_radio.h"   /* generated from this table and lcmtypes/: MSG_<TYPE>_SIZE, fingerprints, codecs */
-#include "robot.h"
+#include "radio_build.h" /* ROBOT_RADIO_RX_MAX, RADIO_IF_FORMATION: the build's */
 
 enum { RADIO_FROM_CC = 0, RADIO_TO_CC = 1, RADIO_PEER = 2, RADIO_FROM_CC_ALL = 3 };
 
@@ -50,7 +52,18 @@ enum { RADIO_FROM_CC = 0, RADIO_TO_CC = 1, RADIO_PEER = 2, RADIO_FROM_CC_ALL = 3
     X(STATUS,   "STATUS_",   robot_status_t, RADIO_TO_CC,   MSG_ROBOT_STATUS_SIZE, 0,   0)           \
     X(POSE_FIX, "POSE_FIX_", pose_fix_t,     RADIO_FROM_CC, MSG_POSE_FIX_SIZE,     255, rx_pose_fix) \
     X(PEER,     "RADIO_",    radio_msg_t,    RADIO_PEER,    MSG_RADIO_MSG_SIZE,    ROBOT_RADIO_RX_MAX, rx_peer) \
-    MODE_IF_formation(X(FORMATION, "FORMATION_CMD", formation_cmd_t, RADIO_FROM_CC_ALL, MSG_FORMATION_CMD_SIZE, 4, rx_formation))
+    RADIO_IF_FORMATION(X(FORMATION, "FORMATION_CMD", formation_cmd_t, RADIO_FROM_CC_ALL, MSG_FORMATION_CMD_SIZE, 4, rx_formation))
+
+/* Radio channels a robot uses, one per row in its order (HAL_CH_TASK,
+ * HAL_CH_STATUS, HAL_CH_POSE_FIX, HAL_CH_PEER, HAL_CH_FORMATION): the HAL
+ * (hal.h) maps them to LCM channel names (TASK_Rnn, ...) or, on a serial
+ * radio, uses the value as the frame's channel byte. */
+typedef enum {
+#define HAL_X_CHANNEL(name, prefix, type, dir, len, per_step, handler) HAL_CH_##name,
+    RADIO_TABLE(HAL_X_CHANNEL)
+#undef HAL_X_CHANNEL
+    HAL_CH_COUNT
+} hal_channel_t;
 
 /* Encoded length of the longest kind a robot takes [bytes] */
 typedef union {

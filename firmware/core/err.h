@@ -1,15 +1,10 @@
 /* Error codes shared by every firmware module (Zephyr style: 0 = fine,
- * negative = one of these). Also reported in robot_status_t.last_error. */
+ * negative = one of these). Also reported in robot_status_t.last_error.
+ * Their list is proto/err_codes.h, below the firmware, which the protocol
+ * code (proto/avr_frame.c) reports too. */
 #ifndef ERR_H
 #define ERR_H
 
-#define ERR_OK          0
-#define ERR_INVAL      -1   /* an argument or configuration value is out of range */
-#define ERR_FULL       -2   /* a fixed-capacity queue or table is full */
-#define ERR_SEQ        -3   /* a task arrived out of order (not the expected seq) */
-#define ERR_KIND       -4   /* unknown task kind */
-#define ERR_RANGE      -5   /* a task argument is outside what the robot can do */
-#define ERR_DECODE     -6   /* a radio message could not be decoded */
-#define ERR_NOPATH    -10   /* a planner found no way (host/planner) */
+#include "err_codes.h"
 
 #endif

@@ -123,12 +123,12 @@ typedef struct robot_cfg_s {
     MODE_TABLE_CFG_DEFAULTS                                                           \
 }
 
-/* Radio receptions one step takes; more wait in the HAL for the next step.
- * 64: every peer's broadcast of one tick in the largest scenario. Stack:
- * 22 B each (robot_input_t). The AVR build sets 1 (mk/avr.mk). */
-#ifndef ROBOT_RADIO_RX_MAX
-#define ROBOT_RADIO_RX_MAX 64
-#endif
+/* Radio receptions one step takes (ROBOT_RADIO_RX_MAX); more wait in the
+ * HAL for the next step. The radio table's per step of its PEER row, so its
+ * default is proto's (radio_build.h: 64, every peer's broadcast of one tick
+ * in the largest scenario); the AVR build sets 1 (mk/avr.mk). Stack: 22 B
+ * each (robot_input_t). */
+#include "radio_build.h"
 
 typedef struct {
     uint32_t now_ms;             /* robot clock [ms]; wraps after 49 days */

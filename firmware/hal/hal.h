@@ -16,16 +16,10 @@
 #include "radio_table.h"
 #include "robot.h"
 
-/* Radio channels a robot uses, one per row of radio_table.h in its order
- * (HAL_CH_TASK, HAL_CH_STATUS, HAL_CH_POSE_FIX, HAL_CH_PEER); the port maps
- * them to LCM channel names (TASK_Rnn, ...) or, on a serial radio, uses the
- * value as the frame's channel byte. */
-typedef enum {
-#define HAL_X_CHANNEL(name, prefix, type, dir, len, per_step, handler) HAL_CH_##name,
-    RADIO_TABLE(HAL_X_CHANNEL)
-#undef HAL_X_CHANNEL
-    HAL_CH_COUNT
-} hal_channel_t;
+/* Radio channels a robot uses: hal_channel_t (HAL_CH_TASK, ...), one per
+ * row of radio_table.h, which defines it (proto/, below the firmware); the
+ * port maps them to LCM channel names (TASK_Rnn, ...) or, on a serial
+ * radio, uses the value as the frame's channel byte. */
 
 int      hal_init(void);                 /* 0 or negative ERR_* */
 uint8_t  hal_robot_id(void);             /* robot number nn */

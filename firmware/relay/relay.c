@@ -3,10 +3,10 @@
 
 #include "err.h"
 #include "frame_check.h"
-#include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "radio_table.h"   /* hal_channel_t: the frame channel numbers */
 
 static const char *const DOWN[RELAY_DOWN_COUNT] = { "task", "pose_fix", "peers", "formation" };
-#if ROBOT_COORD
+#if RADIO_FORMATION   /* the table has the row (was ROBOT_COORD, which no build defines since the modes) */
 #define FORMATION_CH HAL_CH_FORMATION
 #else
 #define FORMATION_CH HAL_CH_COUNT   /* no such row: refused by frame_check */

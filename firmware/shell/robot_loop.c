@@ -139,8 +139,10 @@ static int rx_peer(robot_loop_t *lp, robot_input_t *in, uint8_t *buf)
 /* A formation command. This robot's slot is the i with robot_id[i] == its
  * id. Refused if the formation kind, the slot count, the target or an id is
  * bad (msg_formation_cmd_check()), or the shape or net (the formation mode,
- * mode_formation.h). Its row is the formation mode's (radio_table.h,
- * MODE_IF_formation): an image without the mode has no use for it. */
+ * mode_formation.h). Its row is the formation mode's (radio_table.h's
+ * RADIO_IF_FORMATION, where mode_table.h's MODE_IF_formation holds the
+ * mode): an image without the mode has no use for it. */
+typedef char formation_row_where_the_mode_is[(0 MODE_IF_formation(+1)) == RADIO_FORMATION ? 1 : -1];
 typedef char formation_kinds_are_the_commands[FORMATION_LINE == MSG_FORMATION_CMD_LINE &&
                                               FORMATION_CUSTOM == MSG_FORMATION_CMD_CUSTOM &&
                                               MSG_FORMATION_CMD_N_SLOTS_MAX == FORMATION_MAX_SLOTS ? 1 : -1];

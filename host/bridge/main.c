@@ -51,7 +51,7 @@
 #include "bus_filter.h"
 #include "channel.h"
 #include "cli.h"
-#include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "radio_table.h"   /* hal_channel_t: the frame channel numbers */
 #include "radio_channel.h"
 #include "serial_line.h"
 

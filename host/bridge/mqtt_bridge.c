@@ -46,7 +46,7 @@
 #include "channel.h"
 #include "cli.h"
 #include "frame_check.h"
-#include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "radio_table.h"   /* hal_channel_t: the frame channel numbers */
 #include "mqtt_link.h"
 #include "radio_channel.h"
 

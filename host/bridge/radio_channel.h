@@ -9,7 +9,7 @@
 
 #include <stddef.h>
 
-#include "hal.h"   /* hal_channel_t: the rows of radio_table.h */
+#include "radio_table.h"   /* hal_channel_t: its rows */
 
 /* The robot id (1..999) of a channel "<prefix>Rnn" of a row, 0 for the
  * channel of a row of every robot; -1 for any other channel. *ch: the row. */

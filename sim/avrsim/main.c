@@ -70,7 +70,7 @@
 #include "ftb_sim_ack_t.h"
 #include "ftb_sim_tick_t.h"
 #include "participant.h"
-#include "hal.h"   /* hal_channel_t: the frame channel numbers */
+#include "radio_table.h"   /* hal_channel_t: the frame channel numbers */
 
 #define LEAD_US 2000          /* the AVR's slice ends this long before the next tick */
 #define RX_QUEUE_B 8192       /* UART bytes waiting to go to the AVR */

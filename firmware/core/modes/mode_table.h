@@ -22,8 +22,10 @@
  *   MODE_TABLE_CFG_DEFAULTS  the modes' defaults in ROBOT_CFG_DEFAULTS (the
  *                       first mode of the list runs)
  *   MODE_IF_<name>(...) its arguments if the image holds mode <name>, else
- *                       nothing: radio_table.h's rows of a mode's own
- *                       messages (FORMATION_CMD)
+ *                       nothing (radio_table.h, in proto/ below the
+ *                       firmware, reads the same build switches for its
+ *                       FORMATION_CMD row: RADIO_IF_FORMATION of
+ *                       proto/radio_build.h; robot_loop.c checks they agree)
  * An image without modes has none of this: its cfg and state are empty
  * (size 0) and the dispatch in robot.c compiles to nothing.
  */

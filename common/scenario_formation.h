@@ -23,6 +23,8 @@
  *     guard: false               # ours: replan when a robot comes inside d_safe (coord.h)
  *     track: false               # ours: the tracking law every tick (coord.h), d_safe from the footprint
  *     trail: false               # ours, with track: slots behind the target on its path (coord.h)
+ *     footprint_d_safe: false    # ours: the safe distances from the footprint (as track has them) with the
+ *                                # paper's laws too: between robots 2 r + 60 mm, to obstacles r + 70 mm
  *
  * The section needs a radio section (the followers hear the target and
  * each other on it). The walls of the column switch are the obstacles of
@@ -51,7 +53,7 @@ typedef struct {
     double wedge_below_y_mm;
     int cycle_ms;
     double v_max_mm_s;
-    int self_assessment, repulsion, predict, guard, track, trail;
+    int self_assessment, repulsion, predict, guard, track, trail, footprint_d_safe;
 } scn_formation_t;
 
 struct scenario;

@@ -82,7 +82,8 @@ int scenario_load_formation(yc_t *L, const yaml_node_t *root, scenario_t *s)
 {
     static const char *const keys[] = { "target", "followers", "start", "offsets_mm", "spacing_mm",
                                         "column_spacing_mm", "switch", "cycle_ms", "v_max_mm_s",
-                                        "self_assessment", "repulsion", "predict", "guard", "track", "trail", NULL };
+                                        "self_assessment", "repulsion", "predict", "guard", "track", "trail",
+                                        "footprint_d_safe", NULL };
     static const char *const switch_keys[] = { "by", "column_within_mm", "wedge_below_y_mm", NULL };
     scn_formation_t *f = &s->formation;
     yaml_node_t *n, *followers, *start, *offsets, *sw;
@@ -108,7 +109,8 @@ int scenario_load_formation(yc_t *L, const yaml_node_t *root, scenario_t *s)
         yc_get_bool(L, n, "formation", "predict", 0, &f->predict) ||
         yc_get_bool(L, n, "formation", "guard", 0, &f->guard) ||
         yc_get_bool(L, n, "formation", "track", 0, &f->track) ||
-        yc_get_bool(L, n, "formation", "trail", 0, &f->trail))
+        yc_get_bool(L, n, "formation", "trail", 0, &f->trail) ||
+        yc_get_bool(L, n, "formation", "footprint_d_safe", 0, &f->footprint_d_safe))
         return -1;
     f->target_id = (int)target;
     f->cycle_ms = (int)cycle;

@@ -200,7 +200,7 @@ static void robot_cfg_coord_from_scenario(coord_cfg_t *c, const scenario_t *s)
     c->guard = (uint8_t)f->guard;
     c->track = (uint8_t)f->track;
     c->trail = (uint8_t)f->trail;
-    if (f->track) {
+    if (f->track || f->footprint_d_safe) {
         /* ours: the safe distances sized to the footprint (a disc of radius
          * r touches another at 2 r): between robots 2 r + 60 mm, below the
          * column's spacing; to obstacles r + 70 mm, so the column fits the

@@ -47,6 +47,7 @@ static void test_good_section(void **state)
     assert_int_equal(scn.formation.self_assessment, 1);
     assert_int_equal(scn.formation.repulsion, 1);
     assert_int_equal(scn.formation.predict, 0);
+    assert_int_equal(scn.formation.footprint_d_safe, 0);
     assert_int_equal(scenario_formation_slot(&scn.formation, 2), 1);
     assert_int_equal(scenario_formation_slot(&scn.formation, 1), -1);
     /* GIVEN no section THEN disabled */
@@ -59,7 +60,9 @@ static void test_custom_and_ablations(void **state)
     (void)state;
     assert_int_equal(load(HEAD ROBOTS
         "formation: {target: 1, followers: [2, 3], start: custom, offsets_mm: [[-300, -250], [-300, 250]],\n"
-        "            self_assessment: false, repulsion: false, predict: true, cycle_ms: 500}\n"), 0);
+        "            self_assessment: false, repulsion: false, predict: true, cycle_ms: 500,\n"
+        "            footprint_d_safe: true}\n"), 0);
+    assert_int_equal(scn.formation.footprint_d_safe, 1);
     assert_int_equal(scn.formation.start, FORMATION_CUSTOM);
     assert_true(scn.formation.offset_mm[1][0] == -300.0 && scn.formation.offset_mm[1][1] == 250.0);
     assert_int_equal(scn.formation.self_assessment, 0);

@@ -22,14 +22,15 @@ the FORMATION_CMD decisions, the robots' statuses for the coordination
 events) and the validator's contacts and separation (summary.json), and
 prints the issue's lines; the run folder build/exp000/<time>/ holds every
 run, the figures (the paths like the paper's Fig. 8, the slot error over
-time, both for seed 1 of the paper's laws and of our best line), also
-copied into docs/img/. Exit 1 when the issue's bar is missed by every line
+time, both for seed 1 of the paper's laws and of our best line; into
+docs/img/ only with DOCS_IMG=1, make docs-img) and results.json (the table
+make report reads). Exit 1 when the issue's bar is missed by every line
 (each miss printed), 0 when a line holds it.
 The kin mode is the same with `physics: {engine: kinematic}` (1 ms steps)
 written into each run's scenario (tools/launch/run.py --kinematic): ideal unicycles (the wheels turn at
 their commanded speed at once), bodies as discs kept off each other, the
 walls and O1, the same firmware, radio medium, tags, disturbance and
-command center, the robots deciding the switches; build/exp000-kin/<time>/, figures docs/img/paper000_kin_*.png.
+command center, the robots deciding the switches; build/exp000-kin/<time>/ (figures paper000_kin_*.png there).
 """
 import argparse
 import concurrent.futures
@@ -184,6 +185,8 @@ def arena_rows(log, sample_ms=100, scenario=SCENARIO):
 # the arena's lines: (label, scenario edits); edits are formation keys to set, "rfid": None drops the tags
 ARENA_LINES = [("paper's laws", {}),
                ("paper's laws, switches decided by the command center (ours)", {"switch_by": "command_center"}),
+               ("paper's laws, d_safe from the footprint (ours, as our tracking lines have it)",
+                {"footprint_d_safe": "true"}),
                ("without tags", {"rfid": None}),
                ("without radio (no self-assessment)", {"self_assessment": "false"}),
                ("without potential field", {"repulsion": "false"}),
@@ -234,9 +237,10 @@ def run_arena(scenario, seed, runs_dir, in_process=True):
         v["min_separation_mm"], sw, s["truth_hash"], {rid: shares(chaser(rows[rid])) for rid in FOLLOWERS}
 
 
-def report_arena(label, per_seed, seeds, bound=False):
-    """The issue's lines for one variant: per robot at events (paper beside) and every cycle (ours); with
-    bound, also the chaser's shares at the same samples (ours, from the truth)."""
+def report_arena(label, per_seed, seeds, table=None):
+    """The issue's lines for one variant: per robot at events (paper beside) and every cycle (ours), the
+    chaser's shares at the same samples (the bound, ours, from the truth) and ours / bound; its rows into
+    table (results.py) if given."""
     print("%s  [%d seeds]" % (label, len(per_seed)))
     medians = {}
     for rid in FOLLOWERS:
@@ -252,11 +256,18 @@ def report_arena(label, per_seed, seeds, bound=False):
             else:
                 print("      every cycle: within 8 cm %5.1f %%, within 10 cm %5.1f %% (ours; worst %.1f %%)"
                       % (statistics.median(s8), statistics.median(s10), s8[worst]))
-        if bound:
-            b8 = [ps[6][rid]["event"][0] for ps in per_seed]
-            b10 = [ps[6][rid]["event"][1] for ps in per_seed]
-            print("      bound (ours, from the truth: a point at %.0f mm/s heading straight for the slot): within "
-                  "8 cm %5.1f %%, within 10 cm %5.1f %%" % (V_MAX_MM_S, statistics.median(b8), statistics.median(b10)))
+        b8 = statistics.median([ps[6][rid]["event"][0] for ps in per_seed])
+        b10 = statistics.median([ps[6][rid]["event"][1] for ps in per_seed])
+        ratio = "%.2f" % (medians[rid][0] / b8) if b8 > 0 else "-"
+        print("      bound (ours, from the truth: a point at %.0f mm/s heading straight for the slot): within "
+              "8 cm %5.1f %%, within 10 cm %5.1f %%; ours / bound (8 cm) %s" % (V_MAX_MM_S, b8, b10, ratio))
+        if table is not None:
+            m8, m10 = medians[rid]
+            table.row("%s: R%d within 8 / 10 cm [%%]" % (label, rid), "%.1f / %.1f" % PAPER[rid],
+                      "%.1f / %.1f" % (m8, m10), "median of %d seed(s); bound (ours) %.1f / %.1f; ours / bound %s"
+                      % (len(per_seed), b8, b10, ratio), "S000-1 reconstructed (assumed)",
+                      "met (>= the paper's)" if m8 >= PAPER[rid][0] and m10 >= PAPER[rid][1]
+                      else "missed (< the paper's)")
     rr, ro = sum(ps[1] for ps in per_seed), sum(ps[2] for ps in per_seed)
     sep = min(ps[3] for ps in per_seed)
     print("  collisions: %d (robot-robot %d, robot-obstacle %d; over all seeds, the validator)" % (rr + ro, rr, ro))
@@ -272,6 +283,15 @@ def report_arena(label, per_seed, seeds, bound=False):
                                       % (f, len(ts), min(ts), max(ts),
                                          ", ".join("%s x%d" % kv for kv in sorted(by[f].items())))
                                       for f, ts in sw.items()) or "none"))
+    if table is not None:
+        table.row("%s: contacts (robot-robot, robot-obstacle), min separation" % label, None,
+                  "%d, %d; %.1f mm" % (rr, ro, sep), "%d seed(s), the validator" % len(per_seed), "",
+                  "held (our bar: 0)" if not rr + ro else "missed (our bar: 0)")
+        table.row("%s: switches (who decided)" % label, "line -> column -> wedge, decided by the robots",
+                  "; ".join("%s in %d seeds at %.1f-%.1f s by %s" % (f, len(ts), min(ts), max(ts),
+                                                                   ", ".join("%s x%d" % kv for kv in sorted(by[f].items())))
+                            for f, ts in sw.items()) or "none",
+                  "", "thresholds 300 mm / y 1750 mm (assumed)")
     missed = ["%s: R%d within 8 cm %.1f %% < 99 %% (median seed)" % (label, rid, m[0])
               for rid, m in medians.items() if m[0] < 99.0]
     missed += ["%s: R%d within 10 cm %.1f %% < 100 %% (median seed)" % (label, rid, m[1])
@@ -299,6 +319,21 @@ def arena(a, kinematic=False):
              "lockstep LCM" if a.bus else "one process, the lockstep's order"))
     print("metric: TRUE position against the slot from the TRUE target pose and the formation in force, at each "
           "robot's coordination events from its first sample under 10 cm (and every cycle T = 1 s, ours)")
+    print("S000-1 as reconstructed (assumed): the target's path and speed, the triggers, T = 1 s, v_max = 125 mm/s, "
+          "d_safe = 250 mm; the paper gives the target's start and end, the followers' starts, the 0-0.5 disturbance "
+          "per step and the metric")
+    sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
+    import results
+    res = results.Results("000", "Cen & Zhou: distributed formation tracking with electronic tags (S000-1)")
+    res.note("S000-1 is our reconstruction (assumed): the target's path and speed, the switch thresholds, T = 1 s, "
+             "v_max = 125 mm/s and d_safe = 250 mm are ours; the paper gives the target's start and end, the "
+             "followers' starts, the 0-0.5 disturbance per step and the metric (distance to the desired position "
+             "from the formation's first forming, within 8 and 10 cm). The bound (ours) is a point that moves at "
+             "v_max straight for its slot, from the truth: no reading of a follower does better on these samples.")
+    table = res.table("S000-1: share of samples within 8 / 10 cm of the desired position, per follower",
+                      "%s; each robot's firmware, the switches decided by the robots unless the line says otherwise; "
+                      "at each robot's coordination events from its first sample under 10 cm"
+                      % ("the arena's kinematic engine" if kinematic else "ODE arena"))
     missed = []
     for i, (label, edits) in enumerate(ARENA_LINES):
         main_line = i in (0, len(ARENA_LINES) - 1)
@@ -308,16 +343,23 @@ def arena(a, kinematic=False):
             f.write(variant(text, edits))
         runs = os.path.join(out, "line%d" % i)
         with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            results = list(pool.map(lambda sd: run_arena(path, sd, runs, not a.bus), seeds))
-        per_seed = [({rid: shares(r[0][rid]) for rid in FOLLOWERS},) + r[1:] for r in results]
-        line_missed = report_arena(label, per_seed, seeds, bound=i == 0)
+            done = list(pool.map(lambda sd: run_arena(path, sd, runs, not a.bus), seeds))
+        per_seed = [({rid: shares(r[0][rid]) for rid in FOLLOWERS},) + r[1:] for r in done]
+        line_missed = report_arena(label, per_seed, seeds, table)
+        for sd, r in zip(seeds, done):
+            res.hash("%s, seed %d" % (label, sd), r[5])
         if main_line:
-            plot(results[0][0], results[0][4], out, "S000-1 %s, %s, seed %d: true paths"
+            plot(done[0][0], done[0][4], out, "S000-1 %s, %s, seed %d: true paths"
                  % ("kinematic" if kinematic else "arena", label, seeds[0]),
                  "paper000_" + ("kin_" if kinematic else "") + ("paper" if i == 0 else "ours"))
             missed = line_missed          # the bar: held by our best line, or missed
     figures = [(n, n) for n in ["paper000_%s%s_%s.png" % ("kin_" if kinematic else "", line, kind)
                                 for line in ("paper", "ours") for kind in ("paths", "error")]]
+    for name, _ in figures:
+        res.figure(name, "S000-1, seed 1, %s: %s" % ("the paper's laws" if "_paper_" in name else "our best line",
+                                                      "true paths like the paper's Fig. 8" if name.endswith("paths.png")
+                                                      else "slot error over time"))
+    res.write(out)
     return runlib.finish(out, missed, "000", figures)
 
 

@@ -7,8 +7,8 @@ beside the paper's and our check values; for S002-2 the step-1 duration and
 the two pair events; then for N robots from random seeded starts one line per
 case and variant (the paper's laws, and ours with the guard): formed, time to
 form, minimum separation, ending in `collisions: N`. With matplotlib, plots
-of the paths and the distances over time go to docs/img/paper002_*.png (and,
-with --arena, into the run folders).
+of the paths and the distances over time go to build/exp002-kin/paper002_*.png
+(docs/img only with DOCS_IMG=1, make docs-img; with --arena, into the run folders).
 
     tools/exp/exp_002.py [--seeds K] [--n 5,10,20,50] [--shape diamond|wedge] [--jobs J] [--no-plots]
     tools/exp/exp_002.py scenario --n N --seed S [--shape ...] [--paper-laws] [--tick-ms T] [--radio-ms R] --out FILE
@@ -39,8 +39,9 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench", "exp")]
 import log002  # noqa: E402
+import results  # noqa: E402
 import runlib  # noqa: E402
 
 SIM = os.path.join(ROOT, "build", "bin", "sim002")
@@ -243,8 +244,10 @@ def plot(case, csv_path, events, title, source="sim002", out=None, d_safe_cm=Non
     b.legend(fontsize=7, ncol=2)
     b.set_title("%s: distances" % title)
     fig.tight_layout()
-    os.makedirs(IMG, exist_ok=True)
-    out = out or os.path.join(IMG, "paper002_%s.png" % case)
+    if out is None:   # the kinematic mode's figures: build/exp002-kin/, the tracked docs/img only with DOCS_IMG=1
+        folder = IMG if os.environ.get("DOCS_IMG") == "1" else os.path.join(ROOT, "build", "exp002-kin")
+        os.makedirs(folder, exist_ok=True)
+        out = os.path.join(folder, "paper002_%s.png" % case)
     fig.savefig(out, dpi=80)
     plt.close(fig)
     print("  plot: %s" % os.path.relpath(out, ROOT))
@@ -308,14 +311,33 @@ def arena(a, ns):
     plots = [] if not a.no_plots else None     # the figures for docs/img
     missed = []
     scn = os.path.join(ROOT, "scenarios")
+    res = results.Results("002", "VHRT and 3PLL: collision-free initialisation of a formation")
+    res.note("Every robot runs robot002 in its own firmware on the radio, in the arena's kinematic engine with a 1 ms "
+             "tick, in one process. paper = the paper's figure; check values (in conditions) are our design notes' "
+             "reconstruction; ours = this run.")
     if not a.n_only:
-        paper_cases(a, out_dir, scn, plots, missed)
-    n_runs(a, ns, out_dir, missed)
+        paper_cases(a, out_dir, scn, plots, missed, res)
+    n_runs(a, ns, out_dir, missed, res)
+    for rel, name in plots or ():
+        res.figure(rel, name[:-4].replace("_", " "))
+    res.write(out_dir)
     return runlib.finish(out_dir, missed, "002", plots or ())
 
 
-def paper_cases(a, out_dir, scn, plots, missed):
-    """S002-1, S002-2 (both laws) and S002-1 on ODE robots, beside the paper's."""
+def hash_of(res, label, a):
+    """The run's truth hash into res (the report's list)."""
+    res.hash(label, a["truth_hash"])
+
+
+def near(ours, paper, tol):
+    """Verdict of a time against the paper's, within tol [s]."""
+    if ours is None:
+        return "missed (none)"
+    return "met (within %g s)" % tol if abs(ours - paper) <= tol else "missed (off by %.2f s)" % abs(ours - paper)
+
+
+def paper_cases(a, out_dir, scn, plots, missed, res):
+    """S002-1, S002-2 (both laws) and S002-1 on ODE robots, beside the paper's (tables into res)."""
     print("S002-1 wedge (paper 5.1) in the kinematic arena: every robot's firmware (robot002) on the radio, "
           "1 ms tick; times in s; paper = the paper's, check = our design notes' reconstruction, ours = the arena")
     w = arena_case(os.path.join(scn, "paper002_wedge.yaml"), out_dir, "arena_wedge", plots, "S002-1 wedge")
@@ -331,6 +353,21 @@ def paper_cases(a, out_dir, scn, plots, missed):
     for t, i, p, q in w["switches"]:
         print("  switch %s -> %s at %.3f s (robot %d); paper: A -> B at 9.46 s; check: A singular at 3.19 s" % (p, q, t, i))
     print("  " + result_line(w))
+    t1 = res.table("S002-1 wedge (paper 5.1): robot 3's potential collisions and the head-point switch",
+                   "scenarios/paper002_wedge.yaml: the paper's starts and gains; point C = (r 6, l 9) and s_min 0.2 "
+                   "(assumed); kinematic arena, 1 ms tick")
+    for i in range(len(PAPER_51)):
+        t1.row("potential collision %d [s]" % (i + 1), PAPER_51[i], round(ev[i], 3) if i < len(ev) else None,
+               "check %s s" % (CHECK_51[i] if i < len(CHECK_51) else "-"), "", near(ev[i] if i < len(ev) else None,
+                                                                                    PAPER_51[i], 0.2))
+    t1.row("head-point switch", "A -> B at 9.46 s",
+           "; ".join("%s -> %s at %.3f s" % (p, q, t) for t, _, p, q in w["switches"]) or "none",
+           "", "point C (assumed) and our reindexing (sorted by distance to the slot; the paper: by start position)",
+           "missed (not A -> B at 9.46 s)" if not any(p == "A" and q == "B" and abs(t - 9.46) <= 0.2
+                                                     for t, _, p, q in w["switches"]) else "met")
+    t1.row("formed, contacts, min separation", "formed without collision", result_line(w), "", "",
+           "held" if not (w["contacts"] or w["formed_s"] is None or w["min_sep_mm"] < w["d_safe_mm"] - 5) else "missed")
+    hash_of(res, "S002-1 wedge", w)
     if w["contacts"] or w["formed_s"] is None or w["min_sep_mm"] < w["d_safe_mm"] - 5:
         missed.append("S002-1: formed, 0 contacts, min separation >= d_safe - 5 mm")
 
@@ -347,6 +384,16 @@ def paper_cases(a, out_dir, scn, plots, missed):
     for i, (t, p) in enumerate(zip(ev, PAPER_51)):
         if abs(t - p) > 0.2:
             missed.append("S002-1 (A, B) event %d: paper %.2f s, ours %.3f s" % (i + 1, p, t))
+    t1.row("with the paper's points A and B only: potential collisions [s]", ", ".join(map(str, PAPER_51)),
+           ", ".join("%.3f" % x for x in ev), "scenarios/paper002_wedge_ab.yaml", "no point C",
+           "met (each within 0.2 s)" if len(ev) >= len(PAPER_51) and all(abs(x - p) <= 0.2 for x, p in zip(ev, PAPER_51))
+           else "missed")
+    t1.row("with A and B only: head-point switch", "A -> B at 9.46 s",
+           "; ".join("%s -> %s at %.3f s" % (p, q, t) for t, _, p, q in w["switches"]) or "none", "", "no point C")
+    hash_of(res, "S002-1 wedge, A and B", w)
+    t2 = res.table("S002-2 diamond (paper 5.2): step 1 and the two pair events",
+                   "scenarios/paper002_diamond.yaml; step 1's end set to the paper's reported 30 s: an input (ours), "
+                   "not a result")
 
     print("S002-2 diamond (paper 5.2) in the kinematic arena")
     guarded = os.path.join(out_dir, "paper002_diamond_guard.yaml")
@@ -358,12 +405,22 @@ def paper_cases(a, out_dir, scn, plots, missed):
         act = sorted(d["activations"])
         print("  %s: activations %s; step 1 duration: paper 30 s, ours %.3f s" % (
             label, ", ".join("robot %d at %.3f s" % (i, t) for t, i, _ in act), act[-1][0] - act[0][0]))
+        t2.row("%s: step 1 duration [s]" % label, 30.0, round(act[-1][0] - act[0][0], 3), "",
+               "an input (ours): step 1 ends at the paper's reported 30 s", "not judged (an input)")
         for robot, other, paper, check in ((5, 2, 30.22, 30.17), (4, 3, 30.23, 30.28)):
             t = next((e[0] for e in d["events"] if e[1] == robot and e[2] == other), None)
             print("    robot %d / robot %d: paper %.2f s, check %.2f s, ours %s" % (
                 robot, other, paper, check, "%.3f s" % t if t is not None else "none"))
+            t2.row("%s: robot %d / robot %d potential collision [s]" % (label, robot, other), paper,
+                   round(t, 3) if t is not None else None, "check %.2f s" % check,
+                   "the guard (ours)" if "guard" in name else "", near(t, paper, 0.2))
         print("    " + result_line(d))
         tol = 15 if "guard" in name else 0
+        t2.row("%s: formed, contacts, min separation" % label, "formed without collision", result_line(d),
+               "the bar: min separation >= d_safe - %d mm" % tol, "the guard (ours)" if "guard" in name else "",
+               "missed" if d["contacts"] or d["formed_s"] is None or d["min_sep_mm"] < d["d_safe_mm"] - tol
+               else "held")
+        hash_of(res, "S002-2 " + label, d)
         if d["contacts"] or d["formed_s"] is None or d["min_sep_mm"] < d["d_safe_mm"] - tol:
             missed.append("S002-2, %s: formed, 0 contacts, min separation %.1f mm >= d_safe - %d mm"
                           % (label, d["min_sep_mm"], tol))
@@ -374,10 +431,16 @@ def paper_cases(a, out_dir, scn, plots, missed):
     print("  robot 3's potential collisions at %s s (paper %s)" % (
         ", ".join("%.2f" % e[0] for e in o["events"] if e[1] == 3), ", ".join(map(str, PAPER_51))))
     print("  " + result_line(o))
+    t1.row("on the ODE robots at lab scale: formed, contacts, min separation", None, result_line(o),
+           "scenarios/paper002_wedge_ode.yaml", "ours: the default robot, d = 50 mm, speeds capped at 140 mm/s")
+    hash_of(res, "S002-1 on ODE robots", o)
 
 
-def n_runs(a, ns, out_dir, missed):
-    """The N-robot cases with the guard, one line per N."""
+def n_runs(a, ns, out_dir, missed, res):
+    """The N-robot cases with the guard, one line per N (a table into res)."""
+    t = res.table("N robots from random starts (ours; the paper has no such run)",
+                  "a %s lattice, the guard on (ours), contact = the arena's bodies touching; %d seeds (%d for N >= 20)"
+                  % (a.shape, a.seeds, a.seeds_large))
     print("N robots from random starts into a %s lattice in the kinematic arena (ours; the paper has no such run), "
           "%d seeds each (%d for N >= 20) from seed %d, the guard on, contact = the arena's bodies (discs of 49.5 mm) touching"
           % (a.shape, a.seeds, a.seeds_large, a.first_seed))
@@ -411,6 +474,9 @@ def n_runs(a, ns, out_dir, missed):
                      min(r["wall_s"] for r in res), max(r["wall_s"] for r in res), contacts))
             if bad:
                 missed.append("N=%d: seeds %s did not form with zero contacts" % (n, ",".join(map(str, bad))))
+            t.row("N=%d formed as heard, collisions" % n, None, "%d/%d, collisions %d, min separation %.1f mm"
+                  % (len(times), len(res), contacts, min(r["min_sep_mm"] for r in res)), "", "the guard (ours)",
+                  "held (every seed, 0 contacts)" if not bad else "missed (seeds %s)" % ",".join(map(str, bad)))
             sys.stdout.flush()
 
 
@@ -422,7 +488,7 @@ def main():
     ap.add_argument("--n", default="5,10,20,50", help="robot counts, 2..64 (default 5,10,20,50)")
     ap.add_argument("--shape", default="diamond", choices=("diamond", "wedge"), help="lattice (default diamond)")
     ap.add_argument("--jobs", type=int, default=2, help="runs at once (default 2)")
-    ap.add_argument("--no-plots", action="store_true", help="skip docs/img/paper002_*.png")
+    ap.add_argument("--no-plots", action="store_true", help="skip the figures (build/exp002-kin/paper002_*.png)")
     ap.add_argument("--arena", action="store_true", help="in the arena (make exp-002), not on ideal unicycles")
     ap.add_argument("--n-only", action="store_true", help="--arena: only the N-robot cases")
     ap.add_argument("--first-seed", type=int, default=1, help="--arena: the N-robot cases' first seed (default 1)")

@@ -33,8 +33,9 @@ Prints one line per seed, then per planner
     drill: K/N seeds, object in the corner
 
 with the means, and every failure with its cause. Writes the figure of the
-grid, the robots' true paths and the object's track (seed 1) into --out and
-docs/img/paper003_drill.png. Exit 1 if a seed failed. Every number is ours:
+grid, the robots' true paths and the object's track (seed 1) into --out
+(docs/img/paper003_drill.png only with DOCS_IMG=1, make docs-img), and
+results.json (the table make report reads). Exit 1 if a seed failed. Every number is ours:
 paper 003 reports no quantitative result.
 """
 import argparse
@@ -46,8 +47,10 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
 import chain_log  # noqa: E402  (tools/log/chain_log.py)
 import grid_log  # noqa: E402
+import results  # noqa: E402
 from runlib import finish, run_scenario  # noqa: E402
 
 SCENARIO = os.path.join(ROOT, "scenarios", "paper003_drill.yaml")
@@ -162,6 +165,11 @@ def main():
     out = a.out or os.path.join(ROOT, "runs", "exp003-" + datetime.datetime.now().strftime("%Y%m%d-%H%M%S"))
     os.makedirs(out, exist_ok=True)
     seeds, missed, first = seeds_of(a.seeds), [], {}
+    res_doc = results.Results("003", "Grid path tracing (D1) and the Drill (S003-1)")
+    res_doc.note("Paper 003 reports no quantitative result: every figure is ours, judged against our bars "
+                 "(docs/paper003.md): the object on its corner cells in every seed, no cell conflict, no contact.")
+    conditions = ("S003-1 mirrored (ours), turn error N(0, 3 deg) per turn, camera noise sigma 3, 10 %% frames "
+                  "dropped (ours); %d seeds%s" % (len(seeds), "; ATmega16A images in simavr" if a.avr else ""))
     print("Drill (S003-1 mirrored): turn error N(0, 3 deg) per turn, camera noise sigma 3, 10 %% frames dropped; "
           "%d seeds%s; every number ours (paper 003 reports none)"
           % (len(seeds), "; over the Wi-Fi chain (MQTT, relays, simavr), wall clock" if a.mqtt else
@@ -213,6 +221,22 @@ def main():
         for r in res:
             if not r["ok"]:
                 missed.append("planner %s seed %d: %s" % (label, r["seed"], r["cause"]))
+        t = res_doc.table("The Drill, planner %s%s" % (planner, ", oracle calibration (labelled, for comparison)" if oracle else ""), conditions)
+        dev = ("planner multi is ours" if planner != "d1" else "robots placed one after the other (our reading of D1)") + \
+            ("; the renderer's own intrinsics (ours)" if oracle else "")
+        t.row("seeds with the object on its corner cells", None, "%d/%d" % (len(ok), len(res)), "", dev,
+              "held (our bar: every seed)" if len(ok) == len(res) else "missed (our bar: every seed)")
+        conflicts = sum(r["cell_conflicts"] or 0 for r in res)
+        t.row("cell conflicts, all seeds", None, conflicts, "", "", "held (our bar: 0)" if not conflicts
+              else "missed (our bar: 0)")
+        rr = sum(r["contacts"][0] or 0 for r in res)
+        t.row("robot-robot contacts, all seeds", None, rr, "", "", "held (our bar: 0)" if not rr else "missed (our bar: 0)")
+        t.row("commands per Drill (mean of the seeds done)", None, round(mean([r["commands"] for r in ok]), 1))
+        t.row("makespan [s] (mean of the seeds done)", None, round(mean([r["makespan_s"] for r in ok]), 2))
+        for r in res:
+            if r["run_dir"] and os.path.exists(os.path.join(r["run_dir"], "summary.json")):
+                with open(os.path.join(r["run_dir"], "summary.json")) as f:
+                    res_doc.hash("%s seed %d" % (label, r["seed"]), json.load(f).get("truth_hash"))
         with open(os.path.join(out, "results_%s.json" % label), "w") as f:
             json.dump(res, f, indent=1)
     print("\nD1 against BFS on 1000 random grids: make bench-planner (docs/paper003.md)")
@@ -220,6 +244,8 @@ def main():
     if first:
         figure(first.get("d1") or next(iter(first.values())), os.path.join(out, "drill.png"))
         figures = [("drill.png", "paper003_drill.png")]
+        res_doc.figure("drill.png", "The Drill, seed 1: the grid, the robots' true paths and the object's track")
+    res_doc.write(out)
     sys.exit(finish(out, missed, "003", figures))
 
 

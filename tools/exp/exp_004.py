@@ -28,7 +28,8 @@ import os
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench", "exp")]
+import results  # noqa: E402
 ENGINE = "ODE"   # or the arena's kinematic engine (--kinematic: make exp-004 KIN=1)
 CHECK = {"L12_mm": 1000.0, "psi12_deg": 135.0, "L13_mm": 1000.0, "L23_mm": 1200.0}   # S004-2 check values (ours)
 
@@ -82,8 +83,8 @@ def arena_final(log, h_mm=100.0):
     return {"L12_mm": pair(1, 2)[0], "psi12_deg": pair(1, 2)[1], "L13_mm": pair(1, 3)[0], "L23_mm": pair(2, 3)[0]}
 
 
-def arena_s2(out):
-    """S004-2 in the arena, ODE and kinematic engine; the missed bars."""
+def arena_s2(out, res):
+    """S004-2 in the arena, ODE and kinematic engine; the missed bars (its table into res)."""
     from runlib import measured_run
     src = os.path.join(ROOT, "scenarios", "paper004_s2.yaml")
     cen = os.path.join(out, "paper004_s2_centralized.yaml")
@@ -103,9 +104,19 @@ def arena_s2(out):
     rows = [("%s, distributed" % ENGINE, src, ()), ("%s, centralized" % ENGINE, cen, ())]
     if ENGINE == "ODE":
         rows.append(("kinematic, distrib.", src, ("--kinematic",)))
+    t = res.table("S004-2: l-psi and l-l, final values after 20 s (truth)",
+                  "scenarios/paper004_s2.yaml: robot 1 wanders at 300 mm/s, 0.05 rad/s (ours); robot 2 l-psi (1000 mm, "
+                  "135 deg), robot 3 l-l (1000 mm to robot 1, 1200 mm to robot 2); states heard at 10 Hz; the paper "
+                  "gives no values: the check values are the desired ones (ours), the bar within 1 %")
     for name, path, args in rows:
         run_dir, summary = measured_run(path, *args, runs_dir=out)
         r = arena_final(os.path.join(run_dir, "bus.lcmlog"))
+        res.hash("S004-2 %s" % name, summary.get("truth_hash"))
+        for k, want in CHECK.items():
+            ok = abs(r[k] - want) <= 0.01 * want
+            t.row("%s %s" % (name, k), None, round(r[k], 2), "check value %g (ours)" % want,
+                  "centralized: robot 1 computes the commands (ours)" if "central" in name else "",
+                  "held (within 1 %)" if ok else "missed (not within 1 %)")
         odo = ", ".join("R%02d %.0f mm" % (x["id"], x["odom_error_mm"]) for x in summary["robots"])
         print("  %-19s L_12 %7.1f  psi_12 %6.2f deg  L_13 %7.1f  L_23 %7.1f mm   (check 1000, 135, 1000, 1200);"
               " odometry error at the end: %s; truth hash %s"
@@ -198,8 +209,8 @@ def plot_s1(res, png_path, png_err, title):
     finish_plot(fig, ax, png_err, "t [s]", "L - L^d [mm]", title + ": separation error (column red, wedge green)")
 
 
-def arena_s1(out, seeds):
-    """S004-1 in the arena in both modes over seeds 1..N; the missed bars."""
+def arena_s1(out, seeds, res):
+    """S004-1 in the arena in both modes over seeds 1..N; the missed bars (its table into res)."""
     src = os.path.join(ROOT, "scenarios", "paper004_s1.yaml")
     cen = os.path.join(out, "paper004_s1_centralized.yaml")
     if not os.path.exists(os.path.join(out, "models")):   # robot_model: p3dx is read next to the file
@@ -214,13 +225,26 @@ def arena_s1(out, seeds):
     print("re-forms to the end; separation: the validator's footprint circles' gap (negative: the circles overlap,")
     print("not a contact); all figures ours (paper 004 gives none)")
     missed = []
+    t = res.table("S004-1: wedge, column at the box, wedge again (arena, %s)" % ENGINE,
+                  "scenarios/paper004_s1.yaml, P3-DX, leader on its polyline by pure pursuit at 300 mm/s; 1 %% wheel "
+                  "slip, 10 Hz states, 5 %% lost; 60 s; %d seed(s); steady state 4 s after the column forms, 8 s after "
+                  "the wedge re-forms (ours); paper 004 gives no numbers" % seeds)
     for mode, path in (("distributed", src), ("centralized", cen)):
         print("\n%s (%s):" % (mode, "each follower computes its command from the states it hears" if mode ==
                               "distributed" else "the leader computes every follower's command and sends it"))
-        total = 0
+        total, sums = 0, {}
         for seed in range(1, seeds + 1):
             r = arena_s1_run(path, out, seed)
             total += r["collisions"]
+            res.hash("S004-1 %s seed %d" % (mode, seed), r["hash"])
+            for key, v in r["err"].items():
+                acc = sums.setdefault(key, [0.0, 0.0, 0])
+                acc[0], acc[1], acc[2] = acc[0] + v[0], acc[1] + v[1], acc[2] + v[2]
+            switched = bool(r["col"]) and len(r["wed"]) == len(r["col"])
+            t.row("%s seed %d: column formed, wedge re-formed" % (mode, seed), None,
+                  "column %s s, wedge %s s" % (["%.2f" % x for x in r["col"]], ["%.2f" % x for x in r["wed"]]), "",
+                  "centralized: the leader computes the commands (ours)" if mode == "centralized" else "",
+                  "held" if switched else "missed")
             cells = []
             for k in range(1, 5):
                 w, c = r["err"][(k, 1)], r["err"][(k, 2)]
@@ -239,8 +263,19 @@ def arena_s1(out, seeds):
                 plot_s1(r, os.path.join(out, "s1_%s_path.png" % mode), os.path.join(out, "s1_%s_error.png" % mode),
                         "S004-1 %s, seed 1 (arena, %s, ours)" % (mode, ENGINE))
         print("  collisions: %d (robot-robot and robot-obstacle, %d seeds)" % (total, seeds))
+        for k in range(1, 5):
+            for shape, key in (("wedge", (k, 1)), ("column", (k, 2))):
+                v = sums.get(key)
+                if v and v[2]:
+                    t.row("%s F%d |L^d - L|, |psi^d - psi| in the %s (mean, steady state)" % (mode, k, shape), None,
+                          "%.0f mm, %.1f deg" % (v[0] / v[2], math.degrees(v[1] / v[2])))
+        t.row("%s collisions (robot-robot and robot-obstacle)" % mode, None, total, "", "",
+              "held (0)" if not total else "missed (> 0)")
         if total:
             missed.append("S004-1 %s %s: %d collisions over %d seeds" % (ENGINE, mode, total, seeds))
+    res.figure("s1_distributed_path.png", "S004-1 distributed, seed 1: paths (truth)")
+    res.figure("s1_distributed_error.png", "S004-1 distributed, seed 1: separation error, switches dashed")
+    res.figure("s1_centralized_path.png", "S004-1 centralized, seed 1: paths (truth)")
     return missed
 
 
@@ -260,9 +295,13 @@ def main():
         ENGINE = "kinematic engine"
     out = a.out or os.path.join(ROOT, "runs", datetime.datetime.now().strftime("%Y%m%d-%H%M%S") + "-exp-004")
     os.makedirs(out, exist_ok=True)
-    missed = arena_s1(out, a.seeds)
+    res = results.Results("004", "Chikurtev & Grueva: leader-follower wedge and column, l-psi and l-l")
+    res.note("Paper 004 reports no numbers: every figure is ours, judged against our bars (docs/paper001_004.md). "
+             "Each robot runs its own firmware in the lockstep arena (%s), in one process." % ENGINE)
+    missed = arena_s1(out, a.seeds, res)
     print()
-    missed += arena_s2(out)
+    missed += arena_s2(out, res)
+    res.write(out)
     tag = "kin" if a.kinematic else "arena"
     return runlib.finish(out, missed, "004", [("s1_distributed_path.png", "paper004_%s_s1_path.png" % tag),
                                               ("s1_distributed_error.png", "paper004_%s_s1_error.png" % tag),

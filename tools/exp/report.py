@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """report: every paper's experiment in one run, and one self-contained report of them.
 
-    build/venv/bin/python tools/exp/report.py [--quick] [--papers 000,001,002,003,004] [--out DIR]
+    build/venv/bin/python tools/exp/report.py [--quick] [--papers 000,001,002,003,004] [--jobs J] [--out DIR]
     make report [QUICK=1]
 
 Runs each paper's experiment (tools/exp/exp_<paper>.py, as its make exp-<paper>
 target does; --quick: fewer seeds, the same tables) with its run folder inside
 runs/report-<time>/<paper>/ and its console output in <paper>/console.txt,
-then writes runs/report-<time>/index.html (figures embedded, one file to
+J experiments at once (default 2: the machine's two cores; the report's
+order stays the papers'), then writes runs/report-<time>/index.html (figures embedded, one file to
 open or send) and runs/report-<time>/index.markdown beside it (figures referenced
 as files under the folder). Per paper: its table(s) with the columns paper / ours / conditions /
 deviations / verdict (from the experiment's results.json, tools/exp/results.py),
@@ -23,6 +24,7 @@ report, not an error); 1 when an experiment crashed or left no run folder;
 """
 import argparse
 import base64
+import concurrent.futures
 import datetime
 import glob
 import html
@@ -53,6 +55,8 @@ EXPERIMENTS = {
             ["exp_004.py"], ["exp_004.py", "--seeds", "1"], True),
 }
 COLUMNS = ("quantity", "paper", "ours", "conditions", "deviations", "verdict")
+# wall time of each QUICK=1 experiment measured here [s] (load ~15 on 2 cores): the longest start first
+EXPECTED_S = {"000": 84, "001": 84, "002": 85, "003": 71, "004": 26}
 
 
 def git(*args):
@@ -69,14 +73,14 @@ def run_experiment(paper, quick, out):
     if takes_out:
         argv += ["--out", folder]
     cmd = [PY, os.path.join(EXP, argv[0])] + argv[1:]
-    print("report: paper %s: %s" % (paper, " ".join([os.path.relpath(cmd[1], ROOT)] + cmd[2:])), flush=True)
+    print("report: paper %s: started: %s" % (paper, " ".join([os.path.relpath(cmd[1], ROOT)] + cmd[2:])), flush=True)
     t0 = time.monotonic()
     lines = []
     p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=ROOT)
     for line in p.stdout:
         lines.append(line)
-        if line.startswith(("run folder:", "every bar", "bars missed", "  MISSED")):
-            print("  " + line.rstrip(), flush=True)
+        if line.startswith(("run folder:", "every bar", "bars missed")):
+            print("  paper %s: %s" % (paper, line.rstrip()), flush=True)
     rc = p.wait()
     wall = time.monotonic() - t0
     console = "".join(lines)
@@ -231,7 +235,11 @@ def main():
     ap.add_argument("--quick", action="store_true", help="fewer seeds, the same tables (make report QUICK=1)")
     ap.add_argument("--papers", default=",".join(EXPERIMENTS), help="which papers, e.g. 001,004 (default all)")
     ap.add_argument("--out", default=None, help="report folder (default runs/report-<time>)")
+    ap.add_argument("--jobs", type=int, default=2, help="experiments run at once (default 2)")
     a = ap.parse_args()
+    if not 1 <= a.jobs <= 8:
+        print("report: --jobs %d: must be 1..8" % a.jobs, file=sys.stderr)
+        return 2
     papers = [p.strip() for p in a.papers.split(",") if p.strip()]
     bad = [p for p in papers if p not in EXPERIMENTS]
     if bad or not papers:
@@ -242,7 +250,11 @@ def main():
         "%Y%m%d-%H%M%S")))
     os.makedirs(out, exist_ok=True)
     t0 = time.monotonic()
-    exps = [run_experiment(p, a.quick, out) for p in papers]
+    # the slowest first, so the last one to end is not a long one started late
+    order = sorted(papers, key=lambda p: -EXPECTED_S.get(p, 0))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+        done = dict(zip(order, pool.map(lambda p: run_experiment(p, a.quick, out), order)))
+    exps = [done[p] for p in papers]
     write_report(out, exps, a.quick, time.monotonic() - t0)
     crashed = [e["paper"] for e in exps if e["crashed"]]
     print("report: %d paper(s) in %.0f s; %s" % (len(exps), time.monotonic() - t0,

@@ -63,8 +63,38 @@ void odom_set_pose(odom_t *o, float x_mm, float y_mm, float theta_rad)
 {
     o->x_mm = x_mm;
     o->y_mm = y_mm;
+#if ODOM_COMPENSATED
+    o->x_err_mm = 0.0f;
+    o->y_err_mm = 0.0f;
+#endif
     o->theta_rad = angle_wrap_rad(theta_rad);
 }
+
+#if ODOM_COMPENSATED
+/* *sum_mm += step_mm, the rounding error carried in *err_mm (the sum's
+ * excess over the exact sum of the steps [mm]): each addition's own error,
+ * (t - sum) - step, is exact (Fast2Sum, |sum| >= |step|) and added up; once
+ * the carried error exceeds ODOM_ERR_FOLD_MM it is taken off the sum, and
+ * what that subtraction's rounding leaves is carried on. Until then the sum
+ * is the plain float32 sum bit for bit (so a run whose rounding never adds
+ * up to ODOM_ERR_FOLD_MM behaves as before); it never strays further from
+ * the exact sum than that. Needs IEEE rounding as written (no
+ * -ffast-math, which would fold (t - sum) - step to 0). */
+#define ODOM_ERR_FOLD_MM 0.05f
+/* noinline: one copy for x and y (LTO would inline it twice on the AVR) */
+__attribute__((noinline))
+static void odom_add_mm(float *sum_mm, float *err_mm, float step_mm)
+{
+    float t_mm = *sum_mm + step_mm;
+    *err_mm += (t_mm - *sum_mm) - step_mm;
+    if (fabsf(*err_mm) > ODOM_ERR_FOLD_MM) {
+        float f_mm = t_mm - *err_mm;
+        *err_mm += f_mm - t_mm;
+        t_mm = f_mm;
+    }
+    *sum_mm = t_mm;
+}
+#endif
 
 /* Sign-corrected 16-bit difference a - b [ticks] (counter wrap: see odom.h). */
 static int16_t odom_delta(uint16_t a, uint16_t b, int8_t sign)
@@ -103,8 +133,13 @@ void odom_update(odom_t *o, uint16_t left_ticks, uint16_t right_ticks,
     h2 = half_dth_rad * half_dth_rad;
     ds_mm *= 1.0f + h2 * (h2 * (1.0f / 120.0f) - (1.0f / 6.0f));
     mid_rad = o->theta_rad + half_dth_rad;
+#if ODOM_COMPENSATED
+    odom_add_mm(&o->x_mm, &o->x_err_mm, ds_mm * cosf(mid_rad));
+    odom_add_mm(&o->y_mm, &o->y_err_mm, ds_mm * sinf(mid_rad));
+#else
     o->x_mm += ds_mm * cosf(mid_rad);
     o->y_mm += ds_mm * sinf(mid_rad);
+#endif
     o->theta_rad = angle_wrap_rad(mid_rad + half_dth_rad);
 
     /* speed: ticks over time across the last speed_window updates */

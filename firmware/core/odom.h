@@ -11,6 +11,14 @@
  * odom_heading_acc_rad() derive from them), so the progress of a primitive
  * is an integer difference and never suffers float drift over long runs.
  *
+ * The position is a float32 summed with its rounding error carried
+ * (x_err_mm / y_err_mm) and taken back once it exceeds 0.05 mm, so a long
+ * run of small steps far from the origin does not drift: 540 000 steps of
+ * 0.05 mm from x = 300 mm end at 27300 mm within 0.05 mm; plain float32
+ * adds gave 27424.5 mm (at 27 m one float32 step is 0.002 mm, and each
+ * 0.05 mm add rounded). Until the carried error reaches 0.05 mm the
+ * position is the plain float32 sum bit for bit. See ODOM_COMPENSATED below.
+ *
  * Wheel speed: the single-period estimate at 10 ms and ~0.13 mm/tick is
  * quantised to ~13 mm/s, useless for a speed loop. odom measures each
  * wheel's speed over a moving window of the last cfg->speed_window updates
@@ -32,6 +40,17 @@
 #include <stdint.h>
 
 #include "angle.h"   /* angle_wrap_rad(): the headings here are wrapped with it */
+
+/* ODOM_COMPENSATED 1 (default): the position is summed with compensation
+ * (above), 8 B of RAM and ~300 B of AVR code more (the uno formation
+ * image: 29604 -> 29898 B, 1183 -> 1191 B). The ATmega16A build sets
+ * 0 (mk/avr.mk: its budget has neither): on its grid of at most 1.2 m a
+ * float32 step is <= 1.2e-4 mm, so a plain sum of n updates is off by at
+ * most n * 6e-5 mm (0.9 mm after 150 s of 10 ms updates, the rounding
+ * usually cancelling far below that). */
+#ifndef ODOM_COMPENSATED
+#define ODOM_COMPENSATED 1
+#endif
 
 /* Largest speed window [updates]. RAM cost: 6 bytes per entry. */
 #define ODOM_SPEED_WINDOW_MAX 4
@@ -66,6 +85,10 @@ typedef struct {
     float x_mm;                 /* axle centre, world frame [mm] */
     float y_mm;                 /* [mm] */
     float theta_rad;            /* heading, CCW from +x [rad], (-pi, pi] */
+#if ODOM_COMPENSATED
+    float x_err_mm, y_err_mm;   /* excess of x_mm, y_mm over the exact sum of the
+                                   steps, not yet taken back [mm] (odom.c) */
+#endif
     int32_t total_left_ticks;   /* signed left wheel travel since init [ticks], + = forward */
     int32_t total_right_ticks;  /* signed right wheel travel since init [ticks] */
     uint16_t last_left_ticks;   /* raw left counter at the last update [ticks] */

@@ -108,6 +108,86 @@ static void test_straight_along_heading_in_steps(void **state)
     assert_near(o.theta_rad, PI_F / 3.0f, 1e-5f);
 }
 
+/* 540 000 updates of one tick on each wheel, 0.05 mm each, from x0 along
+ * theta (the N = 50 run of paper 002: 1 ms ticks, 9 min, 27 m): the sum of
+ * the float32 steps [mm] in double, i.e. the exact position odom should end
+ * at, and where plain float32 += would end. */
+#define LONG_STEPS 540000u
+static void long_run(odom_t *o, const odom_cfg_t *c, float x0_mm, float theta_rad,
+                     double *exact_x_mm, double *exact_y_mm, float *plain_x_mm)
+{
+    uint32_t k;
+    float plain = x0_mm;
+    assert_int_equal(odom_init(o, c, 0, 0, 0), ERR_OK);
+    odom_set_pose(o, x0_mm, 0.0f, theta_rad);
+    float step_mm = 2.0f * o->half_mm_per_tick;     /* this cfg's tick, ~0.05 mm */
+    for (k = 1; k <= LONG_STEPS; k++) {
+        odom_update(o, (uint16_t)k, (uint16_t)k, k);
+        plain += step_mm * cosf(theta_rad);
+    }
+    *exact_x_mm = x0_mm + (double)LONG_STEPS * (double)(step_mm * cosf(theta_rad));
+    *exact_y_mm = (double)LONG_STEPS * (double)(step_mm * sinf(theta_rad));
+    *plain_x_mm = plain;
+}
+
+static void test_long_run_does_not_drift(void **state)
+{
+    /* a wheel of radius 0.05 * 1440 / (2 pi) = 11.459156 mm: one tick of
+     * both wheels moves the axle 0.05 mm */
+    odom_cfg_t c = cfg;
+    odom_t o;
+    double ex_mm, ey_mm;
+    float plain_mm;
+    (void)state;
+    c.wheel_radius_mm = 11.459156f;
+    /* GIVEN a robot at x = 300 mm heading +x
+     * WHEN it takes 540 000 steps of 0.05 mm (27 000 mm)
+     * THEN it ends at 27 300 mm within 0.1 mm (plain float32 sums went to
+     * 27 424.5 mm: at 27 m a float32 step is 0.002 mm and each 0.05 mm add
+     * rounds) */
+    long_run(&o, &c, 300.0f, 0.0f, &ex_mm, &ey_mm, &plain_mm);
+    assert_near((float)ex_mm, 27300.0f, 0.01f);    /* the steps themselves are 0.05 mm */
+#if ODOM_COMPENSATED
+    assert_near(o.x_mm, (float)ex_mm, 0.05f + 0.002f);  /* the carried error's bound + a float32 step */
+    assert_near(o.x_mm, 27300.0f, 0.1f);
+    assert_near(o.y_mm, 0.0f, 0.1f);
+#endif
+    assert_true(fabsf(plain_mm - 27300.0f) > 100.0f);  /* the drift this guards against */
+    /* GIVEN heading 60 deg WHEN the same THEN (300 + 13 500, 23 382.7) within
+     * 0.1 mm each */
+    long_run(&o, &c, 300.0f, PI_F / 3.0f, &ex_mm, &ey_mm, &plain_mm);
+    assert_near((float)ex_mm, 13800.0f, 0.01f);
+    assert_near((float)ey_mm, 23382.686f, 0.02f);
+#if ODOM_COMPENSATED
+    assert_near(o.x_mm, (float)ex_mm, 0.052f);
+    assert_near(o.y_mm, (float)ey_mm, 0.052f);
+    /* a new pose clears the carried error: one step from it is exact */
+    odom_set_pose(&o, 1000.0f, 0.0f, 0.0f);
+    odom_update(&o, (uint16_t)(LONG_STEPS + 1u), (uint16_t)(LONG_STEPS + 1u), LONG_STEPS + 1u);
+    assert_near(o.x_mm, 1000.05f, 1e-4f);
+#endif
+}
+
+static void test_short_run_is_plain_float(void **state)
+{
+    /* GIVEN a robot at x = 300 mm heading +x
+     * WHEN it takes 1000 steps of one tick (0.1309 mm)
+     * THEN x is the plain float32 sum bit for bit (the rounding never adds up
+     * to the 0.05 mm at which odom takes it back), 430.90 mm */
+    odom_t o;
+    float plain_mm = 300.0f;
+    uint32_t k;
+    (void)state;
+    assert_int_equal(odom_init(&o, &cfg, 0, 0, 0), ERR_OK);
+    odom_set_pose(&o, 300.0f, 0.0f, 0.0f);
+    for (k = 1; k <= 1000u; k++) {
+        odom_update(&o, (uint16_t)k, (uint16_t)k, k * 10u);
+        plain_mm += 2.0f * o.half_mm_per_tick;
+    }
+    assert_true(o.x_mm == plain_mm);
+    assert_near(o.x_mm, 300.0f + 130.8997f, 0.01f);
+}
+
 static void test_arc(void **state)
 {
     odom_t o;
@@ -249,6 +329,8 @@ int main(void)
         cmocka_unit_test(test_init_rejects_bad_cfg),
         cmocka_unit_test(test_straight_one_turn),
         cmocka_unit_test(test_straight_along_heading_in_steps),
+        cmocka_unit_test(test_long_run_does_not_drift),
+        cmocka_unit_test(test_short_run_is_plain_float),
         cmocka_unit_test(test_arc),
         cmocka_unit_test(test_spin_in_place),
         cmocka_unit_test(test_heading_wraps_but_accumulated_does_not),

@@ -158,7 +158,7 @@ help: ## list every target and variable
 	    "JOBS=<n>" "make sweep: runs at once on this machine (default: every core)" \
 	    "EXP=all" "make bench-scale: also time every make exp-* (or EXP=exp-002,exp-004) beside issue 26's goals" \
 	    "QUICK=1" "make report: the same tables on fewer seeds" \
-	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr" \
+	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr; make exp-000: the formation with R02, R03 on ATmega328P images beside all host-built" \
 	    "MQTT=1" "make exp-003: the same images over paper 003's Wi-Fi chain (Mosquitto, relays), wall clock" \
 	    "BUILD=$(BUILD)" "output folder"
 
@@ -268,7 +268,7 @@ bench-viewer: build $(VENV)/.ok ## the viewer's cost to a 50-robot run at SPEED=
 
 .PHONY: exp-000 exp-000-kin
 exp-000: build $(VENV)/.ok ## paper 000 S000-1 in the arena: shares within 8/10 cm beside the paper's, collisions, ablations, our lines; 20 seeds, PNG
-	@$(VENV)/bin/python tools/exp/exp_000.py arena
+	@$(VENV)/bin/python tools/exp/exp_000.py $(if $(filter 1,$(AVR)),avr --seeds 5,arena)
 exp-000-kin: build $(VENV)/.ok ## paper 000 S000-1 on the arena's kinematic engine (ideal unicycles), the same lines, in one process, PNG
 	@$(VENV)/bin/python tools/exp/exp_000.py kin
 

@@ -309,7 +309,7 @@ $(AVR_ID_OBJ): firmware/port/avr/main_avr.c $(AVR_ID_STAMP) $(AVR_BOARD_H) $(AVR
 $(AVR_DIR)/robot_profile.h: $(PROFILE) $(BIN)/robot-profile
 	@mkdir -p $(dir $@)
 	$(AVR_SAY)echo "  profile  $(PROFILE)"
-	$(Q)$(BIN)/robot-profile $(PROFILE) --header $@ >/dev/null
+	$(Q)$(BIN)/robot-profile $(PROFILE) --header $@ --id $(ROBOT_ID) >/dev/null
 
 # the board checked against its chip, and the header the C code includes
 $(AVR_BOARD_H): boards/$(BOARD).h boards/chips.h $(BOARD_CHECK)

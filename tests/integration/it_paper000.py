@@ -211,7 +211,40 @@ def test_paper000_by_hand():
     check("from the bus adopted" in err, "the command center adopts the user's command")
 
 
-TESTS = [test_paper000_arena, test_paper000_central, test_paper000_ours, test_paper000_by_hand]
+def test_formation_avr():
+    """A formation with AVR followers: R02 and R03 on their ATmega328P images (Uno, modes: [formation]) keep a line around a host-built target (scenarios/paper000_avr.yaml, 40 s), beside the same scenario all host-built: each follower's mean slot error from 10 s on within 25 mm of its host-built twin's, zero contacts in both, every status and broadcast of the AVRs counted."""
+    text, n = exp_000.avr_twin(open(exp_000.AVR_SCENARIO).read())
+    check(n == 2, "two AVR followers made host-built for the twin run (%d)" % n)
+    host = os.path.join(RUNS, "paper000_avr_host.yaml")
+    with open(host, "w") as f:
+        f.write(text)
+    got = {}
+    for label, p in (("all host-built", host), ("R02, R03 on the AVR", exp_000.AVR_SCENARIO)):
+        rc, out, err, run_dir, s = run(p, timeout=900)
+        check(rc == 0 and s is not None and s["result"] == "ok", "%s: exit 0, verdict ok (%d) %s"
+              % (label, rc, "" if rc == 0 else err.strip()[-300:]))
+        if not s:
+            return
+        v = s["validator"]
+        check(v["robot_robot_contacts"] + v["robot_wall_contacts"] + v["robot_obstacle_contacts"] == 0,
+              "%s: zero contacts (robot-robot %d, wall %d), min separation %.0f mm"
+              % (label, v["robot_robot_contacts"], v["robot_wall_contacts"], v["min_separation_mm"]))
+        got[label] = exp_000.formation_numbers(os.path.join(run_dir, "bus.lcmlog"))
+        if p != host:
+            st = exp_000.avr_statuses(err + open(os.path.join(run_dir, "stderr.txt")).read())
+            for rid in exp_000.AVR_FOLLOWERS:
+                a = st.get(rid, (0, 0, -1))
+                check(a[0] >= 395 and a[1] >= 395 and a[2] == 0,
+                      "R%02d's image sent a status and a broadcast every 100 ms of the 40 s (>= 395 each), no bad "
+                      "frame: %d statuses, %d broadcasts, %d bad frames" % ((rid,) + a))
+    h, a = got.get("all host-built"), got.get("R02, R03 on the AVR")
+    for rid in exp_000.AVR_FOLLOWERS if h and a else ():
+        check(a[rid][2] >= 390 and abs(a[rid][0] - h[rid][0]) <= 25.0 and a[rid][0] < 150.0,
+              "R%02d on the AVR keeps its line slot: mean true slot error from 10 s on %.1f mm, host-built %.1f mm "
+              "(within 25 mm of it, under 150), at the end %.1f / %.1f mm, in the line %d samples"
+              % (rid, a[rid][0], h[rid][0], a[rid][1], h[rid][1], a[rid][2]))
+
+TESTS = [test_paper000_arena, test_paper000_central, test_paper000_ours, test_paper000_by_hand, test_formation_avr]
 
 if __name__ == "__main__":
     print("usage: it_paper000 is a module of tests/integration/run_all.py: "

@@ -12,6 +12,7 @@ field's guard, heading correction between tag fixes).
 
     tools/exp/exp_000.py arena [--seeds N] [--jobs J] [--bus]   scenarios/paper000_track.yaml in the arena (make exp-000)
     tools/exp/exp_000.py kin   [--seeds N] [--jobs J] [--bus]   the same on the arena's kinematic engine (make exp-000-kin)
+    tools/exp/exp_000.py avr   [--seeds N]                      AVR followers beside all host-built (make exp-000 AVR=1)
 
 The arena mode runs each line's scenario (S000-1 as written, or with the
 section switched that the line names: no rfid, formation.self_assessment,
@@ -100,7 +101,7 @@ def shape_slots(scenario, kind):
     return types.SimpleNamespace(**json.loads(p.stdout))
 
 
-def decisions(log, scenario=SCENARIO):
+def decisions(log, scenario=SCENARIO, followers=FOLLOWERS):
     """The formation decisions of a run, in time order: the command center's FORMATION_CMDs (by 0; the first copy
     of each seq) and the robots' own (radio KIND_FORMATION with peer_id 0: the decider's message, not a relay;
     by its robot id), each an object with utime, seq, formation, by and the slots (robot_id, forward_mm,
@@ -109,7 +110,7 @@ def decisions(log, scenario=SCENARIO):
     sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     import lcmlog
     out, seen, shapes = [], set(), {}
-    chans = {"FORMATION_CMD"} | {"RADIO_R%02d" % i for i in FOLLOWERS}
+    chans = {"FORMATION_CMD"} | {"RADIO_R%02d" % i for i in followers}
     for ch, _, m in lcmlog.messages(log, chans):
         if ch == "FORMATION_CMD":
             if ("cc", m.seq) not in seen:
@@ -134,8 +135,8 @@ def switches(log, scenario=SCENARIO):
             for d in decisions(log, scenario)[1:]]
 
 
-def arena_rows(log, sample_ms=100, scenario=SCENARIO):
-    """The rows of read_csv() from a run's bus log, one per follower every sample_ms:
+def arena_rows(log, sample_ms=100, scenario=SCENARIO, followers=FOLLOWERS):
+    """The rows of read_csv() from a run's bus log, one per follower (S000-1's, or those given) every sample_ms:
     the TRUE poses (SIM_TICK truth), the formation in force (the decisions(), each from the
     tick after it was sent, newest seq first), and event = 1 where
     the robot's status counts a coordination event (A6) since its previous status
@@ -143,18 +144,18 @@ def arena_rows(log, sample_ms=100, scenario=SCENARIO):
     import struct
     sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     import lcmlog
-    cmds, status, ticks = decisions(log, scenario), {i: [] for i in FOLLOWERS}, []
+    cmds, status, ticks = decisions(log, scenario, followers), {i: [] for i in followers}, []
     for _, _, ch, data in lcmlog.events(log):
         if ch == "SIM_TICK":
             utime = struct.unpack(">q", data[8:16])[0]
             if utime % (sample_ms * 1000) == 0:
                 ticks.append(lcmlog.decode(data))
-        elif ch.startswith("STATUS_R") and int(ch[8:]) in FOLLOWERS:
+        elif ch.startswith("STATUS_R") and int(ch[8:]) in followers:
             m = lcmlog.decode(data)
             status[m.robot_id].append((m.utime, m.coord_events))
-    rows = {i: [] for i in FOLLOWERS}
+    rows = {i: [] for i in followers}
     in_force, seq, k = None, None, 0
-    last_events, at = {i: 0 for i in FOLLOWERS}, {i: 0 for i in FOLLOWERS}
+    last_events, at = {i: 0 for i in followers}, {i: 0 for i in followers}
     for t in ticks:
         if t.tick < 1:
             continue
@@ -165,7 +166,7 @@ def arena_rows(log, sample_ms=100, scenario=SCENARIO):
         truth = {p.robot_id: p for p in t.truth}
         tgt = truth[TARGET]
         t_ms = t.utime // 1000
-        for rid in FOLLOWERS:
+        for rid in followers:
             p = truth[rid]
             st = status[rid]
             while at[rid] < len(st) and st[at[rid]][0] <= t.utime:   # the statuses up to this tick
@@ -422,10 +423,81 @@ def plot(rows, switches, out_dir, title, prefix="paper000"):
     plt.close(fig)
 
 
+# make exp-000 AVR=1: paper 000's laws with AVR followers (the AVR HAL reads no tag and no range sensor yet,
+# so not S000-1 itself: its robot, radio and laws in the open, scenarios/paper000_avr.yaml)
+AVR_SCENARIO = os.path.join(ROOT, "scenarios", "paper000_avr.yaml")
+AVR_FOLLOWERS = (2, 3)
+
+
+def avr_twin(text):
+    """The AVR formation scenario's text all host-built (its followers' board and modes keys dropped), and how
+    many followers were on the AVR."""
+    text, n = re.subn(r"board: uno, modes: \[formation\], ", "", text)
+    return text.replace("name: paper000_avr", "name: paper000_avr_host"), n
+
+
+def formation_numbers(log, followers=AVR_FOLLOWERS, from_ms=10000):
+    """Per follower (mean, last) of its true slot error [mm] in the line from from_ms on, and its samples in the line."""
+    rows = arena_rows(log, scenario=AVR_SCENARIO, followers=followers)
+    out = {}
+    for rid in followers:
+        e = [(r["t_ms"], slot_error_mm(r)) for r in rows[rid] if r["formation"] == 1]
+        late = [x for t, x in e if t >= from_ms]
+        out[rid] = (statistics.mean(late) if late else math.inf, e[-1][1] if e else math.inf, len(e))
+    return out
+
+
+def avr_statuses(stderr_text):
+    """{robot: (statuses, broadcasts, bad frames)} from the AVR runner's summary lines (sim/avrsim)."""
+    return {int(r): (int(a), int(b), int(c)) for r, a, b, c in re.findall(
+        r"^R(\d\d): AVR \S+ .* simulated: (\d+) statuses, (\d+) broadcasts, (\d+) bad frames", stderr_text, re.M)}
+
+
+def avr(a):
+    """make exp-000 AVR=1: per seed, the formation with its followers on their ATmega328P images beside the same
+    seed all host-built: each follower's mean true slot error from 10 s on, contacts, the AVRs' statuses."""
+    sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
+    import runlib
+    out = os.path.join(ROOT, "build", "exp000-avr", datetime.datetime.now().strftime("%Y%m%d-%H%M%S"))
+    os.makedirs(out, exist_ok=True)
+    text, n = avr_twin(open(AVR_SCENARIO).read())
+    host = os.path.join(out, "paper000_avr_host.yaml")
+    with open(host, "w") as f:
+        f.write(text)
+    print("paper 000's laws, R02 and R03 on their ATmega328P images (Uno) in simavr, beside the same seed all "
+          "host-built (%s: %d AVR followers; the AVR reads no tags or range sensors yet, so no S000-1 road); "
+          "mean true slot error from 10 s on, in the line" % (os.path.relpath(AVR_SCENARIO, ROOT), n))
+    missed, diffs = [], []
+    for seed in range(1, a.seeds + 1):
+        got = {}
+        for label, path in (("host", host), ("avr", AVR_SCENARIO)):
+            run_dir, s = runlib.measured_run(path, "--seed", str(seed), runs_dir=out, in_process=False)
+            v = s["validator"]
+            got[label] = (formation_numbers(os.path.join(run_dir, "bus.lcmlog")),
+                          v["robot_robot_contacts"] + v["robot_wall_contacts"] + v["robot_obstacle_contacts"],
+                          avr_statuses(open(os.path.join(run_dir, "stderr.txt")).read()))
+        (h, hc, _), (e, ac, st) = got["host"], got["avr"]
+        print("  seed %2d: %s; contacts %d (host-built %d); AVR statuses / broadcasts / bad frames %s"
+              % (seed, ", ".join("R%02d %.1f mm (host-built %.1f, end %.1f / %.1f)" % (r, e[r][0], h[r][0], e[r][1],
+                                                                                      h[r][1]) for r in AVR_FOLLOWERS),
+                 ac, hc, ", ".join("R%02d %d/%d/%d" % ((r,) + st[r]) for r in sorted(st))))
+        sys.stdout.flush()
+        diffs += [e[r][0] - h[r][0] for r in AVR_FOLLOWERS]
+        if ac or hc or sorted(st) != list(AVR_FOLLOWERS):
+            missed.append("seed %d: contacts %d (host-built %d), AVR lines %s" % (seed, ac, hc, sorted(st)))
+    print("AVR followers: mean slot error minus the host-built twin's %+.1f .. %+.1f mm over %d seeds; contacts in %d "
+          "seeds" % (min(diffs), max(diffs), a.seeds, len(missed)))
+    for m in missed:
+        print("missed: " + m)
+    print("run folder: %s" % out)
+    return 1 if missed else 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("mode", choices=("kin", "arena"), help="arena: ODE (make exp-000); kin: the arena's kinematic "
-                                                           "engine (make exp-000-kin)")
+    ap.add_argument("mode", choices=("kin", "arena", "avr"), help="arena: ODE (make exp-000); kin: the arena's "
+                    "kinematic engine (make exp-000-kin); avr: followers on their AVR images beside all host-built "
+                    "(make exp-000 AVR=1)")
     ap.add_argument("--seeds", type=int, default=20, help="seeds 1..N (default 20)")
     ap.add_argument("--jobs", type=int, default=2, help="seeds run at once (default 2)")
     ap.add_argument("--side-seeds", type=int, default=5,
@@ -436,7 +508,7 @@ def main():
     a = ap.parse_args()
     if a.seeds < 1 or a.jobs < 1:
         sys.exit("exp_000: --seeds and --jobs must be >= 1")
-    sys.exit(arena(a, kinematic=a.mode == "kin"))
+    sys.exit(avr(a) if a.mode == "avr" else arena(a, kinematic=a.mode == "kin"))
 
 
 if __name__ == "__main__":

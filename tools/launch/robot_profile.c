@@ -7,17 +7,21 @@
  * the one place they are written. The file is read by the scenario loader,
  * so a value out of range is refused with file:line: field (exit 2). */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "robot_cfg_host.h"
 #include "robot_profile.h"
 #include "scenario.h"
 
 static const char USAGE[] =
-    "usage: robot-profile FILE [--header OUT.H]\n"
+    "usage: robot-profile FILE [--header OUT.H [--id N]]\n"
     "The robot of FILE, a scenario (its robot_model and calibration) or a robot model file (one\n"
     "mapping of robot_model fields, e.g. scenarios/models/p3dx.yaml), checked by the scenario\n"
     "loader; prints one line with its values.\n"
     "  --header OUT.H   write the header an AVR / ESP8266 image is built with (make firmware PROFILE=FILE)\n"
+    "  --id N           FILE a scenario: the header also carries robot N's controller-mode configuration\n"
+    "                   from its sections (formation: paper 000's laws, as the host robot takes them)\n"
     "Exit status: 0, 2 a bad file (file:line: field: why) or bad usage.\n";
 
 /* a float constant C reads back exactly: 30 -> 30.0f, 0.1 -> 0.100000001f */
@@ -27,6 +31,74 @@ static void fconst(char *out, size_t len, double v)
     if (!strpbrk(out, ".eEn"))
         strncat(out, ".0", len - strlen(out) - 1);
     strncat(out, "f", len - strlen(out) - 1);
+}
+
+/* ROBOT_P_FORMATION_CFG: the formation mode's configuration the host
+ * robot takes from the scenario for robot id
+ * (robot_cfg_formation_from_scenario: the laws, the switches the robots
+ * decide, the column and wedge shapes, the road's walls), as the
+ * initializer of a mode_formation_cfg_t (modes/mode_formation.h; the laws'
+ * fields those of COORD_CFG_DEFAULTS), which that header then gives the
+ * image; only for a robot the scenario's formation section names (none for
+ * another robot). */
+static void write_slots(FILE *f, const char *name, const mode_formation_slots_t *k)
+{
+    fprintf(f, "    .%s = { .offset = {", name);
+    for (int i = 0; i < FORMATION_BUILTIN_SLOTS; i++)
+        fprintf(f, "%s{ %d, %d }", i ? ", " : " ", k->offset[i].forward_mm, k->offset[i].left_mm);
+    fprintf(f, " }, .net = {");
+    for (int i = 0; i < FORMATION_BUILTIN_SLOTS; i++)
+        fprintf(f, "%s%u", i ? ", " : " ", (unsigned)k->net[i]);
+    fprintf(f, " } }, \\\n");
+}
+
+static int write_modes(FILE *f, const scenario_t *s, int id)
+{
+    const scn_formation_t *fo = &s->formation;
+    if (!fo->enabled || (id != fo->target_id && scenario_formation_slot(fo, id) < 0))
+        return 0;
+    static mode_formation_cfg_t mc;
+    robot_cfg_formation_from_scenario(&mc, s);
+    const coord_cfg_t *c = &mc.laws;
+    const coordmove_cfg_t *m = &c->move;
+    const avoid_cfg_t *a = &c->avoid;
+    double v[] = { m->wheel_base_mm, m->v_max_mm_s, m->d_min_mm, m->kappa, m->tol_rad, m->tol_mm, m->kp_rot_1_s,
+                   m->kp_dist_1_s, m->kp_heading_mm_s_rad, m->min_speed_mm_s, a->robot_safe_mm, a->k_eps,
+                   a->obstacle_safe_mm, a->slant_rad, a->max_range_mm, a->peer_radius_mm, c->k_c_1_s, c->done_mm,
+                   c->target_still_mm_s, c->track_h_mm, c->track_k_1_s, c->track_rep_1_s };
+    char k[sizeof v / sizeof v[0]][40];
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        fconst(k[i], sizeof k[i], v[i]);
+    fprintf(f, "/* robot %d's formation mode (%s: formation, robot_model, its walls), for\n"
+               " * modes/mode_formation.h */\n"
+               "#if MODE_FORMATION_MAX_WALLS < %u\n"
+               "#error \"the scenario's road has %u walls, beyond this build's MODE_FORMATION_MAX_WALLS\"\n"
+               "#endif\n"
+               "#define ROBOT_P_FORMATION_CFG { .laws = { \\\n"
+               "    .move = { .wheel_base_mm = %s, .v_max_mm_s = %s, .cycle_ms = %u, .d_min_mm = %s, .kappa = %s, \\\n"
+               "              .tol_rad = %s, .tol_mm = %s, .kp_rot_1_s = %s, .kp_dist_1_s = %s, \\\n"
+               "              .kp_heading_mm_s_rad = %s, .min_speed_mm_s = %s }, \\\n"
+               "    .avoid = { .robot_safe_mm = %s, .k_eps = %s, .exponent = %u, .obstacle_safe_mm = %s, \\\n"
+               "               .slant_rad = %s, .max_range_mm = %s, .peer_radius_mm = %s }, \\\n"
+               "    .k_c_1_s = %s, .peer_timeout_ms = %luUL, .target_timeout_ms = %luUL, .done_mm = %s, \\\n"
+               "    .target_still_mm_s = %s, .predict = %u, .guard = %u, .track = %u, .track_h_mm = %s, \\\n"
+               "    .track_k_1_s = %s, .track_rep_1_s = %s, .trail = %u }, \\\n"
+               "    .decide = %u, .shapes = %u, .start_kind = %u, .n_walls = %u, .wedge_switch = %u, \\\n"
+               "    .column_within_mm = %d, .wedge_below_y_mm = %d, \\\n",
+            id, s->file, (unsigned)mc.n_walls, (unsigned)mc.n_walls, k[0], k[1], (unsigned)m->cycle_ms, k[2], k[3],
+            k[4], k[5], k[6], k[7], k[8], k[9], k[10], k[11], (unsigned)a->exponent, k[12], k[13], k[14], k[15], k[16],
+            (unsigned long)c->peer_timeout_ms, (unsigned long)c->target_timeout_ms, k[17], k[18], (unsigned)c->predict,
+            (unsigned)c->guard, (unsigned)c->track, k[19], k[20], k[21], (unsigned)c->trail, (unsigned)mc.decide,
+            (unsigned)mc.shapes, (unsigned)mc.start_kind, (unsigned)mc.n_walls, (unsigned)mc.wedge_switch,
+            mc.column_within_mm, mc.wedge_below_y_mm);
+    write_slots(f, "column", &mc.column);
+    write_slots(f, "wedge", &mc.wedge);
+    fprintf(f, "    .wall = {");
+    for (int i = 0; i < mc.n_walls; i++)
+        fprintf(f, "%s{ %d, %d, %d, %d }", i ? ", " : " ", mc.wall[i].x0_mm, mc.wall[i].x1_mm, mc.wall[i].y0_mm,
+                mc.wall[i].y1_mm);
+    fprintf(f, "%s } }\n", mc.n_walls ? "" : " { 0, 0, 0, 0 }");   /* none: C99 has no empty braces */
+    return 0;
 }
 
 static int is_scenario(const char *path)
@@ -44,12 +116,20 @@ static int is_scenario(const char *path)
 int main(int argc, char **argv)
 {
     const char *path = NULL, *header = NULL;
+    int id = 0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
             fputs(USAGE, stdout);
             return 0;
         } else if (strcmp(argv[i], "--header") == 0 && i + 1 < argc) {
             header = argv[++i];
+        } else if (strcmp(argv[i], "--id") == 0 && i + 1 < argc) {
+            char *end;
+            id = (int)strtol(argv[++i], &end, 10);
+            if (*end || id < 1 || id > SCN_MAX_ROBOT_ID) {
+                fprintf(stderr, "robot-profile: --id %s: expected a robot number 1..%d\n", argv[i], SCN_MAX_ROBOT_ID);
+                return 2;
+            }
         } else if (argv[i][0] != '-' && !path) {
             path = argv[i];
         } else {
@@ -105,6 +185,11 @@ int main(int argc, char **argv)
                "#define ROBOT_P_TICKS_PER_REV %d\n#define ROBOT_P_NO_LOAD_SPEED_MM_S %s\n"
                "#define ROBOT_P_CRUISE_MM_S %s\n",
             path, v[0], v[1], v[2], v[3], m.ticks_per_rev, v[4], v[5]);
+    if (id && is_scenario(path) && write_modes(f, &s, id)) {
+        fclose(f);
+        remove(tmp);
+        return 2;
+    }
     if (fclose(f) || rename(tmp, header)) {
         fprintf(stderr, "robot-profile: cannot write %s\n", header);
         return 2;

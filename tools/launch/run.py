@@ -116,9 +116,11 @@ def build_avr_images(info, scenario):
     for rid, (target, board, modes) in sorted(info["avr"].items()):
         args = ["make", "--no-print-directory", "-C", ROOT, "TARGET=" + target, "ROBOT_ID=%d" % rid, "ROBOT_MODES=" + modes,
                 "STATUS_MS=" + info["status_period_ms"], "RADIO_MS=" + info["radio_period_ms"]]
+        start = {int(x.split(":")[0]): x.split(":")[1:] for x in info["starts"].split()}[rid]
         if info.get("grid"):   # a grid robot stands on its known start cell, in the scenario's grid
-            start = {int(x.split(":")[0]): x.split(":")[1:] for x in info["starts"].split()}[rid]
             args += ["GRID=" + info["grid"], "START=" + " ".join(start)]
+        elif rid in [int(x) for x in info.get("formation", "").split()]:
+            args += ["START=" + " ".join(start)]   # paper 000's robots start on their known poses
         args += ["BOARD=" + board] if board else []
         # the robot this scenario describes (robot_model, calibration): built in, never another one
         args += ["PROFILE=" + os.path.abspath(scenario)]

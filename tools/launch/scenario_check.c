@@ -40,7 +40,7 @@ int main(int argc, char **argv)
                "  FILE          exit 0 and print \"ok: FILE\" if it is valid\n"
                "  --info FILE   print name=, seed=, duration_s=, tick_ms=, robots=, camera=, status_period_ms=,\n"
                "                radio_period_ms=, firmware= (id:target:board:modes of each AVR robot, modes\n"
-               "                comma-separated), mqtt= (ids) lines\n"
+               "                comma-separated), mqtt= (ids), grid=, formation= (ids), starts= lines\n"
                "  --json FILE   print the world as loaded (arena, grid, tags, robots, camera) as JSON\n"
                "  --keys FILE   print each key the loader asked for or allowed while reading FILE:\n"
                "                path, key, kind, required, lo, hi, default (tab-separated; '-': none)\n"
@@ -91,6 +91,12 @@ int main(int argc, char **argv)
     if (s.grid.enabled)
         printf("%d %d %ld %ld %ld", s.grid.cols, s.grid.rows, lround(s.grid.cell_mm), lround(s.grid.origin_x_mm),
                lround(s.grid.origin_y_mm));
+    printf("\nformation=");   /* its target and followers: they start on their known poses (paper 000) */
+    if (s.formation.enabled) {
+        printf("%d", s.formation.target_id);
+        for (int i = 0; i < s.formation.n_followers; i++)
+            printf(" %d", s.formation.follower_id[i]);
+    }
     printf("\nstarts=");
     for (int i = 0; i < s.n_robots; i++)   /* id:x_mm:y_mm:theta_mrad */
         printf("%s%d:%ld:%ld:%ld", i ? " " : "", s.robots[i].id, lround(s.robots[i].x_mm), lround(s.robots[i].y_mm),

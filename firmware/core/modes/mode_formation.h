@@ -79,9 +79,16 @@ typedef struct {
 } mode_formation_cfg_t;
 
 /* paper 000's laws at their defaults (coord.h: T 1 s, v_max 125 mm/s, no
- * range sensor beyond 1 m) for the default robot (wheel base 120 mm); no
- * walls or shapes known, so no switch is decided or taken */
-#define MODE_formation_CFG_DEFAULTS { COORD_CFG_DEFAULTS(120.0f, 125.0f, 1000, 1000.0f), 1, 0, FORMATION_LINE }
+ * range sensor beyond 1 m) for the robot of robot_profile.h; no walls or
+ * shapes known, so no switch is decided or taken. An image built for a
+ * scenario's robot (make firmware PROFILE=, robot-profile --id) has the
+ * configuration that scenario gives it instead (ROBOT_P_FORMATION_CFG:
+ * its laws, walls and shapes) */
+#ifdef ROBOT_P_FORMATION_CFG
+#define MODE_formation_CFG_DEFAULTS ROBOT_P_FORMATION_CFG
+#else
+#define MODE_formation_CFG_DEFAULTS { COORD_CFG_DEFAULTS(ROBOT_P_WHEEL_BASE_MM, 125.0f, 1000, 1000.0f), 1, 0, FORMATION_LINE }
+#endif
 
 typedef struct {
     uint8_t ok;                  /* the configuration is valid: commands are taken */

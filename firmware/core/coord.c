@@ -123,11 +123,11 @@ static uint8_t trail_back(const coord_t *c, float x, float y, float back_mm, flo
 /* Our guard of the tracking law (coord.h): 0 if driving the axle at
  * forward speed v [mm/s] along the heading would close on a robot heard
  * within d_safe (the potential field's points) or an obstacle point seen
- * within obstacle_safe (a range reading short of the maximum), else v. */
+ * within obstacle_safe (a range reading short of the maximum), else v; ch,
+ * sh: the cosine and sine of the robot's heading. */
 static float coord_clear(const coord_cfg_t *cfg, const coord_input_t *in, const avoid_point_t *pts, uint8_t n_pts,
-                         float v)
+                         float ch, float sh, float v)
 {
-    float ch = cosf(in->theta_rad), sh = sinf(in->theta_rad);
     uint8_t i;
     for (i = 0; i < n_pts + in->n_ranges; i++) {
         float qx, qy, safe;
@@ -185,7 +185,7 @@ static void coord_track(coord_t *c, const coord_input_t *in, float tx, float ty,
     }
     /* [v, w] = M^-1 u (no closing in on a robot or obstacle near by), then
      * the wheels, scaled together to v_max */
-    float v = coord_clear(cfg, in, pts, n_pts, ux * ch + uy * sh);
+    float v = coord_clear(cfg, in, pts, n_pts, ch, sh, ux * ch + uy * sh);
     float half = 0.5f * cfg->move.wheel_base_mm * (uy * ch - ux * sh) / h;
     float vl = v - half, vr = v + half, top = fmaxf(fabsf(vl), fabsf(vr));
     float scale = top > cfg->move.v_max_mm_s ? cfg->move.v_max_mm_s / top : 1.0f;
@@ -218,20 +218,26 @@ void coord_step(coord_t *c, const coord_input_t *in, coord_output_t *out)
     tx = in->target_x_mm;
     ty = in->target_y_mm;
     tth = in->target_theta_rad;
+    float ahead_mm = 0.0f;
     if (cfg->predict || cfg->track) {
         /* to the end of the coming cycle; tracking: to now, turning too */
         float ahead_s = 0.001f * (float)((uint32_t)(in->now_ms - in->target_heard_ms) +
                                          (cfg->track ? 0u : cfg->move.cycle_ms));
-        float ahead_mm = in->target_v_mm_s * ahead_s;
+        ahead_mm = in->target_v_mm_s * ahead_s;
         if (cfg->track)
             tth += in->target_w_rad_s * ahead_s;
-        tx += ahead_mm * cosf(tth);
-        ty += ahead_mm * sinf(tth);
     }
-    (void)formation_desired(&c->shape, c->slot, tx, ty, tth, &out->x_d_mm, &out->y_d_mm);
+    /* the one cosine and sine of the target's heading this step: the
+     * prediction, eq 9 and the tracking frame share them */
+    float ex = cosf(tth), ey = sinf(tth);
+    if (cfg->predict || cfg->track) {
+        tx += ahead_mm * ex;
+        ty += ahead_mm * ey;
+    }
+    (void)formation_desired_cs(&c->shape, c->slot, tx, ty, ex, ey, &out->x_d_mm, &out->y_d_mm);
     /* tracking: the slot's frame and velocity; with the trail, a slot
      * behind the target on its path (coord.h) */
-    float ex = cosf(tth), ey = sinf(tth), vx = in->target_v_mm_s * ex, vy = in->target_v_mm_s * ey;
+    float vx = in->target_v_mm_s * ex, vy = in->target_v_mm_s * ey;
     float w = in->target_w_rad_s;
     if (cfg->track && cfg->trail) {
         const formation_offset_t *o = &c->shape.offset[c->slot];

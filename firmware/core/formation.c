@@ -87,16 +87,20 @@ int formation_make_custom(formation_shape_t *out, const formation_offset_t *offs
 int formation_desired(const formation_shape_t *s, uint8_t slot, float x_t_mm, float y_t_mm,
                       float theta_t_rad, float *x_d_mm, float *y_d_mm)
 {
-    float a, b, c, sn;
+    return formation_desired_cs(s, slot, x_t_mm, y_t_mm, cosf(theta_t_rad), sinf(theta_t_rad), x_d_mm, y_d_mm);
+}
+
+int formation_desired_cs(const formation_shape_t *s, uint8_t slot, float x_t_mm, float y_t_mm, float cos_t,
+                         float sin_t, float *x_d_mm, float *y_d_mm)
+{
+    float a, b;
     if (slot >= s->n_slots)
         return ERR_INVAL;
     a = (float)s->offset[slot].forward_mm;
     b = (float)s->offset[slot].left_mm;
-    c = cosf(theta_t_rad);
-    sn = sinf(theta_t_rad);
     /* eq 9: d*cos(theta_T + beta) = a*cos(theta_T) - b*sin(theta_T), and likewise for y */
-    *x_d_mm = x_t_mm + a * c - b * sn;
-    *y_d_mm = y_t_mm + a * sn + b * c;
+    *x_d_mm = x_t_mm + a * cos_t - b * sin_t;
+    *y_d_mm = y_t_mm + a * sin_t + b * cos_t;
     return ERR_OK;
 }
 

@@ -83,6 +83,11 @@ int formation_make_custom(formation_shape_t *out, const formation_offset_t *offs
  * ERR_INVAL for slot >= n_slots (outputs untouched). */
 int formation_desired(const formation_shape_t *s, uint8_t slot, float x_t_mm, float y_t_mm,
                       float theta_t_rad, float *x_d_mm, float *y_d_mm);
+/* The same with cos_t = cos(theta_T), sin_t = sin(theta_T) given: a caller
+ * that has them (coord_step) spares the two calls; the same results bit for
+ * bit. */
+int formation_desired_cs(const formation_shape_t *s, uint8_t slot, float x_t_mm, float y_t_mm, float cos_t,
+                         float sin_t, float *x_d_mm, float *y_d_mm);
 
 /* 1 if slot i's net holds slot j (i, j < n_slots), else 0. */
 uint8_t formation_acquainted(const formation_shape_t *s, uint8_t i, uint8_t j);

@@ -168,6 +168,39 @@ static void test_eq9_oblique_heading(void **state)
     assert_near(yd, -1.0f, 0.0f);
 }
 
+static void test_eq9_with_cos_sin_given(void **state)
+{
+    formation_shape_t s;
+    float xd, yd, xc, yc;
+    const float th = -1.2924967f;
+    uint8_t k;
+    (void)state;
+    /* GIVEN the oblique case above (wedge slot 2 at (511.004, 1649.442))
+     * WHEN eq 9 is given cos(th) = 0.2747211, sin(th) = -0.9615239 instead of th
+     * THEN the same slot, and for every slot of every shape the same floats as
+     * formation_desired() bit for bit (coord_step computes them once a step) */
+    assert_int_equal(formation_make(&s, FORMATION_WEDGE, &cfg000), ERR_OK);
+    assert_near(cosf(th), 0.2747211f, 1e-6f);
+    assert_near(sinf(th), -0.9615239f, 1e-6f);
+    assert_int_equal(formation_desired_cs(&s, 2, 1500.0f, 1100.0f, cosf(th), sinf(th), &xc, &yc), ERR_OK);
+    assert_near(xc, 511.004f, 0.05f);
+    assert_near(yc, 1649.442f, 0.05f);
+    for (k = FORMATION_LINE; k <= FORMATION_DIAMOND; k++) {
+        uint8_t i;
+        assert_int_equal(formation_make(&s, k, &cfg000), ERR_OK);
+        for (i = 0; i < s.n_slots; i++) {
+            float a = -3.0f + 0.7f * (float)(i + 4u * k);
+            assert_int_equal(formation_desired(&s, i, 1234.5f, -987.25f, a, &xd, &yd), ERR_OK);
+            assert_int_equal(formation_desired_cs(&s, i, 1234.5f, -987.25f, cosf(a), sinf(a), &xc, &yc), ERR_OK);
+            assert_true(xd == xc && yd == yc);
+        }
+    }
+    /* GIVEN slot 4 of a 4-slot shape THEN ERR_INVAL, the outputs untouched */
+    xc = -1.0f;
+    assert_int_equal(formation_desired_cs(&s, 4, 0.0f, 0.0f, 1.0f, 0.0f, &xc, &yc), ERR_INVAL);
+    assert_true(xc == -1.0f);
+}
+
 static void test_custom_shape(void **state)
 {
     static const formation_offset_t tri[3] = { { -300, -300 }, { -300, 300 }, { -600, 0 } };
@@ -218,6 +251,7 @@ int main(void)
         cmocka_unit_test(test_bad_make),
         cmocka_unit_test(test_eq9_start_of_paper000),
         cmocka_unit_test(test_eq9_oblique_heading),
+        cmocka_unit_test(test_eq9_with_cos_sin_given),
         cmocka_unit_test(test_custom_shape),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

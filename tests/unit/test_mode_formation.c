@@ -59,11 +59,40 @@ static int send_line(robot_t *r, int8_t slot)
     return robot_mode_msg(r, &m);
 }
 
-static void start_line(robot_t *r, int8_t slot)
+/* A test's robot: its state, its configuration, its last message at once */
+typedef struct {
+    robot_t r;
+    robot_cfg_t c;
+    mode_radio_t b;
+} bot_t;
+
+/* Robot 2 at (x, y, theta) on cfg_deciding(decide) (changed by edit if
+ * given, before the start), started in the line in slot */
+static bot_t *follower_at(uint8_t decide, void (*edit)(robot_cfg_t *), float x_mm, float y_mm, float theta_rad,
+                          int8_t slot)
 {
-    assert_int_equal(send_line(r, slot), ERR_OK);
-    assert_int_equal(r->mode.formation.role, MODE_FORMATION_FOLLOWER);
+    static bot_t t;
+    memset(&t, 0, sizeof t);
+    t.c = cfg_deciding(decide);
+    if (edit)
+        edit(&t.c);
+    assert_int_equal(robot_init(&t.r, &t.c, x_mm, y_mm, theta_rad, 0, 0, 0), ERR_OK);
+    assert_int_equal(send_line(&t.r, slot), ERR_OK);
+    assert_int_equal(t.r.mode.formation.role, MODE_FORMATION_FOLLOWER);
+    return &t;
 }
+
+/* Robot from's KIND_FORMATION: decision arg (formation kind) decided by peer (0: from itself) */
+static neigh_msg_t decision(uint8_t from, int8_t kind, int16_t peer, int16_t arg)
+{
+    neigh_msg_t m = { .from_id = from, .kind = NEIGH_KIND_FORMATION, .formation = kind, .slot = 1,
+                      .role = NEIGH_ROLE_FOLLOWER, .peer_id = peer, .arg = arg };
+    return m;
+}
+
+/* Robot 3's own decision 2: the column */
+static const neigh_msg_t R3_COLUMN = { .from_id = 3, .kind = NEIGH_KIND_FORMATION, .formation = FORMATION_COLUMN,
+                                       .slot = 1, .role = NEIGH_ROLE_FOLLOWER, .peer_id = 0, .arg = 2 };
 
 /* One 10 ms step at now_ms with one radio message if m; returns 1 if the
  * robot sends a message at once (in *b) */
@@ -83,154 +112,138 @@ static int step(robot_t *r, uint32_t now_ms, const neigh_msg_t *m, mode_radio_t 
     return robot_mode_radio(r, 1, b);
 }
 
+/* No step from from_ms to to_ms (10 ms apart) sends a message at once */
+static void quiet(bot_t *t, uint32_t from_ms, uint32_t to_ms)
+{
+    for (uint32_t now = from_ms; now <= to_ms; now += 10)
+        assert_int_equal(step(&t->r, now, 0, &t->b), 0);
+}
+
 static void test_near_the_wall_it_decides_the_column_and_tells_once(void **state)
 {
     (void)state;
-    robot_t r;
-    mode_radio_t b;
-    robot_cfg_t c = cfg_deciding(1);
-    assert_int_equal(robot_init(&r, &c, 1000.0f, 2250.0f, -1.5708f, 0, 0, 0), ERR_OK);
-    start_line(&r, 0);
+    bot_t *t = follower_at(1, NULL, 1000.0f, 2250.0f, -1.5708f, 0);
     /* GIVEN 350 mm from the wall (2250 - 1900) THEN no decision, nothing told */
-    for (uint32_t t = 10; t <= 100; t += 10)
-        assert_int_equal(step(&r, t, 0, &b), 0);
-    assert_int_equal(r.mode.formation.coord.shape.kind, FORMATION_LINE);
-    assert_int_equal(r.mode.formation.seq, 1);
+    quiet(t, 10, 100);
+    assert_int_equal(t->r.mode.formation.coord.shape.kind, FORMATION_LINE);
+    assert_int_equal(t->r.mode.formation.seq, 1);
     /* WHEN its estimate is 250 mm from the wall THEN it decides the column
      * as decision 2 and tells it in the same step: KIND_FORMATION, column,
      * arg 2, peer_id 0 (itself), its slot 0 */
-    odom_set_pose(&r.odom, 1000.0f, 2150.0f, -1.5708f);
-    assert_int_equal(step(&r, 110, 0, &b), 1);
-    assert_int_equal(b.kind, NEIGH_KIND_FORMATION);
-    assert_int_equal(b.formation, FORMATION_COLUMN);
-    assert_int_equal(b.arg, 2);
-    assert_int_equal(b.peer_id, 0);
-    assert_int_equal(b.slot, 0);
-    assert_int_equal(r.mode.formation.seq, 2);
+    odom_set_pose(&t->r.odom, 1000.0f, 2150.0f, -1.5708f);
+    assert_int_equal(step(&t->r, 110, 0, &t->b), 1);
+    assert_int_equal(t->b.kind, NEIGH_KIND_FORMATION);
+    assert_int_equal(t->b.formation, FORMATION_COLUMN);
+    assert_int_equal(t->b.arg, 2);
+    assert_int_equal(t->b.peer_id, 0);
+    assert_int_equal(t->b.slot, 0);
+    assert_int_equal(t->r.mode.formation.seq, 2);
     /* THEN its slot is the column's first: 300 mm behind the target */
-    assert_int_equal(r.mode.formation.coord.shape.offset[0].forward_mm, -300);
-    assert_int_equal(r.mode.formation.coord.shape.offset[0].left_mm, 0);
-    assert_int_equal(r.mode.formation.coord.shape.n_slots, 4);
+    assert_int_equal(t->r.mode.formation.coord.shape.offset[0].forward_mm, -300);
+    assert_int_equal(t->r.mode.formation.coord.shape.offset[0].left_mm, 0);
+    assert_int_equal(t->r.mode.formation.coord.shape.n_slots, 4);
     /* THEN it tells it once; its state broadcast says column, arg its e again */
-    assert_int_equal(step(&r, 120, 0, &b), 0);
-    b = (mode_radio_t)MODE_RADIO_NONE;
-    assert_int_equal(robot_mode_radio(&r, 0, &b), 0);
-    assert_int_equal(b.kind, NEIGH_KIND_STATE);
-    assert_int_equal(b.formation, FORMATION_COLUMN);
-    assert_int_equal(b.peer_id, 0);
+    assert_int_equal(step(&t->r, 120, 0, &t->b), 0);
+    t->b = (mode_radio_t)MODE_RADIO_NONE;
+    assert_int_equal(robot_mode_radio(&t->r, 0, &t->b), 0);
+    assert_int_equal(t->b.kind, NEIGH_KIND_STATE);
+    assert_int_equal(t->b.formation, FORMATION_COLUMN);
+    assert_int_equal(t->b.peer_id, 0);
     /* THEN nearer still: no second decision (the column is not the start) */
-    odom_set_pose(&r.odom, 1000.0f, 1950.0f, -1.5708f);
-    assert_int_equal(step(&r, 130, 0, &b), 0);
-    assert_int_equal(r.mode.formation.seq, 2);
+    odom_set_pose(&t->r.odom, 1000.0f, 1950.0f, -1.5708f);
+    assert_int_equal(step(&t->r, 130, 0, &t->b), 0);
+    assert_int_equal(t->r.mode.formation.seq, 2);
 }
 
 static void test_the_last_slot_decides_the_wedge(void **state)
 {
     (void)state;
-    robot_t r;
-    mode_radio_t b;
-    robot_cfg_t c = cfg_deciding(1);
-    neigh_msg_t col = { .from_id = 3, .kind = NEIGH_KIND_FORMATION, .formation = FORMATION_COLUMN, .slot = 1,
-                        .role = NEIGH_ROLE_FOLLOWER, .peer_id = 0, .arg = 2 };
     /* slot 3, the last of four, 1000 mm beside the wall's end (x 2500): no column of its own */
-    assert_int_equal(robot_init(&r, &c, 2600.0f, 2000.0f, -1.5708f, 0, 0, 0), ERR_OK);
-    start_line(&r, 3);
-    assert_int_equal(step(&r, 10, &col, &b), 1);        /* robot 3's column taken, relayed */
-    assert_int_equal(b.peer_id, 3);
+    bot_t *t = follower_at(1, NULL, 2600.0f, 2000.0f, -1.5708f, 3);
+    assert_int_equal(step(&t->r, 10, &R3_COLUMN, &t->b), 1);  /* robot 3's column taken, relayed */
+    assert_int_equal(t->b.peer_id, 3);
     /* GIVEN y 1760 (not below 1750) THEN no wedge */
-    odom_set_pose(&r.odom, 1600.0f, 1760.0f, -1.5708f);
-    assert_int_equal(step(&r, 20, 0, &b), 0);
+    odom_set_pose(&t->r.odom, 1600.0f, 1760.0f, -1.5708f);
+    assert_int_equal(step(&t->r, 20, 0, &t->b), 0);
     /* WHEN y 1740 THEN the wedge, decision 3, told at once by itself */
-    odom_set_pose(&r.odom, 1600.0f, 1740.0f, -1.5708f);
-    assert_int_equal(step(&r, 30, 0, &b), 1);
-    assert_int_equal(b.formation, FORMATION_WEDGE);
-    assert_int_equal(b.arg, 3);
-    assert_int_equal(b.peer_id, 0);
+    odom_set_pose(&t->r.odom, 1600.0f, 1740.0f, -1.5708f);
+    assert_int_equal(step(&t->r, 30, 0, &t->b), 1);
+    assert_int_equal(t->b.formation, FORMATION_WEDGE);
+    assert_int_equal(t->b.arg, 3);
+    assert_int_equal(t->b.peer_id, 0);
     /* THEN slot 3's wedge offset: (-2 s, +2 s) = (-800, 800) mm */
-    assert_int_equal(r.mode.formation.coord.shape.offset[3].forward_mm, -800);
-    assert_int_equal(r.mode.formation.coord.shape.offset[3].left_mm, 800);
+    assert_int_equal(t->r.mode.formation.coord.shape.offset[3].forward_mm, -800);
+    assert_int_equal(t->r.mode.formation.coord.shape.offset[3].left_mm, 800);
 }
 
 static void test_a_newer_decision_heard_is_taken_and_relayed(void **state)
 {
     (void)state;
-    robot_t r;
-    mode_radio_t b;
-    robot_cfg_t c = cfg_deciding(1);
-    neigh_msg_t col = { .from_id = 4, .kind = NEIGH_KIND_FORMATION, .formation = FORMATION_COLUMN, .slot = 2,
-                        .role = NEIGH_ROLE_FOLLOWER, .peer_id = 5, .arg = 2 };
+    neigh_msg_t col = decision(4, FORMATION_COLUMN, 5, 2);
     neigh_msg_t old = col;
     old.arg = 1;
     old.formation = FORMATION_WEDGE;
     /* far from the wall (1200 mm): it decides nothing itself */
-    assert_int_equal(robot_init(&r, &c, 1000.0f, 3100.0f, -1.5708f, 0, 0, 0), ERR_OK);
-    start_line(&r, 1);
+    bot_t *t = follower_at(1, NULL, 1000.0f, 3100.0f, -1.5708f, 1);
     /* WHEN robot 4 relays robot 5's decision 2 (column) THEN it is taken:
      * slot 1's column offset (-600, 0), relayed at once naming robot 5 */
-    assert_int_equal(step(&r, 10, &col, &b), 1);
-    assert_int_equal(b.kind, NEIGH_KIND_FORMATION);
-    assert_int_equal(b.formation, FORMATION_COLUMN);
-    assert_int_equal(b.arg, 2);
-    assert_int_equal(b.peer_id, 5);
-    assert_int_equal(r.mode.formation.decided_by, 5);
-    assert_int_equal(r.mode.formation.coord.shape.offset[1].forward_mm, -600);
+    assert_int_equal(step(&t->r, 10, &col, &t->b), 1);
+    assert_int_equal(t->b.kind, NEIGH_KIND_FORMATION);
+    assert_int_equal(t->b.formation, FORMATION_COLUMN);
+    assert_int_equal(t->b.arg, 2);
+    assert_int_equal(t->b.peer_id, 5);
+    assert_int_equal(t->r.mode.formation.decided_by, 5);
+    assert_int_equal(t->r.mode.formation.coord.shape.offset[1].forward_mm, -600);
     /* THEN the same decision again, or an older one: nothing taken, nothing told */
-    assert_int_equal(step(&r, 20, &col, &b), 0);
-    assert_int_equal(step(&r, 30, &old, &b), 0);
-    assert_int_equal(r.mode.formation.coord.shape.kind, FORMATION_COLUMN);
-    assert_int_equal(r.mode.formation.seq, 2);
+    assert_int_equal(step(&t->r, 20, &col, &t->b), 0);
+    assert_int_equal(step(&t->r, 30, &old, &t->b), 0);
+    assert_int_equal(t->r.mode.formation.coord.shape.kind, FORMATION_COLUMN);
+    assert_int_equal(t->r.mode.formation.seq, 2);
     /* THEN a KIND_FORMATION is never a state of the neighbour table */
-    assert_int_equal(r.neigh.count, 0);
+    assert_int_equal(t->r.neigh.count, 0);
     /* THEN a command center's repeat of the start (seq 1) is ignored */
-    assert_int_equal(send_line(&r, 1), 1);
-    assert_int_equal(r.mode.formation.coord.shape.kind, FORMATION_COLUMN);
+    assert_int_equal(send_line(&t->r, 1), 1);
+    assert_int_equal(t->r.mode.formation.coord.shape.kind, FORMATION_COLUMN);
 }
 
 static void test_not_deciding_it_only_listens(void **state)
 {
     (void)state;
-    robot_t r;
-    mode_radio_t b;
-    robot_cfg_t c = cfg_deciding(0);
-    neigh_msg_t col = { .from_id = 3, .kind = NEIGH_KIND_FORMATION, .formation = FORMATION_COLUMN, .slot = 1,
-                        .role = NEIGH_ROLE_FOLLOWER, .peer_id = 0, .arg = 2 };
     /* 100 mm from the wall, decide 0 (switch.by command_center): no decision */
-    assert_int_equal(robot_init(&r, &c, 1000.0f, 2000.0f, -1.5708f, 0, 0, 0), ERR_OK);
-    start_line(&r, 0);
-    for (uint32_t t = 10; t <= 200; t += 10)
-        assert_int_equal(step(&r, t, 0, &b), 0);
-    assert_int_equal(r.mode.formation.coord.shape.kind, FORMATION_LINE);
+    bot_t *t = follower_at(0, NULL, 1000.0f, 2000.0f, -1.5708f, 0);
+    quiet(t, 10, 200);
+    assert_int_equal(t->r.mode.formation.coord.shape.kind, FORMATION_LINE);
     /* THEN a robot's decision heard is still taken (news of a decision) */
-    assert_int_equal(step(&r, 210, &col, &b), 1);
-    assert_int_equal(r.mode.formation.coord.shape.kind, FORMATION_COLUMN);
+    assert_int_equal(step(&t->r, 210, &R3_COLUMN, &t->b), 1);
+    assert_int_equal(t->r.mode.formation.coord.shape.kind, FORMATION_COLUMN);
+}
+
+/* the wall along y: [900, 1100] x [1300, 2300] */
+static void wall_along_y(robot_cfg_t *c)
+{
+    c->modes.formation.wall[0] = (mode_formation_wall_t){ 900, 1100, 1300, 2300 };
+}
+
+static void no_shapes(robot_cfg_t *c)
+{
+    c->modes.formation.shapes = 0;
 }
 
 static void test_a_wall_along_y_and_no_shapes(void **state)
 {
     (void)state;
-    robot_t r;
-    mode_radio_t b;
-    robot_cfg_t c = cfg_deciding(1);
-    neigh_msg_t col = { .from_id = 3, .kind = NEIGH_KIND_FORMATION, .formation = FORMATION_COLUMN, .slot = 1,
-                        .role = NEIGH_ROLE_FOLLOWER, .peer_id = 0, .arg = 2 };
-    /* a wall along y: [900, 1100] x [1300, 2300] */
-    c.modes.formation.wall[0] = (mode_formation_wall_t){ 900, 1100, 1300, 2300 };
-    assert_int_equal(robot_init(&r, &c, 1450.0f, 1800.0f, 0.0f, 0, 0, 0), ERR_OK);
-    start_line(&r, 2);
-    assert_int_equal(step(&r, 10, 0, &b), 0);          /* 350 mm from its face */
-    odom_set_pose(&r.odom, 1350.0f, 1800.0f, 0.0f);     /* 250 mm */
-    assert_int_equal(step(&r, 20, 0, &b), 1);
-    assert_int_equal(b.formation, FORMATION_COLUMN);
+    bot_t *t = follower_at(1, wall_along_y, 1450.0f, 1800.0f, 0.0f, 2);
+    quiet(t, 10, 10);                                    /* 350 mm from its face */
+    odom_set_pose(&t->r.odom, 1350.0f, 1800.0f, 0.0f);  /* 250 mm */
+    assert_int_equal(step(&t->r, 20, 0, &t->b), 1);
+    assert_int_equal(t->b.formation, FORMATION_COLUMN);
     /* GIVEN no shapes configured (the defaults: an image without the road's
      * configuration) THEN neither decided nor taken */
-    c = cfg_deciding(1);
-    c.modes.formation.shapes = 0;
-    assert_int_equal(robot_init(&r, &c, 1000.0f, 2000.0f, -1.5708f, 0, 0, 0), ERR_OK);
-    start_line(&r, 0);
-    assert_int_equal(step(&r, 10, 0, &b), 0);
-    assert_int_equal(step(&r, 20, &col, &b), 0);
-    assert_int_equal(r.mode.formation.coord.shape.kind, FORMATION_LINE);
-    assert_int_equal(r.mode.formation.seq, 1);
+    t = follower_at(1, no_shapes, 1000.0f, 2000.0f, -1.5708f, 0);
+    quiet(t, 10, 10);
+    assert_int_equal(step(&t->r, 20, &R3_COLUMN, &t->b), 0);
+    assert_int_equal(t->r.mode.formation.coord.shape.kind, FORMATION_LINE);
+    assert_int_equal(t->r.mode.formation.seq, 1);
 }
 
 int main(void)

@@ -50,7 +50,7 @@ EXPERIMENTS = {
             ["exp_002.py", "--arena"], ["exp_002.py", "--arena", "--n", "5", "--seeds", "1", "--seeds-large", "1"],
             False),
     "003": ("Grid path tracing and the Drill (S003-1)",
-            ["exp_003.py"], ["exp_003.py", "--seeds", "1-3"], True),
+            ["exp_003.py"], ["exp_003.py", "--seeds", "1-2"], True),
     "004": ("Leader-follower wedge and column, l-psi and l-l (S004-1, S004-2)",
             ["exp_004.py"], ["exp_004.py", "--seeds", "1"], True),
 }

@@ -117,15 +117,20 @@ AVR_MODES = $(call modes_words,$(if $(filter undefined,$(origin ROBOT_MODES)),$(
 # and 4 waypoints.
 AVR_NEIGH_atmega16   := -DNEIGH_MAX=2
 AVR_NEIGH_atmega328p := -DNEIGH_MAX=5
-# The ATmega16's odometry sums its position in plain float32
-# (ODOM_COMPENSATED=0, odom.h: the carried rounding error costs 8 B of RAM
-# and ~300 B of code its budget does not have; on its grid of at most 1.2 m
-# a float32 step is <= 1.2e-4 mm). Elsewhere the error is carried.
-AVR_ODOM_atmega16    := -DODOM_COMPENSATED=0
+# Odometry on chips of 32 KB flash or less sums its position in plain
+# float32 (ODOM_COMPENSATED=0, odom.h): the carried rounding error costs
+# 8 B of RAM and ~420 B of code that neither budget has (the uno formation
+# image: 31034 B with it against 30720, 30616 B without; the ATmega16A's
+# 14336 has no room at all). On their arenas of at most 4 m a float32 add
+# errs by at most 2.4e-4 mm (half a step of float32 at 4 m), 3.6 mm after
+# 150 s of 10 ms updates in the worst case, the rounding usually cancelling
+# far below that. Chips with more flash (644p, 1284p, 2560) carry the error
+# as the host build does.
+AVR_ODOM = $(if $(filter 16384 32768,$(AVR_FLASH)),-DODOM_COMPENSATED=0)
 AVR_MODE_D_formation := -DCOORD_TRAIL_LEN=32 -DMODE_FORMATION_MAX_WALLS=2
 AVR_MODE_D_lf        := -DROBOT_LF_TRAIL=16 -DROBOT_LF_CENTRAL_MAX=4 -DROBOT_LF_PATH_MAX=4
 AVR_MODE_D_init002   := -DROBOT002_MAX=5
-AVR_SIZES_D = -DROBOT_RADIO_RX_MAX=1 -DROBOT_MAX_RANGES=$(if $(filter lf,$(AVR_MODES)),8,1) $(AVR_NEIGH_$(AVR_MODES_OF)) $(AVR_ODOM_$(AVR_MODES_OF)) \
+AVR_SIZES_D = -DROBOT_RADIO_RX_MAX=1 -DROBOT_MAX_RANGES=$(if $(filter lf,$(AVR_MODES)),8,1) $(AVR_NEIGH_$(AVR_MODES_OF)) $(AVR_ODOM) \
               $(call modes_d,$(AVR_MODES)) $(foreach m,$(AVR_MODES),$(AVR_MODE_D_$(m)))
 # a chip of 16 KB flash carries the ATmega16's modes, a larger one the ATmega328P's
 AVR_MODES_OF = $(if $(filter 16384,$(AVR_FLASH)),atmega16,atmega328p)

@@ -42,12 +42,12 @@
 #include "angle.h"   /* angle_wrap_rad(): the headings here are wrapped with it */
 
 /* ODOM_COMPENSATED 1 (default): the position is summed with compensation
- * (above), 8 B of RAM and ~300 B of AVR code more (the uno formation
- * image: 29604 -> 29898 B, 1183 -> 1191 B). The ATmega16A build sets
- * 0 (mk/avr.mk: its budget has neither): on its grid of at most 1.2 m a
- * float32 step is <= 1.2e-4 mm, so a plain sum of n updates is off by at
- * most n * 6e-5 mm (0.9 mm after 150 s of 10 ms updates, the rounding
- * usually cancelling far below that). */
+ * (above), 8 B of RAM and ~420 B of AVR code more. The images of chips
+ * with 32 KB of flash or less set 0 (mk/avr.mk: their budgets have
+ * neither; the uno formation image is 31034 B with it against its 30720):
+ * on an arena of at most 4 m a float32 add errs by at most 2.4e-4 mm, so a
+ * plain sum of n updates is off by at most n * 2.4e-4 mm (3.6 mm after
+ * 150 s of 10 ms updates, the rounding usually cancelling far below that). */
 #ifndef ODOM_COMPENSATED
 #define ODOM_COMPENSATED 1
 #endif

@@ -148,7 +148,8 @@ static int load_model_map(yc_t *L, const yaml_node_t *root, int named, scn_robot
 /* One item of a task list into out[]: a primitive ({straight_mm: 1000},
  * {rotate_deg: 90}, {stop_ms: 500}) is one task; {grid: "FFLFR"} is one grid
  * task per letter. *n = tasks written (at most max). */
-static int load_task(yc_t *L, const yaml_node_t *t, const char *path, scn_task_t out[], int max, int *n)
+static int load_task(yc_t *L, const yaml_node_t *t, const char *path, scn_task_t out[], int max, int *n,
+                     double no_load_mm_s)
 {
     static const char *const keys[] = { "straight_mm", "rotate_deg", "stop_ms", "grid", "speed_mm_s",
                                         NULL };
@@ -164,6 +165,12 @@ static int load_task(yc_t *L, const yaml_node_t *t, const char *path, scn_task_t
     double v, speed;
     if (yc_get_num(L, t, path, "speed_mm_s", 0, 0, 0, SCN_SPEED_MAX_MM_S, &speed))
         return -1;
+    if (speed > no_load_mm_s) {   /* as robot_model.cruise_speed_mm_s: the wheels cannot go faster */
+        char f[YC_PATH_LEN];
+        yc_join(f, path, "speed_mm_s");
+        return yc_fail(L, yc_map_get(L, t, "speed_mm_s"), f, "%g mm/s exceeds robot_model.no_load_speed_mm_s %g",
+                       speed, no_load_mm_s);
+    }
     *n = 1;
     if (max < 1)
         return yc_fail(L, t, path, "more than %d tasks", SCN_MAX_TASKS);
@@ -405,7 +412,8 @@ static int load_robot(yc_t *L, const yaml_node_t *rn, const char *path, scenario
         int got = 0;
         snprintf(ip, sizeof ip, "%s[%d]", tp, i);
         item_node[i] = yaml_document_get_node(L->doc, tasks->data.sequence.items.start[i]);
-        if (load_task(L, item_node[i], ip, &r->tasks[count], SCN_MAX_TASKS - count, &got))
+        if (load_task(L, item_node[i], ip, &r->tasks[count], SCN_MAX_TASKS - count, &got,
+                      s->model.no_load_speed_mm_s))
             return -1;
         for (int k = 0; k < got; k++)
             item_of[count + k] = i;

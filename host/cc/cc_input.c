@@ -182,6 +182,9 @@ static const char *request_problem(const cc_t *c, const ftb_task_request_t *m, c
         snprintf(why, n, "value %g out of [%g, %g] (%s)", m->value, k->lo, k->hi, k->key);
     else if (!isfinite(m->speed_mm_s) || m->speed_mm_s < 0 || m->speed_mm_s > SCN_SPEED_MAX_MM_S)
         snprintf(why, n, "speed_mm_s %g out of [0, %d]", m->speed_mm_s, SCN_SPEED_MAX_MM_S);
+    else if (m->speed_mm_s > c->scn.model.no_load_speed_mm_s)
+        snprintf(why, n, "speed_mm_s %g exceeds the robot's no_load_speed_mm_s %g", m->speed_mm_s,
+                 c->scn.model.no_load_speed_mm_s);
     else if (c->scn.robots[idx].n_tasks >= SCN_MAX_TASKS)
         snprintf(why, n, "robot R%02d already has %d tasks, the limit", m->robot_id, SCN_MAX_TASKS);
     else

@@ -18,6 +18,8 @@ MODE:
   formation  a FORMATION_CMD numbered far ahead (seq 30000) that the robots
            refuse (n_slots 0, robot_id 300), at tick 100
   fix      POSE_FIX_R01 at (3e38, 3e38) mm, heading 3e38 rad, on ticks 50..59
+  requests 400 valid TASK_REQUESTs for robot 1 (stop 10 ms each) at tick 2,
+           signed (with --key and --as CTL_x) as a controller may send them
   owner    as a participant that owns neither: RADIO_R01 (robot 1's broadcast)
            and SIM_ACK_<the robots' process> with robot 1 at full duty, on
            every tick from 2 (with --key and --as CC: signed, but not the
@@ -43,7 +45,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("url")
     ap.add_argument("mode", choices=["status", "ack", "pause", "tick", "garbage", "fix", "owner",
-                                           "formation"])
+                                           "formation", "requests"])
     ap.add_argument("--robots-process", default="R01-R02", help="owner mode: the robots' ack channel's name")
     ap.add_argument("--key", help="sign with this run key file, or the newest run.key under this runs folder "
                                   "(read at the first tick: the launcher makes it before any process starts)")
@@ -51,7 +53,7 @@ def main():
     ap.add_argument("--tasks", default="1:2,2:1", help="robot:tasks_done claimed (status mode)")
     a = ap.parse_args()
     import lcm
-    from ftb import formation_cmd_t, motor_cmd_t, pose_fix_t, radio_msg_t, robot_status_t, sim_ack_t, sim_control_t, sim_tick_t
+    from ftb import formation_cmd_t, motor_cmd_t, task_request_t, pose_fix_t, radio_msg_t, robot_status_t, sim_ack_t, sim_control_t, sim_tick_t
     lc = lcm.LCM(a.url)
     key = [None]
     signer = [None]
@@ -106,6 +108,11 @@ def main():
             f.utime, f.seq, f.target_id, f.formation, f.n_slots = m.utime, 30000, 1, 3, 0
             f.robot_id, f.forward_mm, f.left_mm, f.net = [300] + [0] * 7, [0] * 8, [0] * 8, [0] * 8
             pub("FORMATION_CMD", f.encode())
+        if a.mode == "requests" and m.tick == 2:
+            for _ in range(400):
+                r = task_request_t()
+                r.utime, r.run_id, r.robot_id, r.kind, r.value, r.speed_mm_s = m.utime, m.run_id, 1, 3, 10.0, 0.0
+                pub("TASK_REQUEST", r.encode())
         if a.mode == "fix" and 50 <= m.tick <= 59:
             f = pose_fix_t()
             f.utime, f.ref_utime, f.x_mm, f.y_mm, f.theta_rad, f.has_heading = m.utime, m.utime, 3e38, 3e38, 3e38, 1

@@ -97,6 +97,33 @@ def test_trust_impostor_status():
         [l for l in err.splitlines() if "STATUS_R01: ignored" in l][:1]))
 
 
+def test_trust_many_requests():
+    """Defect 14: 400 valid TASK_REQUESTs for R01 at tick 2, signed as a controller (stop 10 ms each): the command center appends them up to the 256-task limit and counts the rest as bad; no genuine status is counted bad, the table says 2/2 with the requested ones apart (not 256/2 or 7/8), the truth confirms the scenario's 2, and the refused requests are in summary.json's bad_messages_elsewhere."""
+    runs = trust_runs("requests")
+    rc, out, err, s, sent = run_with_forger("requests", runs, "--key", runs, "--as", "CTL_TEST", speed="max")
+    check(sent.get("TASK_REQUEST") == 400, "the forger sent %s" % sent)
+    check(rc == 0 and s is not None and s["result"] == "ok", "the run is ok: exit %d, %s" % (
+        rc, s and (s["result"], s["end_reason"])))
+    r1 = [r for r in (s or {}).get("robots", []) if r["id"] == 1]
+    check(r1 and r1[0]["tasks_done"] == 256 and r1[0]["tasks_total"] == 2 and r1[0].get("tasks_confirmed") == 2,
+          "R01 did its 2 tasks and the 254 appended (256, the limit), the truth confirmed the 2: %s" % (
+              r1 and {k: r1[0].get(k) for k in ("tasks_done", "tasks_total", "tasks_confirmed")}))
+    line = [l for l in out.splitlines() if l.strip().startswith("R01")]
+    check(line and re.search(r"R01\s+2/2\s", line[0]) and "+254 requested during the run" in line[0],
+          "the table's R01 line: %s" % line[:1])
+    bad_status = [r for r in (s or {}).get("rejected_messages", []) if r["channel"].startswith("STATUS_")]
+    check(not bad_status, "no genuine status counted bad by the arena: %s" % bad_status[:3])
+    m = re.search(r"^cc: bad messages: TASK_REQUEST (\d+) \(last: robot R01 already has 256 tasks, the limit\)",
+                  err, re.M)
+    refused = int(m.group(1)) if m else -1
+    got = ((s or {}).get("bad_messages_elsewhere") or {}).get("cc", {}).get("TASK_REQUEST")
+    check(m is not None and 1 <= refused <= 400 - 254 and got == refused,
+          "the command center refused %d beyond the limit (<= 146; the rest of the 400 the socket may drop) "
+          "and summary.json says %s" % (refused, got))
+    check("bad messages dropped beyond the arena's" in out and "cc TASK_REQUEST %d" % refused in out,
+          "the run's summary names them: %s" % [l for l in out.splitlines() if "beyond the arena" in l][:1])
+
+
 def test_trust_claim_from_truth():
     """The verdict from the truth: an insider with the run's key signs statuses as the robots' host claiming every task done at the start pose; the command center believes them and says DONE, and the run fails naming robot, task and both poses."""
     runs = trust_runs("insider")
@@ -585,7 +612,7 @@ def test_trust_formation_refused():
     check(ours > 0, "the command center's own FORMATION_CMD after the refused one: %d" % ours)
 
 
-TESTS = [test_trust_impostor_status, test_trust_claim_from_truth, test_trust_forged_ack, test_trust_forged_tick,
+TESTS = [test_trust_impostor_status, test_trust_many_requests, test_trust_claim_from_truth, test_trust_forged_ack, test_trust_forged_tick,
          test_trust_key_and_log, test_trust_udp_bridge, test_trust_lan, test_trust_viewer_controls,
          test_trust_pause_bounded, test_trust_tick_counts, test_trust_disk_full, test_trust_stopped_arena,
          test_trust_pose_fix_bounds, test_trust_owners, test_trust_shared_bus, test_trust_formation_refused]

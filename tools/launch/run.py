@@ -247,6 +247,10 @@ def child_setup(cpus, death_signal, launcher_pid):
     return setup
 
 
+# a process's count of the bad messages it dropped, said at its exit (common/bus.c bus_bad_print_totals)
+BAD_TOTAL = re.compile(r"^([\w-]+): bad messages: (\S+) (\d+) \(last: ")
+
+
 class Procs:
     """The run's processes; kill_all() leaves none behind."""
 
@@ -254,6 +258,7 @@ class Procs:
         self.procs = []          # (name, Popen)
         self.stderr_log = stderr_log     # every child's stderr, also copied to ours
         self.last_lines = {}     # name -> the last stderr lines of that process
+        self.bad = {}            # who -> {channel: count}: the "who: bad messages: CH N" totals said at exit
         self.readers = []
         self.lock = threading.Lock()
 
@@ -292,6 +297,9 @@ class Procs:
                     self.stderr_log = None
             self.last_lines.setdefault(name, []).append(line.rstrip("\n"))
             del self.last_lines[name][:-20]
+            m = BAD_TOTAL.match(line)
+            if m and m.group(1) != "arena":   # the arena's own are summary.json's bad_messages
+                self.bad.setdefault(m.group(1), {})[m.group(2)] = int(m.group(3))
 
     def flush_stderr(self, timeout=2.0):
         for t in self.readers:
@@ -360,12 +368,21 @@ def print_summary(summary, out):
         print("  robot  tasks    end error (mm, deg)   odometry error (mm, deg)", file=out)
     for r in robots:
         done, total = r.get("tasks_done"), r.get("tasks_total")
-        print("  R%02d   %3s/%-3s  %8s %7s           %8s %7s%s" % (
+        beyond = ""   # tasks appended during the run (TASK_REQUEST): done beyond the scenario's list
+        if isinstance(done, int) and isinstance(total, int) and done > total:
+            done, beyond = total, "   (+%d requested during the run, done; the truth confirms the scenario's)" % (
+                r["tasks_done"] - total)
+        print("  R%02d   %3s/%-3s  %8s %7s           %8s %7s%s%s" % (
             r.get("id", 0), num(done, "%d", "?"), num(total, "%d", "?"),
             num(r.get("end_error_mm"), "%.1f"), num(r.get("end_error_deg"), "%.2f"),
             num(r.get("odom_error_mm"), "%.1f"), num(r.get("odom_error_deg"), "%.2f"),
             "   (tasks unfinished: end error is to the end of the whole list)"
-            if isinstance(done, int) and isinstance(total, int) and done < total else ""), file=out)
+            if isinstance(done, int) and isinstance(total, int) and done < total else "", beyond), file=out)
+    elsewhere = s.get("bad_messages_elsewhere")
+    if isinstance(elsewhere, dict) and elsewhere:
+        print("  bad messages dropped beyond the arena's %s: %s" % (num(s.get("bad_messages"), "%d", "?"), ", ".join(
+            "%s %s %s" % (who, ch, n) for who, chs in sorted(elsewhere.items()) if isinstance(chs, dict)
+            for ch, n in sorted(chs.items()))), file=out)
 
 
 _BARE_NONFINITE = re.compile(r"(?<=[:\[,\s])-?(?:nan|inf|infinity)(?=\s*[,\]}])", re.I)
@@ -546,10 +563,10 @@ def run_in_process(a, info, run_dir, scn):
     else:
         failure, code = ("batch %s" % ("was killed by signal %d" % -rc if rc < 0 else "exited with status %d" % rc)), 1
         print("run: run failed: %s" % failure, file=sys.stderr)
-    finish_run(a, info, run_dir, run_id, "in-process", log, failure, code, t_start, interrupted)
+    finish_run(a, info, run_dir, run_id, "in-process", log, failure, code, t_start, interrupted, procs=procs)
 
 
-def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted, broker=None):
+def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted, broker=None, procs=None):
     """The run's record from what the arena wrote (or the launcher's own if it
     wrote none), its summary on stdout, the plots; exits with the run's status."""
     summary_path = os.path.join(run_dir, "summary.json")
@@ -586,6 +603,8 @@ def finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, inter
         except (OSError, ValueError) as e:
             print("run: warning: %s: %s" % (counts, e), file=sys.stderr)
     summary["layout"] = "in-process" if a.in_process else "processes"
+    if procs is not None and procs.bad:   # what the command center, robots and bridges dropped
+        summary["bad_messages_elsewhere"] = procs.bad
     # Did lcm-logger keep up? Every tick, plus the end-of-run ticks.
     try:
         recorded = lcmlog.channel_counts(log).get("SIM_TICK", 0) if log else 0
@@ -977,7 +996,7 @@ def main():
             failure = "%s: %s" % (failure, arena_says)
         print("run: run failed: %s" % failure, file=sys.stderr)
 
-    finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted, broker)
+    finish_run(a, info, run_dir, run_id, url, log, failure, code, t_start, interrupted, broker, procs)
 
 
 if __name__ == "__main__":

@@ -910,11 +910,12 @@ forged = [("STATUS_R01", status(next_task_seq=-30000)), ("STATUS_R01", status(ne
           ("STATUS_R01", status(active_kind=9)), ("STATUS_R01", status(utime=10**15)),
           ("SIM_TICK", other.encode())]
 n = int(sys.argv[3])
+t0 = time.monotonic()
 for i in range(n):
     ch, data = forged[i % len(forged)]
     l.publish(ch, data)
     time.sleep(0.002)
-print(n)
+print(n, time.monotonic() - t0)
 """
 
 
@@ -942,7 +943,7 @@ def test_forged_status():
     q = subprocess.run([VENV_PY, "-c", STATUS_FORGER, url, os.path.join(ROOT, "build", "lcmtypes", "python"), str(sent),
                         run_id],
                        capture_output=True, text=True, timeout=60)
-    check(q.returncode == 0, "forger sent %s messages %s" % (q.stdout.strip(), q.stderr.strip()[-200:]))
+    check(q.returncode == 0, "forger sent %s messages (in s) %s" % (q.stdout.strip(), q.stderr.strip()[-200:]))
     check(p.poll() is None, "the run was still going when the forger had sent its last message "
           "(else the counts below cannot hold)")
     out, err = p.communicate(timeout=120)
@@ -951,7 +952,10 @@ def test_forged_status():
     check("cc: STATUS_R01: ignored: unsigned: " in err,
           "cc names the reason, unsigned: %s" % [l for l in err.splitlines() if "STATUS_R01: ignored" in l][:1])
     lines = [l for l in err.splitlines() if l.startswith("cc: STATUS_R01: ignored")]
-    check(1 <= len(lines) <= 4, "reported rate-limited: %d lines for STATUS_R01 over ~1 s of forgery" % len(lines))
+    took = float(q.stdout.split()[1]) if len(q.stdout.split()) > 1 else 1.0   # ~1.1 s quiet, longer under load
+    check(1 <= len(lines) <= 2 + int(took + 1),
+          "reported rate-limited (a line a second at most): %d lines for STATUS_R01 over %.1f s of forgery" % (
+              len(lines), took))
     counts = {m.group(1): int(m.group(2)) for m in re.finditer(r"^cc: bad messages: (\S+) (\d+)", err, re.M)}
     check(counts.get("STATUS_R01", 0) + counts.get("STATUS_R02", 0) == sent * 10 // 11,
           "cc counted all %d forged statuses: %s" % (sent * 10 // 11, counts))

@@ -13,7 +13,7 @@ BATCH_SRC := sim/batch/main.c $(filter-out host/cc/main.c,$(wildcard host/cc/*.c
 $(call OBJ,sim/batch/main.c): HOST_CFLAGS += -Ihost/cc -Ihost/robot
 $(BIN)/batch: $(call OBJ,$(BATCH_SRC)) $(HOST_LIBS)
 $(BIN)/scenario-check: $(call OBJ,tools/launch/scenario_check.c tools/launch/scenario_json.c) $(HOST_LIBS)
-$(BIN)/robot-profile: $(call OBJ,tools/launch/robot_profile.c host/robot/robot_cfg_host.c) $(HOST_LIBS)
+$(BIN)/robot-profile: $(call OBJ,tools/launch/robot_profile_main.c host/robot/robot_cfg_host.c) $(HOST_LIBS)
 $(BIN)/bench-physics: $(call OBJ,tools/bench/bench_physics.c) $(HOST_LIBS)
 $(BIN)/bench-planner: $(call OBJ,tools/bench/bench_planner.c) $(HOST_LIBS)
 $(BIN)/sim002: $(call OBJ,tools/sim002.c) $(HOST_LIBS)

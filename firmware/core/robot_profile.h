@@ -5,7 +5,7 @@
  * ROBOT_CFG_DEFAULTS and takes the scenario's robot_model at run time
  * (host/robot/robot_cfg_host.c), the scenario loader's robot_model
  * defaults are these, and an AVR or ESP8266 image built for a scenario
- * gets them from the header robot-profile (tools/launch/robot_profile.c)
+ * gets them from the header robot-profile (tools/launch/robot_profile_main.c)
  * writes from that scenario's robot_model and calibration (make firmware
  * PROFILE=<scenario or model file>: robot_profile.h in the image's folder,
  * included before this file), so the image and the simulated robot are the same robot.

@@ -130,6 +130,15 @@ void scenario_footprint(const scenario_t *s, double *centre_back_mm, double *rad
     *radius_mm = hypot(0.5 * (back + front), half_w);
 }
 
+void scenario_turn_reach(const scenario_t *s, double *back_reach_mm, double *front_reach_mm)
+{
+    const scn_robot_model_t *m = &s->model;
+    double ax = 0.25 * m->chassis_length_mm, half_w = 0.5 * m->chassis_width_mm;   /* as scenario_footprint() */
+    double wheel = hypot(m->wheel_radius_mm, 0.5 * (m->wheel_base_mm + m->wheel_width_mm));
+    *back_reach_mm = fmax(hypot(ax + 0.5 * m->chassis_length_mm, half_w), wheel);
+    *front_reach_mm = fmax(hypot(0.5 * m->chassis_length_mm - ax, half_w), wheel);
+}
+
 void scenario_commanded_end(const scenario_t *s, const scn_robot_t *r, double *x_mm, double *y_mm,
                             double *theta_rad)
 {

@@ -85,6 +85,12 @@ struct scenario;
  * centre along the heading. */
 void scenario_footprint(const struct scenario *s, double *centre_back_mm, double *radius_mm);
 
+/* The footprint seen from the axle centre, for a turn in place (the same
+ * chassis and wheel boxes): back_reach_mm, the farthest point behind the
+ * axle (the chassis' back corners), front_reach_mm, the farthest ahead of
+ * it and beside it (front corners, wheel boxes). */
+void scenario_turn_reach(const struct scenario *s, double *back_reach_mm, double *front_reach_mm);
+
 /* Distance [mm] from point (px, py) to obstacle o's shape (0 inside). */
 double scenario_obstacle_distance_mm(const scn_obstacle_t *o, double px, double py);
 

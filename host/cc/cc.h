@@ -99,6 +99,11 @@ typedef struct {
     int trims_now[GRIDDRILL_ROBOTS];   /* trims before the robot's next F */
     long fix_mark[GRIDDRILL_ROBOTS];   /* fixes_sent the robot's pose_fixes must reach before it moves again */
     double t_start_s;            /* planned at [sim s] */
+    /* cells a busy robot holds beyond its camera cell and back: the cell of
+     * its F, the cells its turn sweeps (griddrill_turn_sweep()) */
+    gridplan_cell_t claim[GRIDDRILL_ROBOTS][GRIDDRILL_SWEEP_MAX];
+    int n_claim[GRIDDRILL_ROBOTS];
+    double back_reach_mm, front_reach_mm;   /* the footprint from the axle (scenario_turn_reach()) */
 } cc_drill_t;
 
 typedef struct {

@@ -15,11 +15,20 @@
  *           planned cell, it gets the turn (from its camera heading) and the
  *           F into the next cell, but only when that cell is free: no robot
  *           the camera sees in it or with its back reaching into it (the
- *           cell behind a robot), and every robot planned to hold it
+ *           cell behind a robot), no busy robot driving into it or sweeping
+ *           it with a turn (below), and every robot planned to hold it
  *           earlier has already moved on (it has arrived at a later step of
  *           its own plan). So a robot that is late is waited for, two robots
  *           never hold or enter one cell, and the plan's order is kept (no
  *           deadlock: the plan keeps one robot per cell at every step);
+ *   Turns in place: a robot turns only when every cell its body sweeps is
+ *           free in the same sense (griddrill_turn_sweep(): with the default
+ *           chassis the back corners swing 123.1 mm from the axle, so in
+ *           170 mm cells a 90 deg turn sweeps the back cells before and
+ *           after and the diagonal cell between them), and holds those cells
+ *           until it has finished: no robot enters them meanwhile. A 180 deg
+ *           turn goes the way whose cells are free; a blocked turn waits
+ *           (within WAIT_LIMIT_S);
  *   ORIENT  team A turns toward the edge, team B toward the corner;
  *   Before every F the camera must see the robot within TRIM_DEG of the
  *           move's direction, else it is trimmed (aligned(): L R); two robots
@@ -135,31 +144,64 @@ static void send(cc_t *c, int i, char cmd, double now_s)
     c->drill.idle_since[i] = 0;
 }
 
-/* The turns from the robot's camera heading to heading h. */
-static void turn_to(cc_t *c, int i, uint8_t h, double now_s)
+static gridplan_cell_t cam_cell(const cc_t *c, int i);
+static int same(gridplan_cell_t a, gridplan_cell_t b) { return a.col == b.col && a.row == b.row; }
+static const char *held(const cc_t *c, int i, gridplan_cell_t x, char *why, size_t n);
+
+/* Robot i now holds cells[0..n-1] (beyond its camera cell and back) until it is idle again. */
+static void claim(cc_t *c, int i, const gridplan_cell_t *cells, int n)
 {
-    int diff = (h - heading_of(c->robots[i].cam_used.theta_rad) + 4) % 4;
-    if (diff == 1 || diff == 2)
-        send(c, i, 'R', now_s);
-    if (diff == 2)
-        send(c, i, 'R', now_s);
-    if (diff == 3)
-        send(c, i, 'L', now_s);
+    memcpy(c->drill.claim[i], cells, (size_t)n * sizeof *cells);
+    c->drill.n_claim[i] = n;
 }
 
-static int seen_in(const cc_t *c, int i, gridplan_cell_t x);
-static gridplan_cell_t cam_cell(const cc_t *c, int i);
-static int same(gridplan_cell_t a, gridplan_cell_t b);
+/* Why robot i, in its camera cell facing h0, may not turn in place by
+ * quarters (griddrill_turn_sweep()) now (into why), or NULL: a cell the
+ * turn sweeps is held by another robot (held()). cells, n: the swept cells. */
+static const char *sweep_held(const cc_t *c, int i, uint8_t h0, int quarters, gridplan_cell_t cells[GRIDDRILL_SWEEP_MAX],
+                              int *n, char *why, size_t len)
+{
+    char what[80];
+    *n = griddrill_turn_sweep(cam_cell(c, i), h0, quarters, c->drill.back_reach_mm, c->drill.front_reach_mm,
+                              c->scn.grid.cell_mm, cells);
+    if (*n < 0) {
+        snprintf(why, len, "no sweep rule for its footprint");
+        return why;
+    }
+    for (int k = 0; k < *n; k++)
+        if (held(c, i, cells[k], what, sizeof what)) {
+            snprintf(why, len, "its turn sweeps (%d, %d): %s", cells[k].col, cells[k].row, what);
+            return why;
+        }
+    return NULL;
+}
+
+/* The turns (R, L, or R R / L L) that bring robot i from its camera
+ * heading to heading h, sent if every cell they sweep is free (180 deg: R R,
+ * else L L), the cells claimed; NULL, or why the turn waits (into why). */
+static const char *turn_to(cc_t *c, int i, uint8_t h, double now_s, char *why, size_t len)
+{
+    uint8_t h0 = heading_of(c->robots[i].cam_used.theta_rad);
+    int diff = (h - h0 + 4) % 4, n;
+    gridplan_cell_t cells[GRIDDRILL_SWEEP_MAX];
+    if (diff == 0)
+        return NULL;
+    int q = diff == 3 ? -1 : diff;
+    if (sweep_held(c, i, h0, q, cells, &n, why, len) && (diff != 2 || sweep_held(c, i, h0, q = -2, cells, &n, why, len)))
+        return why;
+    for (int k = 0; k < (q < 0 ? -q : q); k++)
+        send(c, i, q < 0 ? 'L' : 'R', now_s);
+    claim(c, i, cells, n);
+    return NULL;
+}
 
 /* 1 if the camera sees robot i within TRIM_DEG of grid heading h; else, at
  * most MAX_TRIMS times per F, it turns away and back: each turn ends on the
  * grid direction of the robot's estimate, which the camera's fix has just
- * corrected, so the pair leaves only the last turn's own error. A turn in
- * place swings the robot's back (it reaches 130 mm from the axle, more than
- * half a cell) across the cell behind and the one to the side it turns
- * from: L sweeps its right, R its left. So the pair starts toward the side
- * with a robot in the next cell (R L if a robot is on the right), and is
- * not made if robots are on both sides. */
+ * corrected, so the pair leaves only the last turn's own error. The pair
+ * sweeps one quarter turn's cells twice (griddrill_turn_sweep(): L first
+ * sweeps the back and the right, R first the back and the left): L R if
+ * those cells are free, else R L, else no trim (the F goes as it is). */
 static int aligned(cc_t *c, int i, uint8_t h, double now_s)
 {
     cc_drill_t *d = &c->drill;
@@ -167,28 +209,16 @@ static int aligned(cc_t *c, int i, uint8_t h, double now_s)
     err = fabs(atan2(sin(err), cos(err))) * 180 / M_PI;
     if (err <= TRIM_DEG || d->trims_now[i] >= MAX_TRIMS)
         return 1;
-    static const int8_t dc[4] = { 0, 1, 0, -1 }, dr[4] = { 1, 0, -1, 0 };   /* N E S W */
-    gridplan_cell_t at = cam_cell(c, i);
-    uint8_t right = (uint8_t)((h + 1) % 4), left = (uint8_t)((h + 3) % 4);
-    int busy_right = seen_in(c, i, (gridplan_cell_t){ (int8_t)(at.col + dc[right]), (int8_t)(at.row + dr[right]) });
-    int busy_left = seen_in(c, i, (gridplan_cell_t){ (int8_t)(at.col + dc[left]), (int8_t)(at.row + dr[left]) });
-    if (busy_right && busy_left)
+    char why[120];
+    gridplan_cell_t cells[GRIDDRILL_SWEEP_MAX];
+    int n, q = -1;
+    if (sweep_held(c, i, h, q, cells, &n, why, sizeof why) && sweep_held(c, i, h, q = 1, cells, &n, why, sizeof why))
         return 1;
-    send(c, i, busy_right ? 'R' : 'L', now_s);
-    send(c, i, busy_right ? 'L' : 'R', now_s);
+    send(c, i, q < 0 ? 'L' : 'R', now_s);
+    send(c, i, q < 0 ? 'R' : 'L', now_s);
+    claim(c, i, cells, n);
     d->trims_now[i]++;
     d->trims++;
-    return 0;
-}
-
-static int same(gridplan_cell_t a, gridplan_cell_t b) { return a.col == b.col && a.row == b.row; }
-
-/* The camera sees a robot other than i in cell x. */
-static int seen_in(const cc_t *c, int i, gridplan_cell_t x)
-{
-    for (int b = 0; b < GRIDDRILL_ROBOTS; b++)
-        if (b != i && c->robots[b].have_cam && c->robots[b].cam_used.col == x.col && c->robots[b].cam_used.row == x.row)
-            return 1;
     return 0;
 }
 
@@ -202,23 +232,40 @@ static gridplan_cell_t behind(const cc_t *c, int b)
                               (int8_t)(c->robots[b].cam_used.row + dr[back]) };
 }
 
-/* Why robot i may not enter cell x at plan step j yet (into why), or NULL:
- * the camera sees a robot in it or a robot's back reaching into it, or a
- * robot planned to hold it before step j has not arrived at a later step. */
-static const char *blocked(const cc_t *c, int i, int j, gridplan_cell_t x, char *why, size_t n)
+/* Why cell x is held by a robot other than i (into why), or NULL: the
+ * camera sees a robot in it or a robot's back reaching into it, or a busy
+ * robot claimed it (it drives into it, or sweeps it turning). */
+static const char *held(const cc_t *c, int i, gridplan_cell_t x, char *why, size_t n)
 {
     const cc_drill_t *d = &c->drill;
     for (int b = 0; b < GRIDDRILL_ROBOTS; b++) {
-        if (b == i || !c->robots[b].have_cam)
+        const cc_robot_t *r = &c->robots[b];
+        if (b == i)
             continue;
-        if (same(cam_cell(c, b), x))
+        int busy = !(cc_robot_done(r) && r->st.queued == 0), claimed = 0;
+        for (int k = 0; busy && k < d->n_claim[b]; k++)
+            claimed |= same(d->claim[b][k], x);
+        if (r->have_cam && same(cam_cell(c, b), x))
             snprintf(why, n, "R%02d is in it", c->scn.robots[b].id);
-        else if (c->robots[b].cam_used.has_heading && same(behind(c, b), x))
+        else if (r->have_cam && r->cam_used.has_heading && same(behind(c, b), x))
             snprintf(why, n, "R%02d's back reaches into it", c->scn.robots[b].id);
+        else if (claimed)
+            snprintf(why, n, "R%02d drives into it or sweeps it turning", c->scn.robots[b].id);
         else
             continue;
         return why;
     }
+    return NULL;
+}
+
+/* Why robot i may not enter cell x at plan step j yet (into why), or NULL:
+ * the cell is held (held()), or a robot planned to hold it before step j
+ * has not arrived at a later step. */
+static const char *blocked(const cc_t *c, int i, int j, gridplan_cell_t x, char *why, size_t n)
+{
+    const cc_drill_t *d = &c->drill;
+    if (held(c, i, x, why, n))
+        return why;
     for (int b = 0; b < GRIDDRILL_ROBOTS; b++)
         for (int k = 0; b != i && k < j; k++)
             if (same(d->plan.path[b][k], x) && d->at[b] < k + 1) {
@@ -243,6 +290,13 @@ static void plan(cc_t *c, double now_s)
             return;
     for (int i = 0; i < GRIDDRILL_ROBOTS; i++)
         start[i] = cam_cell(c, i);
+    gridplan_cell_t swept[GRIDDRILL_SWEEP_MAX];
+    scenario_turn_reach(&c->scn, &d->back_reach_mm, &d->front_reach_mm);
+    if (griddrill_turn_sweep(start[0], GRID_N, 1, d->back_reach_mm, d->front_reach_mm, c->scn.grid.cell_mm, swept) < 0) {
+        fail(c, now_s, "the robot's front reaches %.1f mm from the axle, over half a %.0f mm cell: no rule for its turns",
+             d->front_reach_mm, c->scn.grid.cell_mm);
+        return;
+    }
     const scn_camera_t *k = &c->scn.camera;
     gridplan_cell_t ref = { (int8_t)k->ref_col, (int8_t)k->ref_row }, obj = object_cell(c, o);
     const scn_grid_t *g = &c->scn.grid;
@@ -282,6 +336,23 @@ static void plan(cc_t *c, double now_s)
     d->phase = CC_DRILL_PLACE;
 }
 
+/* Robot i waits for cell x of its step j (j = the plan's length: for its
+ * turn toward the push) because of why: said once per step; the Drill
+ * fails after WAIT_LIMIT_S. */
+static void wait_for(cc_t *c, int i, int j, gridplan_cell_t x, const char *why, double now_s)
+{
+    cc_drill_t *d = &c->drill;
+    if (d->waiting[i] != j) {   /* once per step */
+        fprintf(stderr, "drill: R%02d waits at %.2f s: cell (%d, %d) is not free yet: %s\n", c->scn.robots[i].id,
+                now_s, x.col, x.row, why);
+        d->wait_since_s[i] = now_s;
+    }
+    d->waiting[i] = j;
+    if (now_s - d->wait_since_s[i] > WAIT_LIMIT_S)
+        fail(c, now_s, "R%02d waited %.0f s for cell (%d, %d): %s", c->scn.robots[i].id, WAIT_LIMIT_S, x.col, x.row,
+             why);
+}
+
 /* One plan step for robot i; 1 if it is at the end of its plan. */
 static int place(cc_t *c, int i, double now_s)
 {
@@ -302,27 +373,22 @@ static int place(cc_t *c, int i, double now_s)
         j++;
     if (j >= d->plan.len)
         return 1;
-    char why[80];
-    if (blocked(c, i, j, d->plan.path[i][j], why, sizeof why)) {
-        if (d->waiting[i] != j) {   /* once per step */
-            fprintf(stderr, "drill: R%02d waits at %.2f s: cell (%d, %d) is not free yet: %s\n", c->scn.robots[i].id,
-                    now_s, d->plan.path[i][j].col, d->plan.path[i][j].row, why);
-            d->wait_since_s[i] = now_s;
-        }
-        d->waiting[i] = j;
-        if (now_s - d->wait_since_s[i] > WAIT_LIMIT_S)
-            fail(c, now_s, "R%02d waited %.0f s for cell (%d, %d): %s", c->scn.robots[i].id, WAIT_LIMIT_S,
-                 d->plan.path[i][j].col, d->plan.path[i][j].row, why);
+    char why[160];
+    gridplan_cell_t next = d->plan.path[i][j];
+    if (blocked(c, i, j, next, why, sizeof why)) {
+        wait_for(c, i, j, next, why, now_s);
         return 0;
     }
-    uint8_t h = (uint8_t)gridplan_heading(here, d->plan.path[i][j]);
+    uint8_t h = (uint8_t)gridplan_heading(here, next);
     if (heading_of(c->robots[i].cam_used.theta_rad) != h) {   /* the turn first, the F once settled again */
-        turn_to(c, i, h, now_s);
+        if (turn_to(c, i, h, now_s, why, sizeof why))
+            wait_for(c, i, j, next, why, now_s);
         return 0;
     }
     if (!aligned(c, i, h, now_s))
         return 0;
     send(c, i, 'F', now_s);
+    claim(c, i, &next, 1);
     d->trims_now[i] = 0;
     d->moving_to[i] = j;
     return 0;
@@ -362,9 +428,14 @@ static void push(cc_t *c, int lo, int hi, int planned, int next_phase, double no
         ready &= aligned(c, d->d.robot_of_role[k], k == GRIDDRILL_B ? d->d.push_b : d->d.push_a, now_s);
     if (!ready)
         return;
+    static const int8_t dc[4] = { 0, 1, 0, -1 }, dr[4] = { 1, 0, -1, 0 };   /* N E S W */
     for (int k = lo; k <= hi; k++) {   /* team A's robots together */
-        send(c, d->d.robot_of_role[k], 'F', now_s);
-        d->trims_now[d->d.robot_of_role[k]] = 0;
+        int i = d->d.robot_of_role[k];
+        uint8_t h = k == GRIDDRILL_B ? d->d.push_b : d->d.push_a;
+        gridplan_cell_t next = { (int8_t)(c->robots[i].cam_used.col + dc[h]), (int8_t)(c->robots[i].cam_used.row + dr[h]) };
+        send(c, i, 'F', now_s);
+        claim(c, i, &next, 1);
+        d->trims_now[i] = 0;
     }
     d->pushes++;
 }
@@ -393,10 +464,11 @@ int cc_drill_step(cc_t *c, double now_s)
             uint8_t want = k == GRIDDRILL_B ? d->d.push_b : d->d.push_a;
             if (!settled(c, i))
                 continue;
+            char why[160];
             if (heading_of(c->robots[i].cam_used.theta_rad) == want)
                 ready++;
-            else
-                turn_to(c, i, want, now_s);
+            else if (turn_to(c, i, want, now_s, why, sizeof why))
+                wait_for(c, i, d->plan.len, cam_cell(c, i), why, now_s);
         }
         if (ready == GRIDDRILL_ROBOTS)
             d->phase = CC_DRILL_PUSH_A;

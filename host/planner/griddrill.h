@@ -56,4 +56,32 @@ int griddrill_roles(int cols, int rows, gridplan_cell_t object, gridplan_cell_t 
 int griddrill_plan(int cols, int rows, gridplan_cell_t ref, const gridplan_cell_t start[GRIDDRILL_ROBOTS],
                    griddrill_t *d, int planner, gridplan_multi_t *plan);
 
+/* The cells a robot's body sweeps while it turns in place at cell at from
+ * heading (GRID_N..GRID_W) by quarters quarter turns (+1 R, -1 L, +2 R R,
+ * -2 L L), the axle on the cell's centre; into out (own cell not listed:
+ * back cell at the start, then per quarter the diagonal cell and the next
+ * back cell), returns their number, or ERR_RANGE (quarters not +-1 or +-2,
+ * a bad heading, or a front reaching over half a cell).
+ *
+ * Geometry: back_reach_mm is the body's farthest point from the axle behind
+ * it (the chassis' back corners: the default chassis, 150 x 100 mm with the
+ * axle a quarter length ahead of its centre, reaches 112.5 mm back and
+ * 50 mm aside, hypot = 123.1 mm); front_reach_mm the farthest point ahead
+ * of the axle (front corners hypot(37.5, 50) = 62.5 mm, wheel boxes
+ * hypot(30, 65) = 71.6 mm), which must stay inside the cell (at most
+ * cell_mm / 2; 85 mm for 170 mm cells). Turning, each back corner swings
+ * through 90 deg per quarter at back_reach_mm, so it points straight at the
+ * back cell of the start, of every quarter's end, and at the diagonal cell
+ * between two of them:
+ *  - a back cell (side neighbour) is swept if back_reach_mm > cell_mm / 2
+ *    (123.1 > 85: 38.1 mm deep, more than the 27.5 mm of the back at rest);
+ *  - the diagonal cell if back_reach_mm > cell_mm / sqrt(2), the distance
+ *    to the cells' shared corner (123.1 > 120.2: 2.9 mm deep);
+ *  - the other neighbours are not: a grid-aligned body stays within its
+ *    half width (50 mm) of the axis it faces, 35 mm short of the cell edge.
+ * So a 90 deg turn sweeps 3 cells (R from N: S, SW, W), a 180 deg turn 5. */
+#define GRIDDRILL_SWEEP_MAX 5
+int griddrill_turn_sweep(gridplan_cell_t at, uint8_t heading, int quarters, double back_reach_mm,
+                         double front_reach_mm, double cell_mm, gridplan_cell_t out[GRIDDRILL_SWEEP_MAX]);
+
 #endif

@@ -162,6 +162,44 @@ def test_drill_crossing():
           "zero robot-robot contacts (%s) and cell conflicts (%s)" % (v.get("robot_robot_contacts"), v.get("cell_conflicts")))
 
 
+def test_drill_turn_sweep():
+    """A turn in place beside a passing robot: R1 in (2,1) must turn L from E to N while R2 drives east from (1,0) through (2,0), cells R1's back sweeps (griddrill_turn_sweep(): 123.1 mm back corners, 170 mm cells). The command center holds R1's turn, naming the swept cell, until R2 is past (2,0); both robots reach their role cells, and the Drill ends in the corner with zero contacts and cell conflicts."""
+    rc, out, err, run_dir, s = run(scn("drill_turn_sweep"))
+    check(rc == 0 and s is not None and s["result"] == "ok", "the Drill exits 0 (%d) %s" % (rc, err.strip()[-400:]))
+    if not s:
+        return
+    check_drill_verdict(s)
+    check("drill: R01 waits at 0.60 s: cell (2, 2) is not free yet: its turn sweeps (1, 0): R02 is in it" in err,
+          "R01's turn is held while R02 is in (1, 0), a cell it sweeps")
+    log = os.path.join(run_dir, "bus.lcmlog")
+    first = next((m.msg for m in lcmlog.messages(log, channels=("TASK_R01",))), None)
+    check(first is not None and chr(first.arg) == "L", "R01's first command is its turn L (%s)"
+          % (chr(first.arg) if first else None))
+    if first is None:
+        return
+    tracks = grid_log.tracks(log)
+    r2 = [p for p in tracks["R02"] if p[0] >= first.utime * 1e-6]
+    x = r2[0][1] if r2 else 0.0
+    check(first.utime * 1e-6 > 3.0 and x > 610 + 50,
+          "R01 turns at %.2f s (> 3 s), R02 then at x %.0f mm, past (2, 0) by more than its 50 mm half width "
+          "(> 660 mm)" % (first.utime * 1e-6, x))
+    # both reach their role cells: at the Drill's "placed" time, each robot's axle (truth) within 35 mm
+    # of its role cell's centre (half a 170 mm cell, 85 mm, less the body's 50 mm half width: the body in its cell)
+    roles = re.search(r"team A R01 -> \((\d+), (\d+)\), R02 -> \((\d+), (\d+)\)", err)
+    placed = re.search(r"drill: placed at ([\d.]+) s", err)
+    check(roles is not None and placed is not None, "the roles of R01, R02 and the placing time on stderr: %s, %s"
+          % (roles and roles.group(0), placed and placed.group(0)))
+    if not (roles and placed):
+        return
+    t = float(placed.group(1))
+    for rid, col, row in (("R01", roles.group(1), roles.group(2)), ("R02", roles.group(3), roles.group(4))):
+        cx, cy = 100 + 170 * (int(col) + 0.5), 100 + 170 * (int(row) + 0.5)
+        p = next((q for q in tracks[rid] if q[0] >= t), tracks[rid][-1])
+        d = math.hypot(p[1] - cx, p[2] - cy)
+        check(d <= 35.0, "%s at the placing (%.2f s) in its role cell (%s, %s): %.1f mm from its centre (<= 35 mm)"
+              % (rid, t, col, row, d))
+
+
 def test_cell_conflict_counted():
     """Two robots driving head-on on a grid of 400 mm cells: the validator counts cell conflicts and names the pair."""
     with open(scn("head_on")) as f:
@@ -176,7 +214,7 @@ def test_cell_conflict_counted():
           "cell conflicts counted (>= 1), the first R01 and R02: %s at %s" % (v.get("cell_conflicts"), v.get("first_cell_conflict")))
 
 
-TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_avr, test_drill_mqtt, test_drill_crossing, test_cell_conflict_counted]
+TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_avr, test_drill_mqtt, test_drill_crossing, test_drill_turn_sweep, test_cell_conflict_counted]
 
 if __name__ == "__main__":
     print("usage: python3 tests/integration/run_all.py NAME ... (it_paper003: paper 003's integration tests: %s)"

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <cmocka.h>
+#include <math.h>
 
 #include "err.h"
 #include "grid.h"
@@ -114,6 +115,76 @@ static void test_refusals(void **state)
     assert_int_equal(griddrill_roles(7, ROWS, P(2, 3), P(4, 0), start, &d), ERR_RANGE);
 }
 
+/* The default chassis (150 x 100 mm, the axle 37.5 mm ahead of its centre)
+ * seen from the axle: back corners at hypot(112.5, 50) = 123.1 mm, front
+ * corners hypot(37.5, 50) = 62.5 mm, wheel boxes (r 30, 120 + 10 mm track)
+ * hypot(30, 65) = 71.6 mm; 170 mm cells: half a cell 85 mm, the corner
+ * hypot(85, 85) = 120.2 mm away. */
+#define BACK_MM 123.1
+#define FRONT_MM 71.6
+#define CELL_MM 170.0
+
+static void assert_cells(const gridplan_cell_t *got, int n, const gridplan_cell_t *want, int n_want)
+{
+    assert_int_equal(n, n_want);
+    for (int k = 0; k < n; k++)
+        assert_cell(got[k], want[k]);
+}
+
+static void test_turn_sweep_quarter(void **state)
+{
+    (void)state;
+    gridplan_cell_t out[GRIDDRILL_SWEEP_MAX];
+    /* GIVEN the worked numbers above and a robot in (2, 1) facing N (its back in (2, 0))
+     * WHEN it turns L (to W; seed 1's trim that hit R02 driving into (3, 1))
+     * THEN its back corners, 123.1 > 85 mm from the axle, sweep the back cell (2, 0) and
+     * the right (3, 1) 38.1 mm deep, and, 123.1 > 120.2 mm, the diagonal (3, 0) between */
+    const gridplan_cell_t left[3] = { { 2, 0 }, { 3, 0 }, { 3, 1 } };
+    assert_cells(out, griddrill_turn_sweep((gridplan_cell_t){ 2, 1 }, GRID_N, -1, BACK_MM, FRONT_MM, CELL_MM, out),
+                 left, 3);
+    /* R from N: back S -> W: (2, 0), (1, 0), (1, 1) */
+    const gridplan_cell_t right[3] = { { 2, 0 }, { 1, 0 }, { 1, 1 } };
+    assert_cells(out, griddrill_turn_sweep((gridplan_cell_t){ 2, 1 }, GRID_N, 1, BACK_MM, FRONT_MM, CELL_MM, out),
+                 right, 3);
+    /* facing E (back W) turning R to S: back W -> N: (1, 1), (1, 2), (2, 2) */
+    const gridplan_cell_t e_r[3] = { { 1, 1 }, { 1, 2 }, { 2, 2 } };
+    assert_cells(out, griddrill_turn_sweep((gridplan_cell_t){ 2, 1 }, GRID_E, 1, BACK_MM, FRONT_MM, CELL_MM, out),
+                 e_r, 3);
+    /* the threshold is the corner's distance: a back reach of 118 mm (< 120.2) sweeps no diagonal */
+    const gridplan_cell_t no_diag[2] = { { 2, 0 }, { 3, 1 } };
+    assert_cells(out, griddrill_turn_sweep((gridplan_cell_t){ 2, 1 }, GRID_N, -1, 118, FRONT_MM, CELL_MM, out),
+                 no_diag, 2);
+    assert_true(118 < CELL_MM * M_SQRT1_2 && CELL_MM * M_SQRT1_2 < BACK_MM);
+    /* and a body within 85 mm of the axle (a 160 mm disc) sweeps nothing beyond its cell */
+    assert_int_equal(griddrill_turn_sweep((gridplan_cell_t){ 2, 1 }, GRID_N, -1, 80, FRONT_MM, CELL_MM, out), 0);
+}
+
+static void test_turn_sweep_half(void **state)
+{
+    (void)state;
+    gridplan_cell_t out[GRIDDRILL_SWEEP_MAX];
+    /* GIVEN a robot in (3, 3) facing S (back in (3, 4)) WHEN it turns R R to N THEN its back
+     * goes N -> E -> S: 5 cells, the front cell (3, 2) last; L L the other side */
+    const gridplan_cell_t rr[5] = { { 3, 4 }, { 4, 4 }, { 4, 3 }, { 4, 2 }, { 3, 2 } };
+    assert_cells(out, griddrill_turn_sweep((gridplan_cell_t){ 3, 3 }, GRID_S, 2, BACK_MM, FRONT_MM, CELL_MM, out), rr,
+                 5);
+    const gridplan_cell_t ll[5] = { { 3, 4 }, { 2, 4 }, { 2, 3 }, { 2, 2 }, { 3, 2 } };
+    assert_cells(out, griddrill_turn_sweep((gridplan_cell_t){ 3, 3 }, GRID_S, -2, BACK_MM, FRONT_MM, CELL_MM, out), ll,
+                 5);
+}
+
+static void test_turn_sweep_refusals(void **state)
+{
+    (void)state;
+    gridplan_cell_t out[GRIDDRILL_SWEEP_MAX];
+    gridplan_cell_t at = { 2, 1 };
+    /* no turn, three quarters, a bad heading, a front past half a cell (86 > 85 mm) */
+    assert_int_equal(griddrill_turn_sweep(at, GRID_N, 0, BACK_MM, FRONT_MM, CELL_MM, out), ERR_RANGE);
+    assert_int_equal(griddrill_turn_sweep(at, GRID_N, 3, BACK_MM, FRONT_MM, CELL_MM, out), ERR_RANGE);
+    assert_int_equal(griddrill_turn_sweep(at, 4, 1, BACK_MM, FRONT_MM, CELL_MM, out), ERR_RANGE);
+    assert_int_equal(griddrill_turn_sweep(at, GRID_N, 1, BACK_MM, 86, CELL_MM, out), ERR_RANGE);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -122,6 +193,9 @@ int main(void)
         cmocka_unit_test(test_s003_multi_plan),
         cmocka_unit_test(test_bottom_edge_and_right_corner),
         cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_turn_sweep_quarter),
+        cmocka_unit_test(test_turn_sweep_half),
+        cmocka_unit_test(test_turn_sweep_refusals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -188,6 +188,12 @@ static void test_world_sections(void **state)
     double back, rad;
     scenario_footprint(&scn, &back, &rad);
     assert_true(fabs(back - 37.5) < 1e-9 && fabs(rad - hypot(75, 65)) < 1e-9);
+    /* seen from the axle, for a turn in place: the back corners at hypot(112.5, 50) = 123.1 mm,
+     * ahead the wheel boxes' outer corners at hypot(30, 65) = 71.6 mm (front corners 62.5 mm) */
+    double back_reach, front_reach;
+    scenario_turn_reach(&scn, &back_reach, &front_reach);
+    assert_true(fabs(back_reach - hypot(112.5, 50)) < 1e-9 && fabs(back_reach - 123.1) < 0.05);
+    assert_true(fabs(front_reach - hypot(30, 65)) < 1e-9 && fabs(front_reach - 71.6) < 0.05);
 
     /* and without the sections: goal tasks, 0 contacts allowed, no obstacles */
     assert_int_equal(load(HEAD "robots:\n  - {id: 1, start: {x_mm: 400, y_mm: 400}}\n"), 0);

@@ -124,6 +124,7 @@ typedef struct {
     int tty;                     /* stdout is a terminal: progress redrawn in place */
     double print_every_s, next_print_s;   /* progress period and next line [sim s] */
     int done_reported;           /* the all-done line is out */
+    int64_t printed_utime;       /* the sim time of the last progress block printed (-1: none) */
 } cc_t;
 
 /* Set up c->robots for c->scn (loaded by the caller); no bus. */

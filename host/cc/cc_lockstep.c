@@ -10,6 +10,7 @@ void cc_progress_init(cc_t *c)
     c->print_every_s = c->tty ? 0.1 : CC_PRINT_EVERY_S;
     c->next_print_s = 0;
     c->done_reported = 0;
+    c->printed_utime = -1;
 }
 
 void cc_tick(cc_t *c)
@@ -25,6 +26,7 @@ void cc_tick(cc_t *c)
     int all_done = cc_step(c, now_s);
     if (!c->quiet && (now_s >= c->next_print_s || (all_done && !c->done_reported))) {
         cc_print_progress(c, c->tty, now_s);
+        c->printed_utime = c->utime;
         c->next_print_s = now_s + c->print_every_s;
         c->done_reported = all_done;
     }
@@ -34,6 +36,7 @@ void cc_tick(cc_t *c)
 
 void cc_progress_end(cc_t *c)
 {
-    if (!c->quiet)
+    /* the last block once: not again when the last tick's block is already out */
+    if (!c->quiet && c->utime != c->printed_utime)
         cc_print_progress(c, c->tty, (double)c->utime * 1e-6);
 }

@@ -150,6 +150,7 @@ def main():
             if j is not None:
                 ax.annotate("", xy=(tr[j][0], tr[j][1]), xytext=(tr[k][0], tr[k][1]), zorder=5,
                             arrowprops=dict(arrowstyle="-|>", color=c, lw=1.5, mutation_scale=16))
+    path_drawn = drawn_on_path(ax)
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm]")
     ax.set_ylabel("y [mm]")
@@ -170,12 +171,31 @@ def main():
     ax.set_ylabel("position error [mm]")
     has_tags = bool(world and (world.get("rfid") or {}).get("tags"))
     ax.set_title("odometric position error" + (" (faint lines: RFID reads)" if has_tags else ""))
+    n_reads = sum(len(reads.get(rid, [])) for rid in series)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(run, "error.png"), dpi=110)
     print("plots: %s (%d obstacles, %d objects), %s" % (os.path.join(run, "path.png"), drawn[0], drawn[1],
                                                          os.path.join(run, "error.png")))
+    print("path.png: %s" % path_drawn)
+    print("error.png: title '%s', %d RFID reads marked" % (ax.get_title(), n_reads))
+
+
+def drawn_on_path(ax):
+    """What the path plot holds, counted from its artists: the truths (wide, pale), the estimates (dashed) and
+    whether every one lies above every truth, the start circles, end squares and direction arrows."""
+    lines = ax.get_lines()
+    truths = [ln for ln in lines if ln.get_linewidth() >= 2 and ln.get_marker() in ("None", "", None)]
+    ests = [ln for ln in lines if ln.get_linestyle() not in ("-", "solid") and ln.get_marker() in ("None", "", None)]
+    starts = [ln for ln in lines if ln.get_marker() == "o"]
+    ends = [ln for ln in lines if ln.get_marker() == "s"]
+    arrows = [t for t in ax.texts if getattr(t, "arrow_patch", None) is not None]
+    above = bool(ests) and min(e.get_zorder() for e in ests) > max((t.get_zorder() for t in truths), default=0) and \
+        max(e.get_linewidth() for e in ests) < min((t.get_linewidth() for t in truths), default=99)
+    return "%d truths, %d estimates (dashed, %s), %d starts (o), %d ends (s), %d direction arrows" % (
+        len(truths), len(ests), "thinner and above the truths" if above else "NOT above the truths",
+        len(starts), len(ends), len(arrows))
 
 
 if __name__ == "__main__":

@@ -70,3 +70,6 @@ def test_run_plots():
 
 
 TESTS = [test_sim_output, test_run_plots]
+
+if __name__ == "__main__":
+    print("usage: it_runout is a module of tests/integration/run_all.py: run_all.py test_sim_output test_run_plots")

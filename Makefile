@@ -54,13 +54,16 @@ LCM_SRC   := $(sort $(wildcard lcmtypes/*.lcm))
 LCM_NAMES := $(patsubst lcmtypes/%.lcm,ftb_%,$(LCM_SRC))
 LCM_C     := $(addprefix $(BUILD)/lcmtypes/c/,$(addsuffix .c,$(LCM_NAMES)))
 LCM_STAMP := $(BUILD)/lcmtypes/.stamp
+# older shapes of a type, for reading the logs written then (Python and Java
+# only, never on the bus: lcmtypes/legacy/*.lcm)
+LCM_LEGACY := $(sort $(wildcard lcmtypes/legacy/*.lcm))
 # the radio table (proto/msggen.py reads its rows)
 RADIO_TABLE := proto/radio_table.h
 
 # lcm-gen's code for every language, and proto/msggen.py's (build/proto/:
 # the heap-free codecs, field checks, kind enums and the channel doc that
 # every side shares; proto/msg.h)
-$(LCM_STAMP): $(LCM_SRC) proto/msggen.py $(RADIO_TABLE)
+$(LCM_STAMP): $(LCM_SRC) $(LCM_LEGACY) proto/msggen.py $(RADIO_TABLE)
 	@mkdir -p $(BUILD)/proto
 	$(SAY)echo "  msggen   lcmtypes/*.lcm + $(RADIO_TABLE) -> $(BUILD)/proto/"
 	$(Q)python3 proto/msggen.py $(LCM_SRC) --radio-table $(RADIO_TABLE) --out $(BUILD)/proto
@@ -69,8 +72,8 @@ $(LCM_STAMP): $(LCM_SRC) proto/msggen.py $(RADIO_TABLE)
 	$(Q)lcm-gen -c --c-cpath $(BUILD)/lcmtypes/c --c-hpath $(BUILD)/lcmtypes/c $(LCM_SRC)
 	$(Q)lcm-gen -c --c-no-pubsub --c-cpath $(BUILD)/lcmtypes/c-nopubsub \
 	        --c-hpath $(BUILD)/lcmtypes/c-nopubsub $(LCM_SRC)
-	$(Q)lcm-gen -j --jpath $(BUILD)/lcmtypes/java $(LCM_SRC)
-	$(Q)lcm-gen -p --ppath $(BUILD)/lcmtypes/python $(LCM_SRC)
+	$(Q)lcm-gen -j --jpath $(BUILD)/lcmtypes/java $(LCM_SRC) $(LCM_LEGACY)
+	$(Q)lcm-gen -p --ppath $(BUILD)/lcmtypes/python $(LCM_SRC) $(LCM_LEGACY)
 	@touch $@
 $(LCM_C): $(LCM_STAMP)
 

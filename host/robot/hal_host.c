@@ -7,9 +7,10 @@
  *   SIM_TICK    decodes; run_id is this run's (FTB_RUN_ID); tick and utime
  *               go forward; each hosted robot's sensors appear once, with
  *               16-bit encoder counters, a 16-bit tag id, finite ranges; a
- *               radio delivery comes from a robot 1..255 other than the
- *               receiver, with a known kind and finite values (a bad
- *               delivery is dropped alone, the rest of the tick is used)
+ *               radio delivery's receiver mask has a bit per robot of the
+ *               tick and none beyond, and it comes from a robot 1..255 other
+ *               than the receiver, with a known kind and finite values (a
+ *               bad delivery is dropped alone, the rest of the tick is used)
  *   TASK_Rnn, POSE_FIX_Rnn, FORMATION_CMD (radio_table.h's RADIO_FROM_CC
  *               and RADIO_FROM_CC_ALL rows): at least the row's length (a
  *               trailer after the message is not passed on) and its type
@@ -140,18 +141,26 @@ static void enqueue(rx_queue_t *q, const void *data, int len, const char *channe
     q->count++;
 }
 
-/* The radio deliveries of tick t for our robots, as the LCM bytes the
- * firmware decodes (the same as a serial radio hands it). */
-static void take_radio(const ftb_sim_tick_t *t)
+/* The radio deliveries of tick t for our robots (idx[k]: robot k's entry
+ * in t->robots[], whose bit in a delivery's receiver mask says it hears it),
+ * as the LCM bytes the firmware decodes (the same as a serial radio hands it). */
+static void take_radio(const ftb_sim_tick_t *t, const int idx[])
 {
+    int n_bytes = (t->n_robots + 7) / 8, spare = t->n_robots % 8;
     for (int j = 0; j < t->n_radio; j++) {
         const ftb_sim_radio_rx_t *rx = &t->radio[j];
         uint8_t buf[RX_BYTES];
         int len = -1;
-        for (int i = 0; i < rx->n_to; i++) {
-            int to = rx->to_robot_id[i], k = to >= 0 && to <= NEIGH_ID_MAX ? H.hosted_by_id[to] : -1;
-            if (k < 0)
-                continue;   /* not one of ours */
+        if (rx->n_mask == 0)
+            continue;   /* no receiver */
+        if (rx->n_mask != n_bytes || (spare && rx->to_mask[n_bytes - 1] >> spare)) {
+            reject("SIM_TICK", "radio[%d] from %d: a %d-byte receiver mask for %d robots", j,
+                   (int)rx->msg.from_id, (int)rx->n_mask, (int)t->n_robots);
+            continue;
+        }
+        for (int k = 0; k < H.n; k++) {
+            if (!((rx->to_mask[idx[k] / 8] >> (idx[k] % 8)) & 1))
+                continue;   /* not for robot k */
             const char *why = radio_msg_bad(&rx->msg, H.r[k].id);
             if (why) {
                 reject("SIM_TICK", "radio[%d] from %d to %s: %s", j, (int)rx->msg.from_id, H.r[k].name, why);
@@ -169,17 +178,19 @@ static void take_radio(const ftb_sim_tick_t *t)
  * entry in idx[], or -1 (reported). */
 static int check_sensors(const ftb_sim_tick_t *t, int idx[])
 {
-    for (int k = 0; k < H.n; k++) {
+    for (int k = 0; k < H.n; k++)
         idx[k] = -1;
-        for (int i = 0; i < t->n_robots; i++) {
-            if (t->robots[i].robot_id != H.r[k].id)
-                continue;
-            if (idx[k] >= 0) {
-                reject("SIM_TICK", "tick %d: robot %d appears twice", (int)t->tick, H.r[k].id);
-                return -1;
-            }
-            idx[k] = i;
+    for (int i = 0; i < t->n_robots; i++) {   /* one pass: the id table says whose entry it is */
+        int id = t->robots[i].robot_id, k = id >= 0 && id <= NEIGH_ID_MAX ? H.hosted_by_id[id] : -1;
+        if (k < 0)
+            continue;
+        if (idx[k] >= 0) {
+            reject("SIM_TICK", "tick %d: robot %d appears twice", (int)t->tick, id);
+            return -1;
         }
+        idx[k] = i;
+    }
+    for (int k = 0; k < H.n; k++) {
         if (idx[k] < 0) {
             reject("SIM_TICK", "tick %d: no sensors for %s", (int)t->tick, H.r[k].name);
             return -1;
@@ -230,7 +241,7 @@ static void on_tick(void *user, const char *channel, const void *data, int size)
                 for (int i = 0; i < s->n_ranges; i++)   /* [mm], 0..65534 */
                     r->range_mm[i] = (uint16_t)lrintf(fminf(fmaxf(s->range_mm[i], 0.0f), 65534.0f));
             }
-            take_radio(&t);
+            take_radio(&t, idx);
             H.tick = t.tick;
             H.utime = t.utime;
             H.have_tick = 1;

@@ -12,7 +12,7 @@
  * Radio (radio_table.h): TASK_Rnn and POSE_FIX_Rnn in, STATUS_Rnn and
  * RADIO_Rnn out, LCM-encoded bytes as on hardware; the peers' RADIO_Rnn
  * come in SIM_TICK.radio[] (the arena is the medium), each handed to the
- * robots its to_robot_id[] names. Every field is checked (hal_host.c).
+ * robots whose bit its receiver mask sets. Every field is checked (hal_host.c).
  *
  * Fault injection (tests): FTB_FAULT_EXIT_R<nn>=<sim seconds> makes the
  * process hosting robot nn exit with status 42 at that simulated time, as a

@@ -91,6 +91,15 @@ void medium_close_tick(medium_t *m, int32_t tick, const phys_world_t *w)
     int32_t due = (int32_t)ceil((tick * (double)s->tick_ms + r->latency_ms) / s->tick_ms - 1e-9);
     if (due < tick + 1)
         due = tick + 1;
+    /* Every robot's send-time pose once; the range test compares squared
+     * distances and calls hypot() only within a relative 1e-9 of the range,
+     * where the square's rounding could decide: the same answer as hypot()
+     * alone, without 2450 calls a tick at 50 robots. */
+    phys_pose_t pose[SCN_MAX_ROBOTS];
+    if (m->n_fresh > 0)
+        for (int j = 0; j < s->n_robots; j++)
+            phys_get_pose(w, j, &pose[j]);
+    double r2 = r->range_mm * r->range_mm, r2_lo = r2 * (1.0 - 1e-9), r2_hi = r2 * (1.0 + 1e-9);
     for (int k = 0; k < m->n_fresh; k++) {
         const ftb_radio_msg_t *msg = &m->fresh[k];
         if (k > 0 && cmp_msg(msg, &m->fresh[k - 1]) == 0)
@@ -101,16 +110,14 @@ void medium_close_tick(medium_t *m, int32_t tick, const phys_world_t *w)
             continue;
         }
         int from = scenario_robot_index(s, msg->from_id);
-        phys_pose_t ps;
-        phys_get_pose(w, from, &ps);
-        medium_tx_t tx = { *msg, tick, due, { 0 } };
+        const phys_pose_t *ps = &pose[from];
+        medium_tx_t tx = { *msg, tick, due, from, { 0 } };
         int any = 0;
         for (int j = 0; j < s->n_robots; j++) {
             if (j == from)
                 continue;
-            phys_pose_t pr;
-            phys_get_pose(w, j, &pr);
-            if (hypot(pr.x_mm - ps.x_mm, pr.y_mm - ps.y_mm) > r->range_mm)
+            double dx = pose[j].x_mm - ps->x_mm, dy = pose[j].y_mm - ps->y_mm, d2 = dx * dx + dy * dy;
+            if (d2 > r2_hi || (d2 > r2_lo && hypot(dx, dy) > r->range_mm))
                 continue;   /* out of range: neither delivered nor lost */
             if (r->loss_probability > 0 && rng_uniform(&m->link_rng[from][j]) < r->loss_probability)
                 m->links[from][j].lost++;
@@ -126,7 +133,8 @@ void medium_close_tick(medium_t *m, int32_t tick, const phys_world_t *w)
 
 int medium_deliveries(medium_t *m, int32_t tick, ftb_sim_radio_rx_t **out)
 {
-    int n = 0, kept = 0;
+    const scenario_t *s = m->scn;
+    int n = 0, kept = 0, n_bytes = (s->n_robots + 7) / 8;
     for (int k = 0; k < m->n_pending; k++) {
         medium_tx_t *tx = &m->pending[k];
         if (tx->deliver_tick > tick || n == MEDIUM_MAX_PER_TICK) {
@@ -134,18 +142,16 @@ int medium_deliveries(medium_t *m, int32_t tick, ftb_sim_radio_rx_t **out)
             continue;
         }
         ftb_sim_radio_rx_t *rx = &m->out[n];
-        int16_t *to = m->out_to[n];
-        int16_t nt = 0;
-        for (int q = 0; q < m->scn->n_robots; q++) {
-            int j = m->by_id[q];
+        uint8_t *mask = m->out_mask[n];
+        memset(mask, 0, (size_t)n_bytes);
+        for (int j = 0; j < s->n_robots; j++)   /* robot index j = robots[j] of the SIM_TICK */
             if (tx->to_mask[j / 64] & (1ULL << (j % 64))) {
-                to[nt++] = (int16_t)m->scn->robots[j].id;
-                m->links[scenario_robot_index(m->scn, tx->msg.from_id)][j].delivered++;
+                mask[j / 8] |= (uint8_t)(1u << (j % 8));
+                m->links[tx->from][j].delivered++;
             }
-        }
         rx->msg = tx->msg;
-        rx->n_to = nt;
-        rx->to_robot_id = to;
+        rx->n_mask = (int16_t)n_bytes;
+        rx->to_mask = mask;
         n++;
     }
     m->n_pending = kept;

@@ -12,8 +12,9 @@
  * seed loses the same messages whatever else happens in the run. A
  * transmission is delivered in the SIM_TICK of the first tick at or after
  * send time + latency_ms, and never before tick k + 1, once per tick with
- * all its receivers (ascending ids). Cost: O(N) messages per tick, O(N^2)
- * distance checks in the arena.
+ * all its receivers (a bit per robot index, the SIM_TICK's robots[] order:
+ * sim_radio_rx_t). Cost: O(N) messages per tick, O(N^2) distance checks in
+ * the arena.
  */
 #ifndef MEDIUM_H
 #define MEDIUM_H
@@ -34,6 +35,7 @@ typedef struct {
     ftb_radio_msg_t msg;
     int32_t sent_tick;
     int32_t deliver_tick;
+    int from;                              /* the sender's robot index */
     uint64_t to_mask[MEDIUM_MASK_WORDS];   /* receivers, bit = robot index */
 } medium_tx_t;
 
@@ -55,7 +57,7 @@ typedef struct {
     long heard, overflow;         /* accepted transmissions; dropped for want of room */
     /* what medium_deliveries() returns (valid until the next call) */
     ftb_sim_radio_rx_t out[MEDIUM_MAX_PER_TICK];
-    int16_t out_to[MEDIUM_MAX_PER_TICK][SCN_MAX_ROBOTS];
+    uint8_t out_mask[MEDIUM_MAX_PER_TICK][(SCN_MAX_ROBOTS + 7) / 8];
 } medium_t;
 
 void medium_init(medium_t *m, const scenario_t *s, rejects_t *rejects);

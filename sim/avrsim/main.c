@@ -210,16 +210,29 @@ static void take_cc(int64_t now_us)
     R.n_cc = kept;
 }
 
+/* The deliveries whose receiver mask has our bit (our entry in robots[]),
+ * to the UART as the radio module would hand them. */
 static void take_radio(const ftb_sim_tick_t *t)
 {
-    for (int j = 0; j < t->n_radio; j++)
-        for (int i = 0; i < t->radio[j].n_to; i++)
-            if (t->radio[j].to_robot_id[i] == R.id) {
-                uint8_t buf[AVR_FRAME_MAX_PAYLOAD];
-                int len = ftb_radio_msg_t_encode(buf, 0, sizeof buf, &t->radio[j].msg);
-                if (len > 0)
-                    rx_frame(HAL_CH_PEER, buf, len);
-            }
+    int me = -1, n_bytes = (t->n_robots + 7) / 8;
+    for (int i = 0; i < t->n_robots && me < 0; i++)
+        if (t->robots[i].robot_id == R.id)
+            me = i;
+    for (int j = 0; j < t->n_radio && me >= 0; j++) {
+        const ftb_sim_radio_rx_t *rx = &t->radio[j];
+        if (rx->n_mask == 0)
+            continue;
+        if (rx->n_mask != n_bytes) {
+            bus_reject(R.name, "SIM_TICK", "a radio delivery's receiver mask does not fit the tick's robots");
+            continue;
+        }
+        if ((rx->to_mask[me / 8] >> (me % 8)) & 1) {
+            uint8_t buf[AVR_FRAME_MAX_PAYLOAD];
+            int len = ftb_radio_msg_t_encode(buf, 0, sizeof buf, &rx->msg);
+            if (len > 0)
+                rx_frame(HAL_CH_PEER, buf, len);
+        }
+    }
 }
 
 /* the frames the bridge wrote since the last tick, into the UART queue */

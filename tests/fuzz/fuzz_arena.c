@@ -98,10 +98,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     medium_close_tick(&medium, tick, world);
     ftb_sim_radio_rx_t *rx;
     int nrx = medium_deliveries(&medium, tick, &rx);
-    for (int k = 0; k < nrx; k++)   /* what the arena would publish: ids of robots of the scenario */
-        for (int j = 0; j < rx[k].n_to; j++)
-            if (scenario_robot_index(&scn, rx[k].to_robot_id[j]) < 0)
-                abort();
+    for (int k = 0; k < nrx; k++) {   /* what the arena would publish: a bit per robot, none beyond */
+        if (rx[k].n_mask != (scn.n_robots + 7) / 8)
+            abort();
+        if (scn.n_robots % 8 && rx[k].to_mask[rx[k].n_mask - 1] >> (scn.n_robots % 8))
+            abort();
+        int from = scenario_robot_index(&scn, rx[k].msg.from_id);
+        if (from < 0 || (rx[k].to_mask[from / 8] >> (from % 8)) & 1)   /* a known sender, never to itself */
+            abort();
+    }
     for (int i = 0; i < acks.n_parts; i++)   /* an accepted duty is always in range */
         if (acks.parts[i].duty_l < -1000 || acks.parts[i].duty_l > 1000 || acks.parts[i].duty_r < -1000 ||
             acks.parts[i].duty_r > 1000)

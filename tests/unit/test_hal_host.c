@@ -2,7 +2,8 @@
  * LCM in process (memq://): the SIM_TICK it takes and the ones it counts and
  * ignores (another run's, forged sensors, bad radio deliveries, counts that
  * do not fit the message), each robot's sensors through hal_read_inputs(),
- * the peers' radio deliveries handed to the robots named in to_robot_id[]
+ * the peers' radio deliveries handed to the robots whose bit their receiver
+ * mask sets (a mask of the wrong size or with a bit beyond the robots: dropped)
  * as LCM bytes, the command center's messages checked per channel, the
  * sends and the ack (run_id, robot ids). Bad messages are counted per
  * channel by common/bus (bus_bad_on()). */
@@ -82,8 +83,8 @@ typedef struct {
     ftb_sim_robot_sensors_t s[3];
     ftb_truth_pose_t truth[3];
     float ranges[2];
-    ftb_sim_radio_rx_t rx[2];
-    int16_t to[2][2];
+    ftb_sim_radio_rx_t rx[4];
+    uint8_t to[4][2];   /* receiver masks: a bit per entry of robots[] */
 } tick_t;
 
 static void make_tick(tick_t *k, int32_t tick)
@@ -104,11 +105,14 @@ static void make_tick(tick_t *k, int32_t tick)
 static void add_radio(tick_t *k, int16_t from, int16_t to, float x_mm)
 {
     int j = k->t.n_radio++;
-    k->to[j][0] = to;
+    memset(k->to[j], 0, sizeof k->to[j]);
+    for (int i = 0; i < k->t.n_robots; i++)   /* the receiver's bit: its entry in robots[] */
+        if (k->s[i].robot_id == to)
+            k->to[j][i / 8] |= (uint8_t)(1u << (i % 8));
     k->rx[j] = (ftb_sim_radio_rx_t){ .msg = { .utime = k->t.utime - 10000, .from_id = from, .seq = 3,
                                               .kind = FTB_RADIO_MSG_T_KIND_STATE, .x_mm = x_mm,
                                               .slot = -1 },
-                                     .n_to = 1, .to_robot_id = k->to[j] };
+                                     .n_mask = (int16_t)((k->t.n_robots + 7) / 8), .to_mask = k->to[j] };
     k->t.radio = k->rx;
 }
 
@@ -236,10 +240,15 @@ static void test_radio_deliveries(void **state)
     long before = bus_bad_on("SIM_TICK");
     start();
     /* GIVEN tick 2 delivering robot 1's broadcast to robot 2, a NaN one
-     * from 3 to 2, and one from 2 to itself */
+     * from 3 to 2, one whose receiver mask has 2 bytes for the 2 robots and
+     * one with a bit beyond robots[1] */
     make_tick(&k, 2);
     add_radio(&k, 1, 2, 640.0f);
     add_radio(&k, 3, 2, NAN);
+    add_radio(&k, 1, 2, 650.0f);
+    k.rx[2].n_mask = 2;
+    add_radio(&k, 1, 2, 660.0f);
+    k.to[3][0] |= 0x04;
     publish(&k);
     assert_int_equal(hal_host_wait_tick(), 0);
     /* THEN robot 2 receives exactly robot 1's, as LCM bytes; robot 1 none */
@@ -252,7 +261,7 @@ static void test_radio_deliveries(void **state)
     assert_int_equal(hal_radio_recv(HAL_CH_PEER, buf, sizeof buf), 0);
     hal_host_select(0);
     assert_int_equal(hal_radio_recv(HAL_CH_PEER, buf, sizeof buf), 0);
-    assert_int_equal(bus_bad_on("SIM_TICK") - before, 1);
+    assert_int_equal(bus_bad_on("SIM_TICK") - before, 3);
     /* AND a robot's own broadcast goes out on RADIO_R01; it cannot send on
      * a channel it only takes */
     memset(buf, 0, sizeof buf);

@@ -288,12 +288,12 @@ static void test_formation_and_pose_fix_checks(void **state)
 }
 
 /* A SIM_TICK of two robots, one radio delivery and one object, as the arena sends it. */
-static int tick_bytes(uint8_t *buf, int size, int16_t n_ranges, int16_t n_to)
+static int tick_bytes(uint8_t *buf, int size, int16_t n_ranges, int16_t n_mask)
 {
     ftb_sim_robot_sensors_t rs[2];
     ftb_truth_pose_t truth[2];
     float ranges[16] = { 0 };
-    int16_t to[300] = { 0 };
+    uint8_t to[300] = { 0 };
     memset(rs, 0, sizeof rs);
     memset(truth, 0, sizeof truth);
     for (int i = 0; i < 2; i++) {
@@ -301,14 +301,13 @@ static int tick_bytes(uint8_t *buf, int size, int16_t n_ranges, int16_t n_to)
         rs[i].n_ranges = i ? n_ranges : 0;
         rs[i].range_mm = ranges;
     }
-    for (int i = 0; i < 300; i++)
-        to[i] = 2;
+    to[0] = 2;   /* robots[1] */
     ftb_sim_radio_rx_t rx;
     memset(&rx, 0, sizeof rx);
     rx.msg.from_id = 1;
     rx.msg.kind = 1;
-    rx.n_to = n_to;
-    rx.to_robot_id = to;
+    rx.n_mask = n_mask;
+    rx.to_mask = to;
     ftb_object_pose_t obj;
     memset(&obj, 0, sizeof obj);
     ftb_sim_tick_t t = { .utime = 1000, .run_id = 9, .tick = 1, .period_us = 1000, .n_robots = 2,
@@ -331,10 +330,10 @@ static void test_sim_tick_counts(void **state)
     n = tick_bytes(buf, sizeof buf, 9, 1);                   /* n_ranges [max 8] */
     assert_true(n > 0);
     assert_false(msg_sim_tick_fits(buf, n));
-    n = tick_bytes(buf, sizeof buf, 8, 201);                 /* n_to [max 200] */
+    n = tick_bytes(buf, sizeof buf, 8, 26);                  /* n_mask [max 25] */
     assert_true(n > 0);
     assert_false(msg_sim_tick_fits(buf, n));
-    n = tick_bytes(buf, sizeof buf, 8, 200);
+    n = tick_bytes(buf, sizeof buf, 8, 25);
     assert_true(msg_sim_tick_fits(buf, n));
     /* n_robots negative (bytes 8+8+8+4+4 = 32 on: the hash, utime, run_id, tick, period) */
     buf[32] = 0xff;

@@ -90,7 +90,8 @@ def schema():
     global _schema
     if _schema is None:
         _schema = {}
-        for path in sorted(glob.glob(os.path.join(LCM_DIR, "*.lcm"))):
+        for path in sorted(glob.glob(os.path.join(LCM_DIR, "*.lcm"))) + \
+                sorted(glob.glob(os.path.join(LCM_DIR, "legacy", "*.lcm"))):   # older logs' shapes
             name, fields, last = None, [], None
             for line in open(path):
                 m = re.match(r"^\s*struct\s+(\w+)", line)
@@ -238,9 +239,21 @@ def flatten(msg):
     return rows
 
 
+def receivers(tick, rx):
+    """The robot ids (ascending) a radio delivery rx of SIM_TICK tick reaches,
+    in either shape: a bit per entry of tick.robots[] (sim_radio_rx_t) or the
+    ids themselves (sim_radio_rx_v1_t, logs written before the bitmask)."""
+    if hasattr(rx, "to_robot_id"):
+        return list(rx.to_robot_id)
+    return sorted(tick.robots[i].robot_id for i in range(min(tick.n_robots, 8 * rx.n_mask))
+                  if rx.to_mask[i // 8] >> (i % 8) & 1)
+
+
 def side_tables(msg, index):
     """{field: rows} of msg's arrays of structs not sized by n_robots, each row
-    keyed by msg_index (the message's position in its channel) and utime."""
+    keyed by msg_index (the message's position in its channel) and utime. A
+    radio delivery's receivers are n_to and to_robot_id.0, .1, ... (ids,
+    ascending) whichever shape the log has (receivers())."""
     out = {}
     for f in schema()[type_name(msg)]:
         if f.dims and f.type in schema() and f.dims[0] != ROW_DIM:
@@ -248,6 +261,11 @@ def side_tables(msg, index):
             for el in getattr(msg, f.name):
                 row = collections.OrderedDict([("msg_index", index), ("utime", msg.utime)])
                 _flat(el, f.type, "", row)
+                if f.type == "sim_radio_rx_t":
+                    del row["n_mask"]
+                    to = receivers(msg, el)
+                    row["n_to"] = len(to)
+                    row.update(("to_robot_id.%d" % i, x) for i, x in enumerate(to))
                 rows.append(row)
             out[f.name] = rows
     return out

@@ -130,7 +130,8 @@ def analyse(run_dir, csv_path=None):
            "min_sep": None, "ids": ids, "d_safe_mm": 2 * c["radius_mm"], "settle_mm": c["settle_mm"]}
     truth, heard, parked = {}, {}, set(followers)
     order = list(followers)                       # for the robots' own view of "formed"
-    tick_fp, radio_fp = _fingerprint("sim_tick_t"), _fingerprint("radio_msg_t")
+    # SIM_TICK's head and truth[] are the same in both shapes (lcmtypes/legacy/)
+    tick_fps, radio_fp = {_fingerprint("sim_tick_t"), _fingerprint("sim_tick_v1_t")}, _fingerprint("radio_msg_t")
     csv = open(csv_path, "w") if csv_path else None
     if csv:
         csv.write("t_s," + ",".join("x%d_mm,y%d_mm,th%d_rad" % (i, i, i) for i in ids) + ",min_dist_mm\n")
@@ -160,7 +161,7 @@ def analyse(run_dir, csv_path=None):
                 out["events"].append((t, rid, near, dist, POINTS[point]))
             if mode == 2 and point != (prev[1] >> 7 & 3):   # during a phase or at a re-arm
                 out["switches"].append((t, rid, POINTS[prev[1] >> 7 & 3], POINTS[point]))
-        elif ch == "SIM_TICK" and data[:8] == tick_fp:
+        elif ch == "SIM_TICK" and data[:8] in tick_fps:
             tick, utime, truth = _truth(data)
             if tick < 0:
                 continue

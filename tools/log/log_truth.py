@@ -30,7 +30,7 @@ def main():
             counts[m.channel] += 1
             if m.channel != "SIM_TICK":
                 continue
-            if m.msg is None or lcmlog.type_name(m.msg) != "sim_tick_t":   # another type on our channel
+            if m.msg is None or lcmlog.type_name(m.msg) not in ("sim_tick_t", "sim_tick_v1_t"):   # another type
                 counts["undecodable"] += 1
                 continue
             for r in m.msg.truth:

@@ -53,7 +53,9 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "tools", "launch"))
+sys.path.insert(0, os.path.join(ROOT, "tools", "log"))
 import busauth  # noqa: E402
+from lcmlog import receivers  # noqa: E402  (a radio delivery's receivers, in either SIM_TICK shape)
 from request import MAX_BODY, RequestError, check_host, own_hosts, parse_control  # noqa: E402
 STATIC = {"/": ("index.html", "text/html; charset=utf-8"),
           "/viewer.js": ("viewer.js", "text/javascript; charset=utf-8"),
@@ -108,7 +110,7 @@ def tick_dict(m):
         robots.append({"id": t.robot_id, "x_mm": t.x_mm, "y_mm": t.y_mm, "theta_rad": t.theta_rad,
                        "v_mm_s": t.v_mm_s, "rfid_tag_id": r.rfid_tag_id,
                        "range_mm": list(r.range_mm)})
-    radio = [{"from": d.msg.from_id, "to": list(d.to_robot_id)} for d in m.radio]
+    radio = [{"from": d.msg.from_id, "to": receivers(m, d)} for d in m.radio]
     objects = [{"id": o.object_id, "x_mm": o.x_mm, "y_mm": o.y_mm, "theta_rad": o.theta_rad}
                for o in m.objects]
     return {"tick": m.tick, "utime": m.utime, "robots": robots, "radio": radio, "objects": objects}
@@ -444,8 +446,9 @@ class Replay:
         log = lcm.EventLog(path, "r")
         for ev in log:
             try:
-                if ev.channel == "SIM_TICK":
-                    m = ftb.sim_tick_t.decode(ev.data)
+                if ev.channel == "SIM_TICK":   # either shape (lcmtypes/legacy/: logs before the bitmask)
+                    m = (ftb.sim_tick_v1_t if ev.data[:8] == ftb.sim_tick_v1_t._get_packed_fingerprint()
+                         else ftb.sim_tick_t).decode(ev.data)
                     if m.tick >= 0 and (not self.utimes or m.utime > self.utimes[-1]):
                         self.ticks.append(tick_dict(m))
                         self.utimes.append(m.utime)

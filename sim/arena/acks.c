@@ -79,13 +79,15 @@ int acks_init(acks_t *a, const scenario_t *s, int64_t run_id, const char *owners
 int acks_all_in(const acks_t *a, int32_t tick, char *missing, size_t len)
 {
     int ok = 1;
+    size_t at = 0;   /* the names' end: appended there, not searched for (strncat) on every ack */
     missing[0] = '\0';
     for (int i = 0; i < a->n_parts; i++) {
         const part_t *p = &a->parts[i];
         if (lockstep_takes_part(tick, a->scn->tick_ms, p->period_ms) && p->acked_tick != tick) {
-            if (!ok)
-                strncat(missing, ", ", len - strlen(missing) - 1);
-            strncat(missing, p->name, len - strlen(missing) - 1);
+            if (at + 1 < len) {
+                int n = snprintf(missing + at, len - at, "%s%s", ok ? "" : ", ", p->name);
+                at = n < 0 || at + (size_t)n >= len ? len - 1 : at + (size_t)n;
+            }
             ok = 0;
         }
     }

@@ -92,10 +92,12 @@ def cpu_at(samples, t):
     return samples[-1][1]
 
 
-def one_run(scenario, duration, per_process=False, extra=()):
+def one_run(scenario, duration, per_process=False, extra=(), root=None):
     """One run of scenario at SPEED=max through the launcher (extra: more of its
-    flags): its summary.json, with the CPU per tick of every process if
-    per_process. Exits with the launcher's stderr if the run failed."""
+    flags; root: the checkout whose launcher and build run it, default this
+    one): its summary.json, with the CPU per tick of every process if
+    per_process, run_dir and log_bytes (bus.lcmlog's size). Exits with the
+    launcher's stderr if the run failed."""
     stats_path = os.path.join(ROOT, "build", "bench-runs", "camera_stats_%d.json" % os.getpid())
     env = dict(os.environ)
     if per_process:   # the camera writes its steady-state CPU here (sim/camera/main.cpp)
@@ -103,7 +105,7 @@ def one_run(scenario, duration, per_process=False, extra=()):
         if os.path.exists(stats_path):
             os.unlink(stats_path)
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    args = [sys.executable, os.path.join(ROOT, "tools", "launch", "run.py"), scenario, "--speed", "max",
+    args = [sys.executable, os.path.join(root or ROOT, "tools", "launch", "run.py"), scenario, "--speed", "max",
             "--quiet", "--no-plots", "--private-bus", "--runs-dir",
             os.path.join(ROOT, "build", "bench-runs")]
     if duration:
@@ -123,8 +125,12 @@ def one_run(scenario, duration, per_process=False, extra=()):
     m = re.search(r"^run folder: (.*)$", out, re.M)
     if proc.returncode or not m:
         sys.exit("bench: run failed (exit %d):\n%s" % (proc.returncode, err))
-    with open(os.path.join(m.group(1), "summary.json")) as f:
+    run_dir = os.path.abspath(m.group(1))   # printed relative to our working directory
+    with open(os.path.join(run_dir, "summary.json")) as f:
         s = json.load(f)
+    s["run_dir"] = run_dir
+    log = os.path.join(run_dir, "bus.lcmlog")
+    s["log_bytes"] = os.path.getsize(log) if os.path.exists(log) else None
     ticks = s["ticks"]
     s["cpu_us_per_tick_by_process"] = {}
     for comm, sec in cpu.values():

@@ -4,6 +4,7 @@ of robots, in both process layouts, beside the bare lockstep protocol.
 
     tools/bench/bench_scale.py [--robots 1,3,10,20,50,100,200] [--duration S] [--repeat K]
                          [--one-process-only-above N] [--no-plot] [--experiments LIST|all [--no-grid]]
+                         [--goals-only] [--goal-duration S] [--baseline DIR]
 
 For each N it makes a scenario of N robots on a 600 mm grid, each driving
 300 mm squares (grid_scenario()), and runs it through the real launcher
@@ -24,9 +25,13 @@ the same truth hash) as "in-process", with its CPU factor (simulated time
 over the CPU time it used, which a loaded machine changes less than the
 wall time). Then issue 26's two batch goals, each beside its figure: the
 50-robot paper 002 run (tools/exp/exp_002.py's generator, N = 50, seed 1, 1 ms
-tick, 1 ms radio) in one process and over LCM, and the largest kinematic
-run the robot ids allow (200 robots: ids are 8-bit and SCN_MAX_ROBOTS is
-200, so the goal's 1000 cannot be run) with its cost per robot-step.
+tick, 1 ms radio) in one process and over LCM (with the CPU of each process
+a tick and the size of its bus.lcmlog per simulated second, beside the goals
+of >= 10x and <= 0.5 MB/s; --baseline DIR runs it first on another built
+checkout, the code before a change, so both figures come from one
+benchmark), and the largest kinematic run the robot ids allow (200 robots:
+ids are 8-bit and SCN_MAX_ROBOTS is 200, so the goal's 1000 cannot be run)
+with its cost per robot-step.
 
 --experiments LIST (make bench-scale EXP=all, or EXP=exp-002,exp-004) then
 times each make exp-* target (in one process, the experiments' default)
@@ -102,12 +107,14 @@ def load():
         return " ".join(f.read().split()[:3])
 
 
-def full_run(path, per, duration):
-    """One run through the launcher (tools/bench/bench.py's one_run): summary.json,
-    with each process's CPU per tick for the one-process layout (sampling a
-    hundred processes would load the machine), or None with why."""
+def full_run(path, per, duration, root=None):
+    """One run through the launcher (tools/bench/bench.py's one_run; root: another
+    checkout's): summary.json, with each process's CPU per tick for the
+    one-process layout (sampling a hundred processes would load the machine)
+    and the log's size, or None with why."""
     try:
-        return bench.one_run(path, duration, per_process=per == 0, extra=("--robots-per-process", str(per))), None
+        return bench.one_run(path, duration, per_process=per == 0, extra=("--robots-per-process", str(per)),
+                             root=root), None
     except SystemExit as e:
         return None, str(e.code).strip().splitlines()[-1:]
 
@@ -176,12 +183,19 @@ def goals(a):
     with open(path, "w") as f:
         f.write(exp_002.scenario_text(50, 1, "diamond", True, tick_ms=1, radio_ms=1))
     b, why = batch_run(path, dur)
+    base, why_base = None, None
+    if a.baseline and not a.no_bus_goal:   # the same run on another checkout, just before ours
+        base, why_base = full_run(path, 0, dur, root=a.baseline)
+        print("goal: paper 002, 50 robots, over LCM, the robots in one process, BASELINE %s: %s, %s, log %s "
+              "[goals >= 10x, <= 0.5 MB/s]%s" % (a.baseline, fmt(base and base["realtime_factor"]).strip(),
+                                                  cpu_line(base), log_rate(base), "" if base else "  (%s)" % why_base),
+              flush=True)
     bus, why_bus = full_run(path, 0, dur) if not a.no_bus_goal else (None, "skipped (--no-bus-goal)")
     print("goal: paper 002, 50 robots, 1 ms tick, 1 ms radio, %g s: in one process %s (CPU %s, %.0f us of CPU a tick) "
-          "[goal >= 100x]; over LCM, the robots in one process %s [goal >= 10x]%s"
+          "[goal >= 100x]; over LCM, the robots in one process %s [goal >= 10x], %s, log %s [goal <= 0.5 MB/s]%s"
           % (dur, fmt(b and b["realtime_factor"]).strip(), fmt(b and b["cpu_factor"]).strip(),
-             1e6 * b["cpu_s"] / b["ticks"] if b else 0, fmt(bus and bus["realtime_factor"]).strip(),
-             "" if b and bus else "  (%s)" % (why or why_bus)), flush=True)
+             1e6 * b["cpu_s"] / b["ticks"] if b else 0, fmt(bus and bus["realtime_factor"]).strip(), cpu_line(bus),
+             log_rate(bus), "" if b and bus else "  (%s)" % (why or why_bus)), flush=True)
     n = 200
     text = open(grid_scenario(n, name="kin%d" % n, goal="duration", duration_s=dur)).read()
     text = re.sub(r", substep_ms: [0-9.]+", "", text) + "physics: {engine: kinematic, step_ms: 1}\n"
@@ -196,9 +210,29 @@ def goals(a):
           % (n, dur, fmt(k and k["realtime_factor"]).strip(), fmt(k and k["cpu_factor"]).strip(), per_step,
              n, "" if k else "  (%s)" % why), flush=True)
     return {"paper002_n50": {"batch": b and b["realtime_factor"], "batch_cpu": b and b["cpu_factor"],
-                             "bus": bus and bus["realtime_factor"]},
+                             "bus": bus and bus["realtime_factor"],
+                             "bus_log_mb_per_s": bus and bus["log_bytes"] and bus["log_bytes"] / 1e6 / bus["sim_time_s"],
+                             "bus_cpu_us_per_tick": bus and bus.get("cpu_us_per_tick_by_process"),
+                             "baseline": base and {"root": a.baseline, "bus": base["realtime_factor"],
+                                                   "log_mb_per_s": base["log_bytes"] and
+                                                   base["log_bytes"] / 1e6 / base["sim_time_s"],
+                                                   "cpu_us_per_tick": base.get("cpu_us_per_tick_by_process")}},
             "kin200": {"batch": k and k["realtime_factor"], "batch_cpu": k and k["cpu_factor"],
                        "us_per_robot_step": per_step}}
+
+
+def log_rate(s):
+    """bus.lcmlog's size per simulated second of a run's summary (bench.one_run's log_bytes)."""
+    if not s or not s.get("log_bytes"):
+        return "-"
+    return "%.2f MB per simulated s (%.0f B a tick)" % (s["log_bytes"] / 1e6 / s["sim_time_s"], s["log_bytes"] / s["ticks"])
+
+
+def cpu_line(s):
+    """The CPU each process of a run used per tick (bench.one_run's per-process figures)."""
+    cpu = (s or {}).get("cpu_us_per_tick_by_process") or {}
+    return "CPU us/tick " + " ".join("%s %.0f" % (k, cpu[k]) for k in ("arena", "robots", "cc", "lcm-logger")
+                                     if k in cpu) if cpu else "CPU -"
 
 
 def best(runs, key):
@@ -276,7 +310,11 @@ def main():
     ap.add_argument("--goal-duration", type=float, default=10.0,
                     help="simulated seconds of each goal run (default 10)")
     ap.add_argument("--no-goals", action="store_true", help="skip issue 26's goal runs")
+    ap.add_argument("--goals-only", action="store_true", help="only issue 26's goal runs (no robot-count lines)")
     ap.add_argument("--no-bus-goal", action="store_true", help="skip the 50-robot paper 002 run over LCM")
+    ap.add_argument("--baseline", metavar="DIR", default=None,
+                    help="also run the 50-robot paper 002 goal over LCM with DIR's launcher and build (another "
+                         "checkout, built: e.g. the code before a change), just before ours, in the same benchmark")
     ap.add_argument("--experiments", metavar="LIST", default=None,
                     help="also time these make targets (comma list, TARGET or TARGET:VAR=value; 'all': %s) beside "
                          "issue 26's goals (exp-002 <= 3 min, the others <= 5 min)" % ",".join(EXPERIMENTS))
@@ -299,6 +337,10 @@ def main():
             raise ValueError
     except ValueError:
         launcher.fail("--robots: '%s' is not a comma list of robot counts in 1..200" % a.robots, 2)
+    if a.goals_only:
+        ns = []
+    if a.baseline and not os.path.exists(os.path.join(a.baseline, "build", "bin", "arena")):
+        launcher.fail("--baseline %s: no build/bin/arena there (a checkout built with make build)" % a.baseline, 2)
     if not (0 < a.duration <= 600) or a.repeat < 1:
         launcher.fail("--duration must be in (0, 600] s and --repeat >= 1", 2)
     t_start = time.monotonic()
@@ -351,7 +393,7 @@ def main():
     print("bench-scale: %.0f s wall, load %s at the end" % (time.monotonic() - t_start, load()))
     with open(os.path.join(OUT, "scale.json"), "w") as f:
         json.dump({"rows": rows, "goals": extra, "experiments": timed}, f, indent=1)
-    if not a.no_plot:
+    if not a.no_plot and rows:
         if a.png is None:
             import datetime
             a.png = (os.path.join(ROOT, "docs", "img", "scale.png") if os.environ.get("DOCS_IMG") == "1" else

@@ -129,6 +129,7 @@ def one_run(scenario, duration, per_process=False, extra=(), root=None):
     with open(os.path.join(run_dir, "summary.json")) as f:
         s = json.load(f)
     s["run_dir"] = run_dir
+    s["rtf"] = s["sim_time_s"] / s["wall_time_s"] if s["wall_time_s"] > 0 else None   # summary.json rounds to 0.1
     log = os.path.join(run_dir, "bus.lcmlog")
     s["log_bytes"] = os.path.getsize(log) if os.path.exists(log) else None
     ticks = s["ticks"]

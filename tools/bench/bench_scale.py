@@ -187,14 +187,14 @@ def goals(a):
     if a.baseline and not a.no_bus_goal:   # the same run on another checkout, just before ours
         base, why_base = full_run(path, 0, dur, root=a.baseline)
         print("goal: paper 002, 50 robots, over LCM, the robots in one process, BASELINE %s: %s, %s, log %s "
-              "[goals >= 10x, <= 0.5 MB/s]%s" % (a.baseline, fmt(base and base["realtime_factor"]).strip(),
+              "[goals >= 10x, <= 0.5 MB/s]%s" % (a.baseline, fmt(base and base["rtf"]).strip(),
                                                   cpu_line(base), log_rate(base), "" if base else "  (%s)" % why_base),
               flush=True)
     bus, why_bus = full_run(path, 0, dur) if not a.no_bus_goal else (None, "skipped (--no-bus-goal)")
     print("goal: paper 002, 50 robots, 1 ms tick, 1 ms radio, %g s: in one process %s (CPU %s, %.0f us of CPU a tick) "
           "[goal >= 100x]; over LCM, the robots in one process %s [goal >= 10x], %s, log %s [goal <= 0.5 MB/s]%s"
           % (dur, fmt(b and b["realtime_factor"]).strip(), fmt(b and b["cpu_factor"]).strip(),
-             1e6 * b["cpu_s"] / b["ticks"] if b else 0, fmt(bus and bus["realtime_factor"]).strip(), cpu_line(bus),
+             1e6 * b["cpu_s"] / b["ticks"] if b else 0, fmt(bus and bus["rtf"]).strip(), cpu_line(bus),
              log_rate(bus), "" if b and bus else "  (%s)" % (why or why_bus)), flush=True)
     n = 200
     text = open(grid_scenario(n, name="kin%d" % n, goal="duration", duration_s=dur)).read()
@@ -210,10 +210,10 @@ def goals(a):
           % (n, dur, fmt(k and k["realtime_factor"]).strip(), fmt(k and k["cpu_factor"]).strip(), per_step,
              n, "" if k else "  (%s)" % why), flush=True)
     return {"paper002_n50": {"batch": b and b["realtime_factor"], "batch_cpu": b and b["cpu_factor"],
-                             "bus": bus and bus["realtime_factor"],
+                             "bus": bus and bus["rtf"],
                              "bus_log_mb_per_s": bus and bus["log_bytes"] and bus["log_bytes"] / 1e6 / bus["sim_time_s"],
                              "bus_cpu_us_per_tick": bus and bus.get("cpu_us_per_tick_by_process"),
-                             "baseline": base and {"root": a.baseline, "bus": base["realtime_factor"],
+                             "baseline": base and {"root": a.baseline, "bus": base["rtf"],
                                                    "log_mb_per_s": base["log_bytes"] and
                                                    base["log_bytes"] / 1e6 / base["sim_time_s"],
                                                    "cpu_us_per_tick": base.get("cpu_us_per_tick_by_process")}},
@@ -241,7 +241,7 @@ def best(runs, key):
 
 
 def fmt(x):
-    return "%6.1fx" % x if x is not None else "  fails"
+    return ("%6.1fx" if x is None or x >= 1 else "%6.2fx") % x if x is not None else "  fails"
 
 
 def plot(rows, png, substep_ms):

@@ -134,7 +134,7 @@ void medium_close_tick(medium_t *m, int32_t tick, const phys_world_t *w)
 int medium_deliveries(medium_t *m, int32_t tick, ftb_sim_radio_rx_t **out)
 {
     const scenario_t *s = m->scn;
-    int n = 0, kept = 0, n_bytes = (s->n_robots + 7) / 8;
+    int n = 0, kept = 0, n_words = (s->n_robots + 15) / 16;
     for (int k = 0; k < m->n_pending; k++) {
         medium_tx_t *tx = &m->pending[k];
         if (tx->deliver_tick > tick || n == MEDIUM_MAX_PER_TICK) {
@@ -142,15 +142,15 @@ int medium_deliveries(medium_t *m, int32_t tick, ftb_sim_radio_rx_t **out)
             continue;
         }
         ftb_sim_radio_rx_t *rx = &m->out[n];
-        uint8_t *mask = m->out_mask[n];
-        memset(mask, 0, (size_t)n_bytes);
+        int16_t *mask = m->out_mask[n];
+        memset(mask, 0, sizeof m->out_mask[n]);
         for (int j = 0; j < s->n_robots; j++)   /* robot index j = robots[j] of the SIM_TICK */
             if (tx->to_mask[j / 64] & (1ULL << (j % 64))) {
-                mask[j / 8] |= (uint8_t)(1u << (j % 8));
+                mask[j / 16] = (int16_t)((uint16_t)mask[j / 16] | (1u << (j % 16)));
                 m->links[tx->from][j].delivered++;
             }
         rx->msg = tx->msg;
-        rx->n_mask = (int16_t)n_bytes;
+        rx->n_mask = (int16_t)n_words;
         rx->to_mask = mask;
         n++;
     }

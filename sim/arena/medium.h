@@ -57,7 +57,7 @@ typedef struct {
     long heard, overflow;         /* accepted transmissions; dropped for want of room */
     /* what medium_deliveries() returns (valid until the next call) */
     ftb_sim_radio_rx_t out[MEDIUM_MAX_PER_TICK];
-    uint8_t out_mask[MEDIUM_MAX_PER_TICK][(SCN_MAX_ROBOTS + 7) / 8];
+    int16_t out_mask[MEDIUM_MAX_PER_TICK][(SCN_MAX_ROBOTS + 15) / 16];
 } medium_t;
 
 void medium_init(medium_t *m, const scenario_t *s, rejects_t *rejects);

@@ -214,7 +214,7 @@ static void take_cc(int64_t now_us)
  * to the UART as the radio module would hand them. */
 static void take_radio(const ftb_sim_tick_t *t)
 {
-    int me = -1, n_bytes = (t->n_robots + 7) / 8;
+    int me = -1, n_words = (t->n_robots + 15) / 16;
     for (int i = 0; i < t->n_robots && me < 0; i++)
         if (t->robots[i].robot_id == R.id)
             me = i;
@@ -222,11 +222,11 @@ static void take_radio(const ftb_sim_tick_t *t)
         const ftb_sim_radio_rx_t *rx = &t->radio[j];
         if (rx->n_mask == 0)
             continue;
-        if (rx->n_mask != n_bytes) {
+        if (rx->n_mask != n_words) {
             bus_reject(R.name, "SIM_TICK", "a radio delivery's receiver mask does not fit the tick's robots");
             continue;
         }
-        if ((rx->to_mask[me / 8] >> (me % 8)) & 1) {
+        if (((uint16_t)rx->to_mask[me / 16] >> (me % 16)) & 1) {
             uint8_t buf[AVR_FRAME_MAX_PAYLOAD];
             int len = ftb_radio_msg_t_encode(buf, 0, sizeof buf, &rx->msg);
             if (len > 0)

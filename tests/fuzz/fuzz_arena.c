@@ -99,12 +99,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ftb_sim_radio_rx_t *rx;
     int nrx = medium_deliveries(&medium, tick, &rx);
     for (int k = 0; k < nrx; k++) {   /* what the arena would publish: a bit per robot, none beyond */
-        if (rx[k].n_mask != (scn.n_robots + 7) / 8)
+        if (rx[k].n_mask != (scn.n_robots + 15) / 16)
             abort();
-        if (scn.n_robots % 8 && rx[k].to_mask[rx[k].n_mask - 1] >> (scn.n_robots % 8))
+        if (scn.n_robots % 16 && (uint16_t)rx[k].to_mask[rx[k].n_mask - 1] >> (scn.n_robots % 16))
             abort();
         int from = scenario_robot_index(&scn, rx[k].msg.from_id);
-        if (from < 0 || (rx[k].to_mask[from / 8] >> (from % 8)) & 1)   /* a known sender, never to itself */
+        if (from < 0 || ((uint16_t)rx[k].to_mask[from / 16] >> (from % 16)) & 1)   /* a known sender, never to itself */
             abort();
     }
     for (int i = 0; i < acks.n_parts; i++)   /* an accepted duty is always in range */

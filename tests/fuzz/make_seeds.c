@@ -43,7 +43,7 @@ int main(int argc, char **argv)
           .rfid_tag_id = 7, .rfid_read_utime = 25000, .n_ranges = 2, .range_mm = ranges },
         { .robot_id = 2, .encoder = { .utime = 30000, .left_ticks = 5, .right_ticks = 6 } } };
     ftb_truth_pose_t truth[2] = { { .robot_id = 1 }, { .robot_id = 2 } };
-    uint8_t to[1] = { 0x02 };   /* robots[1], robot 2 */
+    int16_t to[1] = { 0x02 };   /* robots[1], robot 2 */
     m.from_id = 1;
     ftb_sim_radio_rx_t rx = { .msg = m, .n_mask = 1, .to_mask = to };
     ftb_sim_tick_t st = { .utime = 30000, .run_id = 0, .tick = 3, .period_us = 10000, .n_robots = 2,

@@ -76,7 +76,7 @@ def main():
         if state["first"] is None:
             state["first"] = truth
         for rx in m.radio:
-            for to in [m.robots[i].robot_id for i in range(m.n_robots) if rx.to_mask[i // 8] >> (i % 8) & 1]:
+            for to in [m.robots[i].robot_id for i in range(m.n_robots) if (rx.to_mask[i // 16] & 0xffff) >> (i % 16) & 1]:
                 state["rx"].setdefault("%d-%d" % (rx.msg.from_id, to), []).append([rx.msg.seq, m.tick])
         if use_radio and m.tick >= 1:
             for rid in ids:

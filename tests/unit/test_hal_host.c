@@ -84,7 +84,7 @@ typedef struct {
     ftb_truth_pose_t truth[3];
     float ranges[2];
     ftb_sim_radio_rx_t rx[4];
-    uint8_t to[4][2];   /* receiver masks: a bit per entry of robots[] */
+    int16_t to[4][2];   /* receiver masks: a bit per entry of robots[] */
 } tick_t;
 
 static void make_tick(tick_t *k, int32_t tick)
@@ -108,11 +108,11 @@ static void add_radio(tick_t *k, int16_t from, int16_t to, float x_mm)
     memset(k->to[j], 0, sizeof k->to[j]);
     for (int i = 0; i < k->t.n_robots; i++)   /* the receiver's bit: its entry in robots[] */
         if (k->s[i].robot_id == to)
-            k->to[j][i / 8] |= (uint8_t)(1u << (i % 8));
+            k->to[j][i / 16] = (int16_t)((uint16_t)k->to[j][i / 16] | (1u << (i % 16)));
     k->rx[j] = (ftb_sim_radio_rx_t){ .msg = { .utime = k->t.utime - 10000, .from_id = from, .seq = 3,
                                               .kind = FTB_RADIO_MSG_T_KIND_STATE, .x_mm = x_mm,
                                               .slot = -1 },
-                                     .n_mask = (int16_t)((k->t.n_robots + 7) / 8), .to_mask = k->to[j] };
+                                     .n_mask = (int16_t)((k->t.n_robots + 15) / 16), .to_mask = k->to[j] };
     k->t.radio = k->rx;
 }
 
@@ -240,7 +240,7 @@ static void test_radio_deliveries(void **state)
     long before = bus_bad_on("SIM_TICK");
     start();
     /* GIVEN tick 2 delivering robot 1's broadcast to robot 2, a NaN one
-     * from 3 to 2, one whose receiver mask has 2 bytes for the 2 robots and
+     * from 3 to 2, one whose receiver mask has 2 words for the 2 robots and
      * one with a bit beyond robots[1] */
     make_tick(&k, 2);
     add_radio(&k, 1, 2, 640.0f);

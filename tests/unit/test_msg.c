@@ -293,7 +293,7 @@ static int tick_bytes(uint8_t *buf, int size, int16_t n_ranges, int16_t n_mask)
     ftb_sim_robot_sensors_t rs[2];
     ftb_truth_pose_t truth[2];
     float ranges[16] = { 0 };
-    uint8_t to[300] = { 0 };
+    int16_t to[300] = { 0 };
     memset(rs, 0, sizeof rs);
     memset(truth, 0, sizeof truth);
     for (int i = 0; i < 2; i++) {
@@ -330,10 +330,10 @@ static void test_sim_tick_counts(void **state)
     n = tick_bytes(buf, sizeof buf, 9, 1);                   /* n_ranges [max 8] */
     assert_true(n > 0);
     assert_false(msg_sim_tick_fits(buf, n));
-    n = tick_bytes(buf, sizeof buf, 8, 26);                  /* n_mask [max 25] */
+    n = tick_bytes(buf, sizeof buf, 8, 14);                  /* n_mask [max 13] */
     assert_true(n > 0);
     assert_false(msg_sim_tick_fits(buf, n));
-    n = tick_bytes(buf, sizeof buf, 8, 25);
+    n = tick_bytes(buf, sizeof buf, 8, 13);
     assert_true(msg_sim_tick_fits(buf, n));
     /* n_robots negative (bytes 8+8+8+4+4 = 32 on: the hash, utime, run_id, tick, period) */
     buf[32] = 0xff;

@@ -245,8 +245,8 @@ def receivers(tick, rx):
     ids themselves (sim_radio_rx_v1_t, logs written before the bitmask)."""
     if hasattr(rx, "to_robot_id"):
         return list(rx.to_robot_id)
-    return sorted(tick.robots[i].robot_id for i in range(min(tick.n_robots, 8 * rx.n_mask))
-                  if rx.to_mask[i // 8] >> (i % 8) & 1)
+    return sorted(tick.robots[i].robot_id for i in range(min(tick.n_robots, 16 * rx.n_mask))
+                  if (rx.to_mask[i // 16] & 0xffff) >> (i % 16) & 1)
 
 
 def side_tables(msg, index):

@@ -266,8 +266,8 @@ viewer-test: build $(VENV)/.ok ## the viewer in headless Chromium: drawn poses a
 	@$(VENV)/bin/python tests/integration/test_viewer.py
 
 .PHONY: bench-viewer
-bench-viewer: build $(VENV)/.ok ## the viewer's cost to a 50-robot run at SPEED=max, its lag at speed 1, the paper 000 screenshot (docs/img)
-	@$(VENV)/bin/python tools/bench/bench_viewer.py --screenshot docs/img/viewer_paper000.png
+bench-viewer: build $(VENV)/.ok ## the viewer's cost to a 50-robot run at SPEED=max, its lag at speed 1, the paper 000 screenshot in runs/<time>-bench-viewer/ (DOCS_IMG=1: docs/img)
+	@$(VENV)/bin/python tools/bench/bench_viewer.py
 
 .PHONY: exp-000 exp-000-kin
 exp-000: build $(VENV)/.ok ## paper 000 S000-1 in the arena: shares within 8/10 cm beside the paper's, collisions, ablations, our lines; 20 seeds, PNG
@@ -281,7 +281,7 @@ exp-001: build $(VENV)/.ok ## paper 001 in the ODE arena: Table 1, role-switch t
 report: build $(VENV)/.ok ## every paper's experiment and one report: runs/report-<time>/index.html, Markdown beside it (QUICK=1: fewer seeds)
 	@$(VENV)/bin/python tools/exp/report.py $(if $(QUICK),--quick)
 
-docs-img: build $(VENV)/.ok ## the full report, and its figures copied into the tracked docs/img (the only target that rewrites them)
+docs-img: build $(VENV)/.ok ## the full report, and its figures copied into the tracked docs/img (with DOCS_IMG=1, bench-scale and bench-viewer write theirs there too; nothing else rewrites docs/img)
 	@DOCS_IMG=1 $(VENV)/bin/python tools/exp/report.py
 
 exp-004: build $(VENV)/.ok ## paper 004 in the ODE arena: wedge/column (S004-1) and l-psi/l-l (S004-2), both modes, PNG; KIN=1: the arena's kinematic engine

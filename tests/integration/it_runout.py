@@ -1,5 +1,6 @@
-"""What a new user sees of a run (issue 24, also fix): make sim's progress blocks and verdict line, and the run
-folder's path.png and error.png, counted from what tools/log/plot_run.py drew."""
+"""What a new user sees of a run (issue 24, also fix): make sim's progress blocks and verdict line, the run
+folder's path.png and error.png, counted from what tools/log/plot_run.py drew, and where a benchmark's figure goes
+(its run folder; the tracked docs/img only with DOCS_IMG=1)."""
 from itest import ROOT, HERE, RUNS, RUN, check, scn  # noqa: F401
 
 import os
@@ -69,7 +70,28 @@ def test_run_plots():
           "rfid_line error.png (3 tags, 2 within reach): %s" % got.get("error.png"))
 
 
-TESTS = [test_sim_output, test_run_plots]
+def test_tracked_figures():
+    """make bench-viewer writes its paper 000 screenshot into runs/<time>-bench-viewer/, the tracked
+    docs/img/viewer_paper000.png only with DOCS_IMG=1; make -n bench-viewer names no docs/img path."""
+    code = ("import sys; sys.path.insert(0, 'tools/bench'); import bench_viewer as b\n"
+            "print(b.screenshot_path(None, {})); print(b.screenshot_path(None, {'DOCS_IMG': '1'}));"
+            "print(b.screenshot_path('x/y.png', {'DOCS_IMG': '1'}))")
+    p = subprocess.run([VENV_PY, "-c", code], capture_output=True, text=True, timeout=60, cwd=ROOT)
+    got = [os.path.relpath(x, ROOT) for x in p.stdout.split()]
+    check(p.returncode == 0 and len(got) == 3 and re.match(r"runs/\d{8}-\d{6}-bench-viewer/viewer_paper000\.png$",
+                                                         got[0]) is not None,
+          "the screenshot by default: %s (want runs/<time>-bench-viewer/viewer_paper000.png) %s"
+          % (got[:1], p.stderr.strip()[-200:]))
+    check(got[1:] == ["docs/img/viewer_paper000.png", "x/y.png"],
+          "DOCS_IMG=1: the tracked docs/img/viewer_paper000.png; an explicit --screenshot kept: %s" % got[1:])
+    p = subprocess.run(["make", "--no-print-directory", "-n", "-C", ROOT, "bench-viewer"], capture_output=True,
+                       text=True, timeout=60)
+    line = [ln for ln in p.stdout.splitlines() if "bench_viewer.py" in ln]
+    check(p.returncode == 0 and len(line) == 1 and "docs/img" not in line[0],
+          "make -n bench-viewer: %s" % (line or p.stderr.strip()[-200:]))
+
+
+TESTS = [test_sim_output, test_run_plots, test_tracked_figures]
 
 if __name__ == "__main__":
-    print("usage: it_runout is a module of tests/integration/run_all.py: run_all.py test_sim_output test_run_plots")
+    print("usage: it_runout is a module of tests/integration/run_all.py: run_all.py test_sim_output test_run_plots test_tracked_figures")

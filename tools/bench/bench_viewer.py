@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """bench-viewer: what the browser viewer costs a run, and whether it keeps up.
 
-    tools/bench/bench_viewer.py [--robots 50] [--rounds 3] [--screenshot PNG]
+    tools/bench/bench_viewer.py [--robots 50] [--rounds 3] [--screenshot PNG | --no-screenshot]
 
 1. cost: the same N-robot run (robots on a grid, each driving 200 mm
    squares) at SPEED=max, alternately without and with the viewer serving a
@@ -11,9 +11,11 @@
    time it reads the tick the page shows and the newest tick on the bus (an
    independent LCM listener), and prints the page's lag (median, worst) and
    its frame rate.
-3. --screenshot PNG: paper 000's S000-1 (scenarios/paper000_track.yaml)
+3. the screenshot: paper 000's S000-1 (scenarios/paper000_track.yaml)
    recorded at SPEED=max, replayed in the page at 30 s and saved as PNG
-   (docs/img/viewer_paper000.png in the README).
+   into runs/<time>-bench-viewer/viewer_paper000.png (--screenshot PNG
+   elsewhere; DOCS_IMG=1: the tracked docs/img/viewer_paper000.png of the
+   README, the only way this benchmark changes a tracked file).
 The page (Chromium) and its server run on the last core, beside lcm-logger,
 where `make sim VIEW=1` puts the server; the lockstep keeps the others.
 Figures, not assertions: they depend on the machine's load (printed).
@@ -166,7 +168,19 @@ def screenshot(png, drv):
     drv.save_screenshot(png)
     viewer.kill()
     subprocess.run(["rm", "-rf", runs])
-    print("screenshot: %s (paper 000, S000-1, replayed at 30 s)" % png)
+    print("screenshot: %s (paper 000, S000-1, replayed at 30 s)" % os.path.relpath(png, ROOT))
+
+
+def screenshot_path(arg, env=os.environ):
+    """Where the screenshot goes: the --screenshot PNG given, else the tracked docs/img/viewer_paper000.png with
+    DOCS_IMG=1 in env, else runs/<time>-bench-viewer/viewer_paper000.png (a benchmark writes into its run folder)."""
+    if arg:
+        return os.path.abspath(arg)
+    if env.get("DOCS_IMG") == "1":
+        return os.path.join(ROOT, "docs", "img", "viewer_paper000.png")
+    import datetime
+    return os.path.join(ROOT, "runs", datetime.datetime.now().strftime("%Y%m%d-%H%M%S") + "-bench-viewer",
+                        "viewer_paper000.png")
 
 
 def main():
@@ -177,7 +191,9 @@ def main():
     ap.add_argument("--rounds", type=int, default=3, help="runs with and without the page (default 3)")
     ap.add_argument("--duration", type=int, default=30, help="simulated seconds of each SPEED=max run (default 30)")
     ap.add_argument("--keep-up-s", type=int, default=10, help="wall seconds of the speed-1 check (default 10)")
-    ap.add_argument("--screenshot", help="also save the paper 000 screenshot here")
+    ap.add_argument("--screenshot", metavar="PNG", help="the paper 000 screenshot's path (default "
+                    "runs/<time>-bench-viewer/viewer_paper000.png; docs/img/viewer_paper000.png with DOCS_IMG=1)")
+    ap.add_argument("--no-screenshot", action="store_true", help="no paper 000 screenshot")
     a = ap.parse_args()
     if not 1 <= a.robots <= 64:
         ap.error("--robots must be in [1, 64]")
@@ -194,8 +210,10 @@ def main():
     try:
         cost(scenario, a.robots, a.rounds, a.duration, drv)
         keep_up(scenario, a.robots, a.keep_up_s, drv)
-        if a.screenshot:
-            screenshot(a.screenshot, drv)
+        if not a.no_screenshot:
+            png = screenshot_path(a.screenshot)
+            os.makedirs(os.path.dirname(png), exist_ok=True)
+            screenshot(png, drv)
     finally:
         drv.quit()
     return 0

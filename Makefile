@@ -249,10 +249,10 @@ exp-grid: build $(VENV)/.ok ## grid experiment (paper 003): calibrates, then a 7
 exp-003: build $(VENV)/.ok ## paper 003's Drill (S003-1): 20 seeds, turn error, camera noise and drops, D1 and the multi-robot planner, figure; AVR=1: every robot on its Spark V image in simavr; MQTT=1: over the Wi-Fi chain
 	@nice $(VENV)/bin/python tools/exp/exp_003.py $(if $(filter 1,$(AVR)),--avr) $(if $(filter 1,$(MQTT)),--mqtt)
 
-exp-002-kin: build $(VENV)/.ok ## paper 002 laws on ideal unicycles: S002-1/-2 beside the paper's, N = 5..50 x 20 seeds, plots
+exp-002-kin: build $(VENV)/.ok ## paper 002 on the arena's kinematic engine in one process: S002-1/-2 (both laws) beside the paper's, N = 5, 10 (5 seeds), 20 (1) with the paper's laws and the guard, plots
 	@$(VENV)/bin/python tools/exp/exp_002.py
 
-exp-002: build $(VENV)/.ok ## paper 002 in the arena (firmware on the radio): S002-1/-2 beside the paper's, ODE lab scale, N = 5..50, plots
+exp-002: build $(VENV)/.ok ## paper 002 in the arena (firmware on the radio): S002-1/-2 beside the paper's, ODE lab scale, N = 5, 10 (20 seeds), 20, 50 (3) with the guard, plots
 	@$(VENV)/bin/python tools/exp/exp_002.py --arena
 
 sweep: build $(VENV)/.ok ## a grid SCENARIOS x SEEDS x SET in one process per run, over the local cores or on a Dask SCHEDULER: OUT/results.csv, summary.txt (tools/exp/sweep.py)

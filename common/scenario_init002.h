@@ -61,7 +61,8 @@ typedef struct {
 
 /* The laws' configuration (firmware/core/init002.h) from the section c.
  * Fixed leaders get priority 1 (the group leader) or 2 (the follower
- * activated first: paper 5.1 names those two; sim002 refuses others). */
+ * activated first: paper 5.1 names those two; the loader refuses others,
+ * naming init002.fixed_leaders). */
 void scenario_init002_law(const scn_init002_t *c, init002_cfg_t *g);
 
 #endif

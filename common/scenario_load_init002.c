@@ -1,8 +1,12 @@
 /* scenario_init002: see scenario_init002.h. */
 #include "scenario_sections.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
+
+#include "err.h"
+#include "init002.h"
 
 #include "scenario.h"
 
@@ -14,6 +18,40 @@ static int robot_id(yc_t *L, const scenario_t *s, const yaml_node_t *at, const c
     *idx = scenario_robot_index(s, (int)id);
     if (*idx < 0)
         return yc_fail(L, at, field, "robot %d is not in the scenario", (int)id);
+    return 0;
+}
+
+/* Fixed 3PLL leaders (paper 5.1) get priority 1 (the group leader) or 2 (the
+ * follower activated first: scenario_init002_law): each named robot must be
+ * one of those two. The first activated is the parked robot nearest its slot
+ * at the start (init002_order on the start poses, rounded to 1 mm as the
+ * robots hear them at their first tick). */
+static int check_fixed_leaders(yc_t *L, const yaml_node_t *fl, const scenario_t *s)
+{
+    const scn_init002_t *c = &s->init002;
+    init002_cand_t cand[SCN_MAX_ROBOTS];
+    int idx[SCN_MAX_ROBOTS], m = 0;
+    uint8_t order[SCN_MAX_ROBOTS];
+    int lead = scenario_robot_index(s, c->leader_id);
+    vhrt_pose_t lp = { (float)round(s->robots[lead].x_mm), (float)round(s->robots[lead].y_mm),
+                       (float)s->robots[lead].theta_rad };
+    for (int i = 0; i < s->n_robots; i++)
+        if (i != lead) {
+            cand[m].pose.x_mm = (float)round(s->robots[i].x_mm);
+            cand[m].pose.y_mm = (float)round(s->robots[i].y_mm);
+            cand[m].pose.theta_rad = (float)s->robots[i].theta_rad;
+            cand[m].slot.right_mm = (float)c->slot_right_mm[i];
+            cand[m].slot.back_mm = (float)c->slot_back_mm[i];
+            idx[m++] = i;
+        }
+    if (m == 0 || init002_order(&lp, cand, (uint16_t)m, order) != ERR_OK)
+        return 0;   /* no follower: nothing to check */
+    int first = s->robots[idx[order[0]]].id;
+    for (int j = 0; j < 2; j++)
+        if (c->fixed_ids[j] != c->leader_id && c->fixed_ids[j] != first)
+            return yc_fail(L, fl, "init002.fixed_leaders", "robot %d is neither the group leader (%d) nor the "
+                           "follower activated first (%d, the nearest its slot at the start)", c->fixed_ids[j],
+                           c->leader_id, first);
     return 0;
 }
 
@@ -144,7 +182,7 @@ int scenario_load_init002(yc_t *L, const yaml_node_t *root, scenario_t *s)
         c->fixed_ids[0] = (int)ids[0];
         c->fixed_ids[1] = (int)ids[1];
     }
-    if (load_slots(L, n, s))
+    if (load_slots(L, n, s) || (fl && check_fixed_leaders(L, fl, s)))
         return -1;
     c->enabled = 1;
     return 0;

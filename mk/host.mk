@@ -16,7 +16,6 @@ $(BIN)/scenario-check: $(call OBJ,tools/launch/scenario_check.c tools/launch/sce
 $(BIN)/robot-profile: $(call OBJ,tools/launch/robot_profile_main.c host/robot/robot_cfg_host.c) $(HOST_LIBS)
 $(BIN)/bench-physics: $(call OBJ,tools/bench/bench_physics.c) $(HOST_LIBS)
 $(BIN)/bench-planner: $(call OBJ,tools/bench/bench_planner.c) $(HOST_LIBS)
-$(BIN)/sim002: $(call OBJ,tools/sim002.c) $(HOST_LIBS)
 $(BIN)/bench-kinematic: $(call OBJ,tools/bench/bench_kinematic.c) $(HOST_LIBS)
 $(BIN)/formation-cmd: $(call OBJ,tools/launch/formation_cmd.c) $(HOST_LIBS)
 $(BIN)/bench-auth: $(call OBJ,tools/bench/bench_auth.c) $(HOST_LIBS)
@@ -30,7 +29,7 @@ $(BUILD)/lib/liblogger_unbounded.so: tools/log/logger_unbounded.c
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC $< -o $@ -ldl -llcm
 
 HOST_BINS := $(BIN)/robot $(BIN)/arena $(BIN)/cc $(BIN)/batch $(BIN)/scenario-check $(BIN)/robot-profile \
-             $(BIN)/sim002 $(BIN)/formation-cmd $(BUILD)/lib/liblogger_unbounded.so
+             $(BIN)/formation-cmd $(BUILD)/lib/liblogger_unbounded.so
 
 # ---- unit tests: tests/unit/test_<module>.c, one executable each ----
 UNIT_SRC  := $(sort $(wildcard tests/unit/test_*.c))

@@ -1,7 +1,7 @@
 # S002-2 (paper 002, section 5.2): five robots are initialised into a diamond
 # in two steps of 30 s (robots 2 and 3, then 4 and 5), with the reactive
-# Scheme 1 for pairs. The paper's cm are mm x 10 here. Run the laws with
-#   build/bin/sim002 scenarios/paper002_diamond.yaml [--guard]   (make exp-002-kin)
+# Scheme 1 for pairs. The paper's cm are mm x 10 here. make exp-002-kin and
+# make exp-002 run it on the arena's kinematic engine, as written and with guard: true.
 # In the arena (make sim SCENARIO=...) every robot's firmware runs the
 # procedure and the laws (firmware/core/robot002.h) on the radio.
 name: paper002_diamond
@@ -43,7 +43,7 @@ init002:
   deltas_mm: [60, 60]                      # Scheme 1 margins (ours: ~0.25 * 2r)
   step_s: 30                               # the paper's step
   group_size: 2
-  guard: false                             # ours; sim002 --guard turns it on
+  guard: false                             # ours; make exp-002(-kin) also runs a copy with true
   slots:
     - {id: 2, right_mm: 850, back_mm: 400}
     - {id: 3, right_mm: -850, back_mm: 400}

@@ -1,6 +1,6 @@
 # S002-1 (paper 002, section 5.1): three robots form a wedge; robot 3 meets
-# the 3PLL singularity. The paper's cm are mm x 10 here. Run the laws with
-#   build/bin/sim002 scenarios/paper002_wedge.yaml      (ideal unicycles; make exp-002-kin)
+# the 3PLL singularity. The paper's cm are mm x 10 here. make exp-002-kin and
+# make exp-002 run it on the arena's kinematic engine (ideal unicycles).
 # In the arena (make sim SCENARIO=...) every robot's firmware runs the
 # procedure and the laws (firmware/core/robot002.h) on the radio.
 name: paper002_wedge

@@ -2,10 +2,10 @@
 # l 12 cm) and B (r 0, l 6 cm), the two the paper gives parameters for; no
 # point C. scenarios/paper002_wedge.yaml is the same with our point C (ours,
 # a labelled option). Here robot 3 leaves A for B where A is singular (3.19 s)
-# and its potential collisions fall within 0.04 s of the paper's five
-# instants; the paper's switch to B at 9.46 s does not happen: A's |S| there
-# is about 0.68, far from singular (docs/paper002.md). The paper's cm are mm x 10 here. Run the laws with
-#   build/bin/sim002 scenarios/paper002_wedge.yaml      (ideal unicycles; make exp-002-kin)
+# and its potential collisions fall within 0.02 s of the paper's first
+# four instants (the fifth does not happen on the arena's engine); the paper's switch to B at 9.46 s does not happen: A's |S| there
+# is about 0.68, far from singular (docs/paper002.md). The paper's cm are mm x 10 here. make exp-002-kin and
+# make exp-002 run it on the arena's kinematic engine (ideal unicycles).
 # In the arena (make sim SCENARIO=...) every robot's firmware runs the
 # procedure and the laws (firmware/core/robot002.h) on the radio.
 name: paper002_wedge_ab

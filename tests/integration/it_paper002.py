@@ -2,8 +2,8 @@
 initialisation (firmware/core/robot002.h) on what it hears on the radio; the
 run is read back by tools/log/log002.py (the robots' broadcasts for their events,
 the truth for distances and the formation)."""
+import math
 import os
-import re
 import subprocess
 import sys
 
@@ -104,62 +104,140 @@ def test_paper002_diamond():
               % (b["formed_s"], b["min_sep_mm"]))
 
 
+def generate(out, n, seed, *args):
+    """tools/exp/exp_002.py scenario: (exit code, stderr)."""
+    p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "exp", "exp_002.py"), "scenario", "--n", str(n),
+                        "--seed", str(seed), "--out", out] + list(args), capture_output=True, text=True)
+    return p.returncode, p.stderr
+
+
 def test_paper002_random():
-    """The seeded N-robot generator end to end: sim002 random --yaml writes N = 5 (seed 3) for the
-    arena; the firmware forms it with no contact within 0.5 s of sim002's ideal unicycles on the
-    same file; a bad --tick-ms is refused with exit 2 and a message naming it."""
-    sim = os.path.join(ROOT, "build", "bin", "sim002")
-    path = os.path.join(RUNS, "paper002_random_n5_s3.yaml")
+    """The seeded N-robot generator end to end on the arena's kinematic engine: N = 5 (seed 3, the guard, a 10 ms
+    radio) forms by the truth and as heard, the 4 followers activated two a step (the second step at least
+    min_step_s = 5 s after the first), no contact, the closest approach within 15 mm of d_safe (S002-2's stated
+    tolerance with the guard); the same file runs to the same truth hash, another seed's file to another; a bad
+    --tick-ms is refused with exit 2 and a message naming it."""
     os.makedirs(RUNS, exist_ok=True)
-    p = subprocess.run([sim, "random", "--n", "5", "--seed", "3", "--shape", "diamond", "--guard", "--quiet",
-                        "--yaml", path, "--radio-ms", "10", "--duration", "40"], capture_output=True, text=True)
-    check(p.returncode == 0 and os.path.exists(path), "sim002 --yaml writes %s (exit %d)" % (os.path.basename(path),
-                                                                                        p.returncode))
-    ideal = subprocess.run([sim, path, "--quiet"], capture_output=True, text=True).stdout
-    m = re.search(r"formed at ([0-9.]+) s", ideal)
-    check(m is not None, "sim002 forms the generated file: %s" % (m.group(0) if m else ideal.strip()[-200:]))
-    a, _ = arena_run(path)
-    if a and m:
-        t = float(m.group(1))
-        check(a["formed_s"] is not None and abs(a["formed_s"] - t) <= 0.5,
-              "the arena forms it at %s s, sim002 at %.3f s (within 0.5 s)" % (a["formed_s"], t))
-        check(a["contacts"] == 0 and len(a["activations"]) == 4, "contacts %d, %d robots activated"
-              % (a["contacts"], len(a["activations"])))
-    bad = subprocess.run([sim, "random", "--n", "5", "--yaml", path, "--tick-ms", "0"], capture_output=True, text=True)
-    check(bad.returncode == 2 and "--tick-ms" in bad.stderr, "--tick-ms 0 refused: exit %d, %r"
-          % (bad.returncode, bad.stderr.strip()))
+    path = os.path.join(RUNS, "paper002_random_n5_s3.yaml")
+    rc, err = generate(path, 5, 3, "--radio-ms", "10", "--duration", "40")
+    check(rc == 0 and os.path.exists(path), "exp_002.py scenario writes %s (exit %d) %s"
+          % (os.path.basename(path), rc, err.strip()[-200:]))
+    a, s = arena_run(path, "--in-process")
+    if not a:
+        return
+    check(a["formed_s"] is not None and a["formed_s"] < 40.0 and a["formed_heard_s"] is not None,
+          "formed by the truth at %s s, as heard at %s s (every |e| <= %g mm before the 40 s end)"
+          % (a["formed_s"], a["formed_heard_s"], a["settle_mm"]))
+    act = sorted(t for t, i, p in a["activations"])
+    check(len(act) == 4 and act[1] - act[0] < 0.01 and act[2] - act[1] >= 5.0 and act[3] - act[2] < 0.01,
+          "4 followers activated two a step: %s s" % [round(t, 3) for t in act])
+    check(a["contacts"] == 0 and a["r_contacts"] == 0, "contacts %d, centres closer than r %d"
+          % (a["contacts"], a["r_contacts"]))
+    check(a["min_sep_mm"] >= a["d_safe_mm"] - SEP_TOL_52_MM, "min separation %.1f mm >= d_safe %g - %g"
+          % (a["min_sep_mm"], a["d_safe_mm"], SEP_TOL_52_MM))
+    _, s2 = arena_run(path, "--in-process")
+    other = os.path.join(RUNS, "paper002_random_n5_s4.yaml")
+    generate(other, 5, 4, "--radio-ms", "10", "--duration", "40")
+    _, s3 = arena_run(other, "--in-process")
+    check(s2 is not None and s3 is not None and s2["truth_hash"] == s["truth_hash"] != s3["truth_hash"],
+          "the same file the same truth hash (%s, %s), seed 4 another (%s)"
+          % (s["truth_hash"], s2 and s2["truth_hash"], s3 and s3["truth_hash"]))
+    rc, err = generate(path, 5, 3, "--tick-ms", "0")
+    check(rc == 2 and "--tick-ms" in err, "--tick-ms 0 refused: exit %d, %r" % (rc, err.strip()[-200:]))
+
+
+# What sim002 random --yaml wrote (after its first, comment line) at its last version, before it went
+# (tools/sim002.c, issue 20 part 3): sha256's first 16 hex digits and length; the generator writes the same.
+SIM002_FILES = {(5, 3, "diamond", True, 10): ("69584032fb609d58", 1326),
+                (10, 4, "wedge", False, 10): ("d283f5bdae68ecb9", 1956),
+                (50, 1, "diamond", True, 1): ("15b9d2067c3b49ca", 6980),
+                (64, 2, "wedge", True, 10): ("ff9b5171f44d95ce", 8798)}
 
 
 def test_paper002_generator():
-    """tools/exp/exp_002.py's generator of the N-robot cases (make exp-002, make bench-scale) writes, byte for byte
-    after the first (comment) line, the scenario sim002 random --yaml writes for the same case; its CLI
-    writes a loadable file and refuses a bad --n with exit 2 naming the limits."""
+    """tools/exp/exp_002.py's generator of the N-robot cases (make exp-002, exp-002-kin, bench-scale) against its
+    stated rule, on the file as the loader reads it (scenario-check --json): N robots, robot 1 (the group leader)
+    at the origin heading +x with one straight task at 50 mm/s for the duration; every other start inside the box
+    of half side 0.5 sqrt(N) 3 (4 r + 60 mm), out of the leader's way (not x > -2 r with |y| < 4 r), every two
+    starts at least 4 r = 520 mm apart (less 0.1 mm: the file's %.1f), headings in [-pi, pi]; the slots behind
+    the leader on the lattice (diamond: ((i - j) h, (i + j) h), h = 580 / sqrt 2 mm, nearest two 580 mm apart;
+    wedge: two arms (-+k h, k h)); the guard, the tick and the radio period as asked; the arena holds the starts
+    and the leader's path with 3 m to spare. The same seed writes the same file, another seed other starts; the
+    bytes are those sim002 random --yaml wrote before it went (SIM002_FILES); the CLI refuses --n 99 (exit 2)."""
     sys.path.insert(0, os.path.join(ROOT, "tools", "exp"))
     import exp_002
-    sim = os.path.join(ROOT, "build", "bin", "sim002")
+    import hashlib
+    import json
     os.makedirs(RUNS, exist_ok=True)
-    ref = os.path.join(RUNS, "generator_sim002.yaml")
-    for n, seed, shape, guard, radio in ((5, 3, "diamond", True, 10), (10, 4, "wedge", False, 10),
-                                         (20, 7, "diamond", False, 1), (50, 1, "diamond", True, 1),
-                                         (64, 2, "wedge", True, 10)):
-        subprocess.run([sim, "random", "--n", str(n), "--seed", str(seed), "--shape", shape, "--quiet", "--yaml", ref,
-                        "--tick-ms", "1", "--radio-ms", str(radio), "--duration", "5"] + (["--guard"] if guard else []),
-                       capture_output=True, text=True)
-        want = open(ref).read().split("\n", 1)[1]
-        got = exp_002.scenario_text(n, seed, shape, guard, tick_ms=1, radio_ms=radio, duration_s=5).split("\n", 1)[1]
-        check(got == want, "N = %d, seed %d, %s, guard %s, radio %d ms: the same file as sim002's (%d bytes)"
-              % (n, seed, shape, guard, radio, len(want)))
+    r, sp, v = 130.0, 4 * 130.0 + 60.0, 50.0
+    h = sp / math.sqrt(2.0)
+    for (n, seed, shape, guard, radio), (digest, size) in sorted(SIM002_FILES.items()):
+        text = exp_002.scenario_text(n, seed, shape, guard, tick_ms=1, radio_ms=radio, duration_s=5)
+        body = text.split("\n", 1)[1]
+        case = "N = %d, seed %d, %s, guard %s, radio %d ms" % (n, seed, shape, guard, radio)
+        check((hashlib.sha256(body.encode()).hexdigest()[:16], len(body)) == (digest, size),
+              "%s: the bytes sim002 wrote (sha256 %s, %d bytes)" % (case, digest, size))
+        path = os.path.join(RUNS, "generator_%d_%d.yaml" % (n, seed))
+        with open(path, "w") as f:
+            f.write(text)
+        p = subprocess.run([os.path.join(ROOT, "build", "bin", "scenario-check"), "--json", path],
+                           capture_output=True, text=True)
+        check(p.returncode == 0, "%s: the loader takes it (exit %d) %s" % (case, p.returncode, p.stderr.strip()[-200:]))
+        if p.returncode:
+            continue
+        info = json.loads(p.stdout)
+        rob = info["robots"]
+        check([q["id"] for q in rob] == list(range(1, n + 1)), "%s: robots 1..%d" % (case, n))
+        lead = rob[0]
+        check((lead["x_mm"], lead["y_mm"], lead["theta_rad"], lead["tasks"]) == (0, 0, 0, 1),
+              "%s: the leader at the origin heading +x with one task: %s" % (case, lead))
+        check("{straight_mm: %.0f, speed_mm_s: %.0f}" % (v * 5, v) in text, "%s: its task 250 mm at 50 mm/s" % case)
+        half = 0.5 * math.sqrt(n) * 3.0 * sp
+        box = [q for q in rob[1:] if abs(q["x_mm"]) > half + 0.05 or abs(q["y_mm"]) > half + 0.05]
+        way = [q["id"] for q in rob[1:] if q["x_mm"] > -2 * r and abs(q["y_mm"]) < 4 * r]
+        gap = min(math.hypot(p1["x_mm"] - p2["x_mm"], p1["y_mm"] - p2["y_mm"])
+                  for i, p1 in enumerate(rob) for p2 in rob[i + 1:])
+        heads = [q["theta_rad"] for q in rob if abs(q["theta_rad"]) > math.pi + 1e-4]
+        check(not box and not way and gap >= 4 * r - 0.1 and not heads,
+              "%s: starts in the box of half side %.0f mm (outside: %d), none in the leader's way (%s), closest two "
+              "%.1f mm >= %.0f - 0.1, headings in [-pi, pi] (outside: %d)"
+              % (case, half, len(box), way, gap, 4 * r, len(heads)))
+        slots = [(q["right_mm"], q["back_mm"]) for q in info["init002"]["slots"] if q["id"] != 1]
+        if shape == "diamond":
+            want, s_ = [], 1
+            while len(want) < n - 1:
+                want += [((i - (s_ - i)) * h, s_ * h) for i in range(s_ + 1)]
+                s_ += 1
+        else:
+            want = [(side * k * h, k * h) for k in range(1, n) for side in (-1, 1)]
+        want = want[:n - 1]
+        err = max(math.hypot(a_[0] - b_[0], a_[1] - b_[1]) for a_, b_ in zip(slots, want))
+        near = min(math.hypot(a_[0] - b_[0], a_[1] - b_[1]) for i, a_ in enumerate(slots + [(0.0, 0.0)])
+                   for b_ in (slots + [(0.0, 0.0)])[i + 1:])
+        check(len(slots) == n - 1 and err <= 0.01 and abs(near - sp) <= 0.01,
+              "%s: %d slots on the %s lattice (largest error %.4f mm), the nearest two %.3f mm apart (%.0f)"
+              % (case, len(slots), shape, err, near, sp))
+        c = info["init002"]
+        check((c["guard"], c["radius_mm"], c["head_mm"], info["tick_ms"]) == (guard, r, 10, 1) and
+              "period_ms: %d}" % radio in text,
+              "%s: guard %s, r %g, d %g mm, tick %d ms, radio every %d ms" % (case, c["guard"], c["radius_mm"],
+                                                                               c["head_mm"], info["tick_ms"], radio))
+        ar = info["arena"]
+        xs, ys = [q["x_mm"] for q in rob], [q["y_mm"] for q in rob]
+        check(ar["x_min_mm"] <= min(xs) - 2999 and ar["x_max_mm"] >= v * 5 + max(xs) + 2999 and
+              ar["y_min_mm"] <= min(ys) - 2999 and ar["y_max_mm"] >= max(ys) + 2999,
+              "%s: the arena %s holds the starts and the leader's 250 mm with 3 m to spare" % (case, ar))
+    same = exp_002.scenario_text(20, 7, "diamond", False, tick_ms=1, radio_ms=1, duration_s=5)
+    check(same == exp_002.scenario_text(20, 7, "diamond", False, tick_ms=1, radio_ms=1, duration_s=5) and
+          exp_002.starts(20, 7)[1:] != exp_002.starts(20, 8)[1:],
+          "seed 7 twice the same file, seed 8 other starts")
     out = os.path.join(RUNS, "generator_cli.yaml")
-    script = os.path.join(os.path.dirname(exp_002.__file__), "exp_002.py")
-    p = subprocess.run([sys.executable, script, "scenario", "--n", "8", "--seed", "5", "--out", out],
-                       capture_output=True, text=True)
+    rc, err = generate(out, 8, 5)
     chk = subprocess.run([os.path.join(ROOT, "build", "bin", "scenario-check"), out], capture_output=True, text=True)
-    check(p.returncode == 0 and chk.returncode == 0, "exp_002.py scenario writes a file the loader takes (exit %d, %d) %s"
-          % (p.returncode, chk.returncode, chk.stderr.strip()[-200:]))
-    p = subprocess.run([sys.executable, script, "scenario", "--n", "99", "--seed", "1", "--out", out],
-                       capture_output=True, text=True)
-    check(p.returncode == 2 and "--n 2..64" in p.stderr, "--n 99 refused: exit %d, %s"
-          % (p.returncode, p.stderr.strip()[-120:]))
+    check(rc == 0 and chk.returncode == 0, "exp_002.py scenario writes a file the loader takes (exit %d, %d) %s"
+          % (rc, chk.returncode, chk.stderr.strip()[-200:]))
+    rc, err = generate(out, 99, 1)
+    check(rc == 2 and "--n 2..64" in err, "--n 99 refused: exit %d, %s" % (rc, err.strip()[-120:]))
 
 
 TESTS = [test_paper002_wedge, test_paper002_wedge_ab, test_paper002_diamond, test_paper002_random,

@@ -552,53 +552,6 @@ def test_camera_master():
                                    for r in s2["robots"])))
 
 
-SIM002 = os.path.join(ROOT, "build", "bin", "sim002")
-
-
-def sim002(*args):
-    p = subprocess.run([SIM002] + list(args), capture_output=True, text=True, timeout=300)
-    events = [(float(m.group(1)), int(m.group(2)), int(m.group(3))) for m in re.finditer(
-        r"^event t=\s*([0-9.]+) s robot (\d+) potential collision with robot (\d+)", p.stdout, re.M)]
-    res = re.search(r"^result .*", p.stdout, re.M)
-    return p.returncode, p.stdout, events, res.group(0) if res else ""
-
-
-def test_paper002_kinematic():
-    """Paper 002's laws (vhrt, pll3, init002) on ideal unicycles: S002-1/-2 event times vs our check values."""
-    rc, out, ev, res = sim002(os.path.join(ROOT, "scenarios", "paper002_wedge.yaml"))
-    check(rc == 0 and "formed" in res and res.endswith("collisions: 0"), "S002-1 wedge formed, no contact: " + res)
-    want = [0.096, 3.19, 6.39, 9.54]            # docs/paper002.md, check values (ours)
-    got = [t for t, robot, _ in ev if robot == 3][:len(want)]
-    check(len(got) == len(want) and all(abs(g - w) <= 0.2 for g, w in zip(got, want)),
-          "S002-1 robot 3 potential collisions within 0.2 s of %s: %s" % (want, got))
-    sep = re.search(r"min separation ([0-9.]+) mm", res)
-    check(sep and float(sep.group(1)) >= 260 - 5, "S002-1 minimum separation >= d_safe - 5 mm = 255 mm: %s"
-          % (sep.group(1) if sep else "?"))
-    rc, out, ev, res = sim002(os.path.join(ROOT, "scenarios", "paper002_diamond.yaml"))
-    check("formed at" in res and "NOT" not in res, "S002-2 diamond formed: " + res)
-    for robot, other, t_want in ((5, 2, 30.17), (4, 3, 30.28)):  # check values (ours)
-        t = [e[0] for e in ev if e[1] == robot and e[2] == other]
-        check(t and abs(t[0] - t_want) <= 0.2, "S002-2 robot %d / robot %d potential collision within 0.2 s of %.2f s: %s"
-              % (robot, other, t_want, t[:1]))
-    rc, out, ev, res = sim002(os.path.join(ROOT, "scenarios", "paper002_diamond.yaml"), "--guard")   # ours: the guard keeps the centres apart
-    sep = re.search(r"min separation ([0-9.]+) mm", res)
-    check(rc == 0 and res.endswith("collisions: 0") and sep and float(sep.group(1)) >= 220 - 15,
-          "S002-2 with the guard (ours): formed, no contact, min separation >= d_safe - 15 mm = 205 mm: " + res)
-    rc, out, ev, res = sim002("random", "--n", "20", "--seed", "3", "--guard")
-    check(rc == 0 and "formed at" in res and res.endswith("collisions: 0"),
-          "N=20 seed 3 with the guard: formed, no contact: " + res)
-    _, _, _, a = sim002("random", "--n", "10", "--seed", "4", "--quiet")
-    _, _, _, b = sim002("random", "--n", "10", "--seed", "4", "--quiet")
-    _, _, _, c = sim002("random", "--n", "10", "--seed", "5", "--quiet")
-    h = [re.search(r"hash ([0-9a-f]+)", x).group(1) if "hash" in x else None for x in (a, b, c)]
-    check(h[0] is not None and h[0] == h[1] and h[1] != h[2], "random N=10: same seed same hash, another seed another: %s" % h)
-    rc, out, _, _ = sim002("--help")
-    check(rc == 0 and out.startswith("usage: sim002"), "sim002 --help exits 0 (%d)" % rc)
-    rc, out, _, _ = sim002("random", "--n", "99")
-    check(rc == 2, "sim002 random --n 99 is refused with exit 2 (%d)" % rc)
-    p = subprocess.run([SIM002, os.path.join(ROOT, "scenarios", "default.yaml")], capture_output=True, text=True)
-    check(p.returncode == 2 and "no init002 section" in p.stderr,
-          "sim002 on a scenario without init002: exit 2 and why (%d) %s" % (p.returncode, p.stderr.strip()))
 def programs():
     """Every program a user can run: build/bin/*, tools/*.py and *.sh, and this folder's scripts."""
     bins = sorted(glob.glob(os.path.join(ROOT, "build", "bin", "*")))
@@ -1618,7 +1571,7 @@ def test_lf_arena():
 TESTS = [test_square, test_log_readable, test_spy_decodes, test_straight_and_turn, test_determinism, test_process_layouts_agree, test_rfid_geometry,
          test_noise_determinism, test_bad_scenarios,
          test_robot_dies, test_garbage_messages, test_camera, test_camera_master,
-         test_paper002_kinematic, test_kinematic_arena, test_paper000_kinematic, test_p3dx_model]
+         test_kinematic_arena, test_paper000_kinematic, test_p3dx_model]
 TESTS += [test_radio_broadcast]   # the robots' radio broadcasts
 TESTS += [test_lf_arena]   # paper 001's leader and follower in the arena
 # every program's --help, export, replay, firmware rebuilds

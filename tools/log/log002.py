@@ -17,6 +17,9 @@ in SIM_TICK:
                  odometry: what the robots know), with the largest true |e|
                  at that tick
     separation   the smallest distance between two axle centres (truth)
+    closer than r  how many times a pair's centres came closer than r (radius_mm;
+                 the contact of paper 002's robots of radius r/2: each pair counted
+                 once each time it comes closer)
 
     tools/log/log002.py RUN_FOLDER [--csv FILE]   prints the above; --csv writes the
                                              truth every 10 ms (t_s, x/y/th per robot, min_dist_mm)
@@ -72,20 +75,26 @@ def first_late(followers, poses, lead, slots, c):
     return late
 
 
-def closest(pts):
-    """(distance, a, b): the closest pair of points [(x, y), ...] (numpy when there is one: the
-    build/venv of make exp-002; 50 robots over 360 000 ticks)."""
+def closest(pts, r_mm=0.0):
+    """(distance, a, b, near): the closest pair of points [(x, y), ...] and the set of pairs (a, b), a < b,
+    closer than r_mm (numpy when there is one: the build/venv of make exp-002; 50 robots over 480 000 ticks)."""
     if np is not None and len(pts) > 8:
         p = np.asarray(pts)
         d2 = ((p[:, None, :] - p[None, :, :]) ** 2).sum(axis=2)
         np.fill_diagonal(d2, np.inf)
         a, b = divmod(int(d2.argmin()), len(pts))
-        return math.sqrt(d2[a, b]), min(a, b), max(a, b)
-    best = (math.inf, 0, 1)
+        near = set()
+        if d2[a, b] < r_mm * r_mm:
+            near = {(int(i), int(j)) for i, j in np.argwhere(d2 < r_mm * r_mm) if i < j}
+        return math.sqrt(d2[a, b]), min(a, b), max(a, b), near
+    best, near = (math.inf, 0, 1), set()
     for a in range(len(pts)):
         for b in range(a + 1, len(pts)):
-            best = min(best, (math.dist(pts[a], pts[b]), a, b))
-    return best
+            d = math.dist(pts[a], pts[b])
+            best = min(best, (d, a, b))
+            if d < r_mm:
+                near.add((a, b))
+    return best + (near,)
 
 
 def _fingerprint(name):
@@ -126,7 +135,7 @@ def analyse(run_dir, csv_path=None):
     followers = [i for i in ids if i != lead]
     state = {i: None for i in followers}          # last (role, arg) heard
     out = {"activations": [], "events": [], "switches": [], "formed_s": None, "formed_heard_s": None,
-           "true_e_mm": None, "min_sep_mm": math.inf,
+           "true_e_mm": None, "min_sep_mm": math.inf, "r_contacts": 0,
            "min_sep": None, "ids": ids, "d_safe_mm": 2 * c["radius_mm"], "settle_mm": c["settle_mm"]}
     truth, heard, parked = {}, {}, set(followers)
     order = list(followers)                       # for the robots' own view of "formed"
@@ -136,6 +145,7 @@ def analyse(run_dir, csv_path=None):
     if csv:
         csv.write("t_s," + ",".join("x%d_mm,y%d_mm,th%d_rad" % (i, i, i) for i in ids) + ",min_dist_mm\n")
     last_csv = -1
+    near_before = set()
     for _, _, ch, data in lcmlog.events(os.path.join(run_dir, "bus.lcmlog")):
         if ch.startswith("RADIO_R") and data[:8] == radio_fp:
             utime, rid, _, kind, x, y, th, _, _, _, _, role, _, arg = RADIO.unpack_from(data, 8)
@@ -166,7 +176,9 @@ def analyse(run_dir, csv_path=None):
             if tick < 0:
                 continue
             t = utime * 1e-6
-            tick_min, a, b = closest([truth[i][:2] for i in ids])
+            tick_min, a, b, near = closest([truth[i][:2] for i in ids], c["radius_mm"])
+            out["r_contacts"] += len(near - near_before)
+            near_before = near
             if tick_min < out["min_sep_mm"]:
                 out["min_sep_mm"], out["min_sep"] = tick_min, (t, ids[a], ids[b])
             if out["formed_s"] is None and not parked and first_late(followers, truth, lead, slots, c) is None:
@@ -200,9 +212,10 @@ def report(a):
         print("formed as heard (the robots' broadcasts) at %.3f s; the largest true |e| then %.1f mm"
               % (a["formed_heard_s"], a["true_e_mm"]))
     t, x, y = a["min_sep"]
-    print("result: %s, min separation %.1f mm (robots %d-%d at %.3f s; d_safe %.0f), truth hash %s, "
-          "collisions: %d" % ("formed at %.3f s" % a["formed_s"] if a["formed_s"] is not None else "NOT formed",
-                              a["min_sep_mm"], x, y, t, a["d_safe_mm"], a["truth_hash"], a["contacts"]))
+    print("result: %s, min separation %.1f mm (robots %d-%d at %.3f s; d_safe %.0f), centres closer than r: %d, "
+          "truth hash %s, collisions: %d" % ("formed at %.3f s" % a["formed_s"] if a["formed_s"] is not None
+                                             else "NOT formed", a["min_sep_mm"], x, y, t, a["d_safe_mm"],
+                                             a["r_contacts"], a["truth_hash"], a["contacts"]))
 
 
 def main():

@@ -57,6 +57,10 @@ typedef struct {
                                  intrinsics and marker height, the pose from the exact image of
                                  the grid corners + 0.2 px (a comparison, not a result); the
                                  default, self: calibrated through images (sim/camera/selfcal.h) */
+    int paper_method;         /* method: paper: paper 003's own tracking (bounding-box centre in
+                                 pixels, p_cell and the cell from the reference square, heading
+                                 from that centre toward the dot; TRK_METHOD_PAPER), no camera
+                                 model; the default, calibrated: rays cut with the marker plane */
     int has_object;           /* the pushed object (paper 003), static in the frame */
     double object_x_mm, object_y_mm, object_theta_rad;   /* its centre and long axis */
     double object_length_mm, object_width_mm, object_height_mm;   /* box (300 x 140 x 60) */

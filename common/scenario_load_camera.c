@@ -120,7 +120,7 @@ int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s)
         "roll_deg", "focal_px", "k1", "k2", "noise_sigma", "blur_sigma_px", "exposure_gain",
         "latency_ms", "drop_probability", "publish_image", "jpeg_quality", "marker_radius_mm",
         "marker_height_mm", "dot_radius_mm", "dot_offset_mm", "cell_mm", "grid_x0_mm",
-        "grid_y0_mm", "ref_col", "ref_row", "ref_side_mm", "object", "master", "markers", "tag_side_mm", "calibration", NULL };
+        "grid_y0_mm", "ref_col", "ref_row", "ref_side_mm", "object", "master", "markers", "tag_side_mm", "calibration", "method", NULL };
     scn_camera_t *c = &s->camera;
     yaml_node_t *n;
     double w, h, yaw, pitch, roll, q;
@@ -160,8 +160,17 @@ int scenario_load_camera(yc_t *L, const yaml_node_t *root, struct scenario *s)
         load_grid_and_reference(L, n, s, c) || load_object(L, n, c))
         return -1;
     if (load_either(L, n, "markers", "shapes", "apriltag", &c->apriltag) ||
-        load_either(L, n, "calibration", "self", "oracle", &c->oracle))
+        load_either(L, n, "calibration", "self", "oracle", &c->oracle) ||
+        load_either(L, n, "method", "calibrated", "paper", &c->paper_method))
         return -1;
+    /* paper 003's method has no camera model to calibrate and knows only the shapes */
+    if (c->paper_method && yc_map_get(L, n, "calibration"))
+        return yc_fail(L, yc_map_get(L, n, "calibration"), "camera.calibration",
+                       "'%s' with method: paper: that method calibrates from the reference square only "
+                       "(calibration applies to method: calibrated)", yc_scalar(yc_map_get(L, n, "calibration")));
+    if (c->paper_method && c->apriltag)
+        return yc_fail(L, yc_map_get(L, n, "method"), "camera.method",
+                       "'paper' with markers: apriltag: paper 003's method tracks its shape markers only");
     c->width_px = (int)w;
     c->height_px = (int)h;
     c->yaw_rad = yaw * DEG;

@@ -47,6 +47,7 @@
 #include <string.h>
 
 #include "cc.h"
+#include "err.h"
 #include "grid.h"
 
 #define PUSH_SPARE 1   /* pushes beyond the planned number before the phase fails */
@@ -443,6 +444,16 @@ static void push(cc_t *c, int lo, int hi, int planned, int next_phase, double no
 int cc_drill_step(cc_t *c, double now_s)
 {
     cc_drill_t *d = &c->drill;
+    /* A robot that refuses a command of the Drill (only the Drill commands it) fails it: sent
+     * again, the command would be refused again at every status, the Drill stuck until the
+     * run's end (seen with paper 003's camera method: an F off the grid by the robot's own,
+     * camera-fixed pose) */
+    for (int i = 0; i < GRIDDRILL_ROBOTS && d->phase != CC_DRILL_DONE && d->phase != CC_DRILL_FAILED; i++) {
+        const cc_robot_t *r = &c->robots[i];
+        if (r->have_status && r->st.rejected > 0)
+            fail(c, now_s, "R%02d refused a command (error %d%s)", c->scn.robots[i].id, r->st.last_error,
+                 r->st.last_error == ERR_RANGE ? ": outside what it can do, e.g. an F off the grid by its own pose" : "");
+    }
     switch (d->phase) {
     case CC_DRILL_WAIT:
         plan(c, now_s);

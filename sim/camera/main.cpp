@@ -32,7 +32,9 @@
  * laid on the floor at measured places, the marker height as measured);
  * with camera.calibration: oracle, for comparison, it takes the renderer's
  * own intrinsics and the pose from solvePnP on the grid's corner points as
- * seen in the image (surveyed points, 0.2 px measuring noise).
+ * seen in the image (surveyed points, 0.2 px measuring noise). With
+ * camera.method: paper it tracks as paper 003 does (bounding-box centre,
+ * p_cell from the reference square; make bench-camera's third line).
  *
  * --save-frames DIR writes every rendered frame as DIR/frame_NNNNNN.png
  * with the detections drawn (outline centre, heading, shape and cell).
@@ -300,11 +302,24 @@ void report_steady(Camera *c, double wall1, double cpu1)
  * emulator's images and a user's measurements (selfcal.h, make
  * bench-camera's headline). calibration: oracle, for comparison only: the
  * renderer's own intrinsics and marker height, the pose by solvePnP on the
- * surveyed grid corners as seen in the image (their exact image + 0.2 px). */
+ * surveyed grid corners as seen in the image (their exact image + 0.2 px).
+ * method: paper: paper 003's own method and calibration (selfcal.h,
+ * cam_paper_tracker(): the reference square in one frame). */
 int calibrate(Camera *c)
 {
     tracker_cfg_t cfg;
     char err[320];
+    if (c->scn.camera.paper_method) {   /* its line even with --quiet: the run's record says which */
+        c->tracker = cam_paper_tracker(&c->scn, c->render, err, sizeof err);
+        if (!c->tracker) {
+            fprintf(stderr, "camera: %s: %s\n", c->scn.file, err);
+            return -1;
+        }
+        fprintf(stderr, "camera: method paper (paper 003's: bounding-box centre in pixels, p_cell and the cell "
+                        "from the reference square in cell (%d, %d), heading toward the dot; no camera model)\n",
+                c->scn.camera.ref_col, c->scn.camera.ref_row);
+        return 0;
+    }
     if (!c->scn.camera.oracle) {
         cam_selfcal_t k;
         c->tracker = cam_self_calibrated_tracker(&c->scn, c->render, (unsigned long)c->scn.seed, &k, err, sizeof err);

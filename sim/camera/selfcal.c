@@ -99,3 +99,22 @@ tracker_t *cam_self_calibrated_tracker(const scenario_t *s, cam_render_t *r, uns
     tracker_get_cfg(t, &out->got);
     return t;
 }
+
+tracker_t *cam_paper_tracker(const scenario_t *s, cam_render_t *r, char *err, int err_len)
+{
+    tracker_cfg_t cfg;
+    int stride;
+    double rx, ry;
+    cam_tracker_cfg(s, TRK_METHOD_PAPER, &cfg);
+    tracker_t *t = tracker_create(&cfg, err, err_len);
+    if (!t)
+        return NULL;
+    const uint8_t *px = cam_render_frame(r, NULL, 0, &stride);
+    cam_render_reference(r, &rx, &ry);
+    if (tracker_calibrate_reference(t, px, s->camera.width_px, s->camera.height_px, stride, rx, ry)) {
+        snprintf(err, (size_t)err_len, "paper 003's calibration: %s", tracker_error(t));
+        tracker_destroy(t);
+        return NULL;
+    }
+    return t;
+}

@@ -13,7 +13,11 @@
  *   - the marker height as measured with a ruler: CAM_SELFCAL_MARKER_ERR_MM
  *     over the true one.
  * make bench-camera's headline tracker, and the camera process's unless the
- * scenario says camera.calibration: oracle (sim/camera/main.cpp). */
+ * scenario says camera.calibration: oracle (sim/camera/main.cpp).
+ *
+ * Also paper 003's own calibration, for its own method (cam_paper_tracker():
+ * make bench-camera's third line, and the camera process's with
+ * camera.method: paper). */
 #ifndef SELFCAL_H
 #define SELFCAL_H
 
@@ -42,6 +46,14 @@ typedef struct {
  * placements drawn from seed; *out says how it went. NULL with err. */
 tracker_t *cam_self_calibrated_tracker(const scenario_t *s, cam_render_t *r, unsigned long seed, cam_selfcal_t *out,
                                        char *err, int err_len);
+
+/* A tracker on paper 003's method (TRK_METHOD_PAPER: bounding-box centre in
+ * pixels, heading from it toward the dot), calibrated as the paper does: in
+ * one frame of the empty scene the reference square's bounding box gives
+ * p_cell (pixels per cell) and the image point of its cell's centre
+ * (tracker_calibrate_reference()); no camera model, no parallax correction.
+ * NULL with err. */
+tracker_t *cam_paper_tracker(const scenario_t *s, cam_render_t *r, char *err, int err_len);
 
 #ifdef __cplusplus
 }

@@ -200,6 +200,50 @@ def test_drill_turn_sweep():
               % (rid, t, col, row, d))
 
 
+def test_drill_paper_method():
+    """S003-1's Drill, seed 1, with the camera on paper 003's own method (camera.method: paper: the marker's bounding-box centre in pixels, p_cell and the cell from the reference square, heading toward the dot; no camera model, so no parallax correction). The camera says so on stderr and does not calibrate itself; the run ends with a verdict, printed (exit 0 with the object in the corner and no contact, or exit 1 with its cause named; never a crash or a silent end); the camera's error against the truth is printed and bounded: of the robots' poses within half a cell (85 mm) of their own robot, the rms is above 3 mm (the self-calibrated camera's worst in this Drill is 2.9 mm, and this method corrects no parallax: markers 42 mm up seen from 1600 mm, 2.7 % of their distance from the camera's foot, 23 mm at the grid's corners, beside the bounding box's offset from a triangle's centre, up to a quarter of its 40 mm radius) and under 30 mm; the poses farther off (a wrong robot named) are counted, at most 1 % of them; the heading error is printed."""
+    with open(os.path.join(ROOT, "scenarios", "paper003_drill.yaml")) as f:
+        text = f.read()
+    check("\ncamera:\n" in text, "paper003_drill.yaml has a camera section")
+    os.makedirs(RUNS, exist_ok=True)
+    path = os.path.join(RUNS, "paper003_drill_paper_method.yaml")
+    with open(path, "w") as f:
+        f.write(text.replace("\ncamera:\n", "\ncamera:\n  method: paper\n", 1))
+    rc, out, err, run_dir, s = run(path)
+    said = re.search(r"^camera: method paper .*", err, re.M)
+    check(said is not None and "bounding-box centre" in said.group(0) and "reference square" in said.group(0),
+          "the camera says it uses paper 003's method: %s" % (said.group(0) if said else err.strip()[-300:]))
+    check(re.search(r"^camera: calibration (self|oracle)", err, re.M) is None,
+          "and it did not calibrate itself or take the oracle (no 'camera: calibration' line)")
+    check(rc in (0, 1) and s is not None and s["result"] in ("ok", "failed"),
+          "the run ends with a verdict: exit %d, result %s" % (rc, s and s["result"]))
+    if not s:
+        return
+    v = s["validator"]
+    cause = re.search(r"drill: failed at .*|arena: failed: .*", err)
+    print("    verdict: %s (exit %d); object end %s mm; contacts robot-robot %s, wall %s; cell conflicts %s%s"
+          % (s["result"], rc, s["objects"][0]["end_mm"][:2] if s.get("objects") else None, v.get("robot_robot_contacts"),
+             v.get("robot_wall_contacts"), v.get("cell_conflicts"), "; cause: " + cause.group(0) if cause else ""))
+    if rc == 0:
+        check_drill_verdict(s)
+    else:
+        check(cause is not None, "a failed run names its cause: %s" % (cause.group(0) if cause else err.strip()[-300:]))
+    got = grid_log.robot_errors(os.path.join(run_dir, "bus.lcmlog"), far_mm=85.0)
+    rob = got["robots"]
+    n = sum(e["poses"] for e in rob.values())
+    rms = math.sqrt(sum(e["rms_mm"] ** 2 * e["poses"] for e in rob.values()) / n) if n else float("nan")
+    print("    camera error (paper 003's method), poses within 85 mm of their robot: %s"
+          % "; ".join("%s %d poses, rms %.1f mm, worst %.1f mm, heading median %.1f deg (p95 %.1f)"
+                      % (k, e["poses"], e["rms_mm"], e["worst_mm"], e["heading_median_deg"], e["heading_p95_deg"])
+                      for k, e in sorted(rob.items())))
+    print("    farther off: %d poses (first %s)" % (got["far"], got["first_far"]))
+    check(sorted(rob) == ["R01", "R02", "R03"] and n >= 300,
+          "the camera saw R01, R02, R03 (%s) in %d poses (>= 300: 30 frames a second)" % (sorted(rob), n))
+    check(3.0 < rms < 30.0, "the robots' camera error on paper 003's method: rms %.1f mm (3 < rms < 30)" % rms)
+    check(got["far"] <= 0.01 * (n + got["far"]), "poses more than 85 mm from their robot: %d of %d (<= 1 %%)"
+          % (got["far"], n + got["far"]))
+
+
 def test_cell_conflict_counted():
     """Two robots driving head-on on a grid of 400 mm cells: the validator counts cell conflicts and names the pair."""
     with open(scn("head_on")) as f:
@@ -214,7 +258,7 @@ def test_cell_conflict_counted():
           "cell conflicts counted (>= 1), the first R01 and R02: %s at %s" % (v.get("cell_conflicts"), v.get("first_cell_conflict")))
 
 
-TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_avr, test_drill_mqtt, test_drill_crossing, test_drill_turn_sweep, test_cell_conflict_counted]
+TESTS = [test_camera_ids, test_camera_apriltag, test_drill, test_drill_avr, test_drill_mqtt, test_drill_crossing, test_drill_turn_sweep, test_drill_paper_method, test_cell_conflict_counted]
 
 if __name__ == "__main__":
     print("usage: python3 tests/integration/run_all.py NAME ... (it_paper003: paper 003's integration tests: %s)"

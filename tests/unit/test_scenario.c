@@ -241,6 +241,32 @@ static void test_calibration_and_turn_error(void **state)
     expect_error(HEAD "faults: {turns_calibrated: true}\n", ":5: faults.turns_calibrated: unknown key");
 }
 
+static void test_camera_method(void **state)
+{
+    (void)state;
+    const char *R = "robots:\n  - {id: 1, start: {x_mm: 500, y_mm: 500}}\n";
+    char buf[512];
+    /* GIVEN a camera without a method THEN the calibrated method, self-calibrated */
+    snprintf(buf, sizeof buf, HEAD "%scamera: {fps: 30}\n", R);
+    assert_int_equal(load(buf), 0);
+    assert_int_equal(scn.camera.paper_method, 0);
+    assert_int_equal(scn.camera.oracle, 0);
+    /* GIVEN method: paper THEN paper 003's own method */
+    snprintf(buf, sizeof buf, HEAD "%scamera: {fps: 30, method: paper}\n", R);
+    assert_int_equal(load(buf), 0);
+    assert_int_equal(scn.camera.paper_method, 1);
+    snprintf(buf, sizeof buf, HEAD "%scamera: {method: calibrated, calibration: oracle}\n", R);
+    assert_int_equal(load(buf), 0);
+    assert_true(scn.camera.paper_method == 0 && scn.camera.oracle == 1);
+    /* an unknown method; the paper's with a calibration, or with AprilTags: refused, line and field named */
+    snprintf(buf, sizeof buf, HEAD "%scamera: {method: bbox}\n", R);
+    expect_error(buf, ":7: camera.method: 'bbox' must be calibrated or paper");
+    snprintf(buf, sizeof buf, HEAD "%scamera: {method: paper, calibration: self}\n", R);
+    expect_error(buf, ":7: camera.calibration: 'self' with method: paper: that method calibrates from the reference");
+    snprintf(buf, sizeof buf, HEAD "%scamera: {method: paper, markers: apriltag}\n", R);
+    expect_error(buf, ":7: camera.method: 'paper' with markers: apriltag: paper 003's method tracks its shape");
+}
+
 static void test_missing_file(void **state)
 {
     (void)state;
@@ -259,6 +285,7 @@ int main(void)
         cmocka_unit_test(test_radio_section),
         cmocka_unit_test(test_world_sections),
         cmocka_unit_test(test_world_refusals),
+        cmocka_unit_test(test_camera_method),
         cmocka_unit_test(test_missing_file),
     };
     int rc = cmocka_run_group_tests(tests, NULL, NULL);

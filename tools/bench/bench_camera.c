@@ -175,7 +175,8 @@ static tracker_t *make_tracker(const scenario_t *s, cam_render_t *r, int method)
     tracker_cfg_t cfg;
     char err[200];
     cam_tracker_cfg(s, method, &cfg);
-    tracker_t *t = tracker_create(&cfg, err, sizeof err);
+    tracker_t *t = method == TRK_METHOD_PAPER ? cam_paper_tracker(s, r, err, sizeof err)
+                                              : tracker_create(&cfg, err, sizeof err);
     if (!t) {
         fprintf(stderr, "bench-camera: %s\n", err);
         exit(1);
@@ -189,15 +190,6 @@ static tracker_t *make_tracker(const scenario_t *s, cam_render_t *r, int method)
             im[i] += 0.2 * sqrt(-2 * log(u1)) * cos(2 * M_PI * u2);
         }
         if (tracker_calibrate_points(t, w, im, n, &rms)) {
-            fprintf(stderr, "bench-camera: %s\n", tracker_error(t));
-            exit(1);
-        }
-    } else {
-        int stride;
-        double rx, ry;
-        const uint8_t *px = cam_render_frame(r, NULL, 0, &stride);
-        cam_render_reference(r, &rx, &ry);
-        if (tracker_calibrate_reference(t, px, s->camera.width_px, s->camera.height_px, stride, rx, ry)) {
             fprintf(stderr, "bench-camera: %s\n", tracker_error(t));
             exit(1);
         }

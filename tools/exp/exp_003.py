@@ -3,14 +3,25 @@
 with the turn error N(0, 3 deg) per turn (the scenario's), camera pixel
 noise raised to sigma 3 gray levels and 10 % of the camera frames dropped:
 
-    build/venv/bin/python tools/exp/exp_003.py [--seeds 1-20] [--planners d1,multi] [--avr | --mqtt] [--no-oracle] [--out DIR]
+    build/venv/bin/python tools/exp/exp_003.py [--seeds 1-20] [--planners d1,multi] [--avr | --mqtt] [--no-oracle]
+                                               [--no-paper] [--out DIR]
 
 The camera calibrates itself (sim/camera/selfcal.h: chessboard views, the
 board on the floor at measured places, the marker height as measured), as
 the scenario says by default; beside the planners' results one line runs
 the same seeds with planner d1 on the oracle calibration (camera.calibration:
 oracle, the renderer's own intrinsics), labelled so, for comparison only
-(--no-oracle leaves it out).
+(--no-oracle leaves it out). Then one line runs the same seeds with planner
+d1 on paper 003's own method (camera.method: paper, host/tracker/tracker.h
+TRK_METHOD_PAPER: the marker's bounding-box centre in pixels, p_cell and the
+cell from the reference square, heading from that centre toward the dot; no
+camera model, so no parallax correction: make bench-camera's third line),
+labelled so, with the camera's error against the truth per seed
+(grid_log.robot_errors: rms and worst of the robots' poses within half a
+cell of their own robot, the heading error's median, the poses farther off,
+i.e. a wrong robot named); whatever it gives, its
+Drill failures are listed but do not set the exit status (a run whose
+camera does not say it used that method does; --no-paper leaves it out).
 
 --mqtt (make exp-003 MQTT=1) runs paper003_drill_mqtt.yaml instead: the
 three ATmega16A images in simavr, each UART behind its relay, through the
@@ -63,24 +74,26 @@ def seeds_of(text):
     return list(range(int(a), int(b or a) + 1))
 
 
-def variant(out, planner, avr, oracle=False, mqtt=False):
+def variant(out, planner, avr, oracle=False, mqtt=False, paper=False):
     with open(SCENARIO_MQTT if mqtt else SCENARIO) as f:
         text = f.read()
     text = text.replace("  master: true\n", "  master: true\n" + FAULTS).replace("planner: d1", "planner: " + planner)
     if oracle:   # the renderer's own intrinsics: the labelled comparison
         text = text.replace("\ncamera:\n", "\ncamera:\n  calibration: oracle\n", 1)
+    if paper:   # paper 003's own method: the labelled line
+        text = text.replace("\ncamera:\n", "\ncamera:\n  method: paper\n", 1)
     if avr:   # every robot on the Spark V's ATmega16A image
         text, n = re.subn(r"^(  - \{id: \d+, )(start: )", r"\1firmware: atmega16, board: sparkv, \2", text, flags=re.M)
         if n != 3:
             sys.exit("exp_003: %s: expected 3 robot lines to put on the AVR, found %d" % (SCENARIO, n))
     path = os.path.join(out, "drill_%s%s%s.yaml" % (planner, "_mqtt" if mqtt else "_avr" if avr else "",
-                                                    "_oracle" if oracle else ""))
+                                                    "_oracle" if oracle else "_paper" if paper else ""))
     with open(path, "w") as f:
         f.write(text)
     return path
 
 
-def one(path, seed, out, mqtt=False):
+def one(path, seed, out, mqtt=False, cam_error=False):
     rc, stdout, stderr, run_dir, s = run_scenario(path, "--seed", str(seed), *(["--speed", "1"] if mqtt else []),
                                                   runs_dir=out)
     err = stderr
@@ -109,6 +122,17 @@ def one(path, seed, out, mqtt=False):
                       "up": sum(v["messages"] for k, v in t.items() if k.endswith(("/status", "/radio"))),
                       "down": sum(v["messages"] for k, v in t.items() if k.endswith(("/task", "/pose_fix", "/peers"))),
                       "bad": sum(v["bad"] for v in t.values())}
+    r["camera"] = None
+    if cam_error and run_dir and os.path.exists(os.path.join(run_dir, "bus.lcmlog")):   # the robots' poses against the truth
+        got = grid_log.robot_errors(os.path.join(run_dir, "bus.lcmlog"), far_mm=85.0)
+        rob = list(got["robots"].values())
+        n = sum(v["poses"] for v in rob)
+        r["camera"] = {"rms_mm": (sum(v["rms_mm"] ** 2 * v["poses"] for v in rob) / n) ** 0.5 if n else None,
+                       "worst_mm": max([v["worst_mm"] for v in rob] or [None]),
+                       "heading_median_deg": sorted(v["heading_median_deg"] for v in rob)[len(rob) // 2] if rob else None,
+                       "poses": n, "far": got["far"]}
+    said = re.search(r"^camera: ((method paper|calibration \w+).*)", err, re.M)   # the camera names its method
+    r["method_line"] = said.group(1) if said else None
     why = re.search(r"drill: failed at .*", err)
     r["cause"] = None if r["ok"] else (why.group(0) if why else (s or {}).get("end_reason", "no summary (exit %d)" % rc))
     return r
@@ -161,6 +185,8 @@ def main():
     ap.add_argument("--mqtt", action="store_true", help="over paper 003's Wi-Fi chain (paper003_drill_mqtt.yaml, wall clock)")
     ap.add_argument("--no-oracle", action="store_true",
                     help="leave out the labelled line on the oracle calibration (planner d1)")
+    ap.add_argument("--no-paper", action="store_true",
+                    help="leave out the labelled line on paper 003's own method (camera.method: paper, planner d1)")
     a = ap.parse_args()
     out = a.out or os.path.join(ROOT, "runs", "exp003-" + datetime.datetime.now().strftime("%Y%m%d-%H%M%S"))
     os.makedirs(out, exist_ok=True)
@@ -174,13 +200,17 @@ def main():
           "%d seeds%s; every number ours (paper 003 reports none)"
           % (len(seeds), "; over the Wi-Fi chain (MQTT, relays, simavr), wall clock" if a.mqtt else
              "; every robot on its ATmega16A image (Spark V) in simavr" if a.avr else ""))
-    runs = [(p, p, False) for p in a.planners.split(",")] + ([] if a.no_oracle else [("d1-oracle", "d1", True)])
-    for label, planner, oracle in runs:
-        path, res = variant(out, planner, a.avr, oracle, a.mqtt), []
+    runs = [(p, p, False, False) for p in a.planners.split(",")] + \
+        ([] if a.no_oracle else [("d1-oracle", "d1", True, False)]) + ([] if a.no_paper else [("d1-paper", "d1", False, True)])
+    for label, planner, oracle, paper in runs:
+        path, res = variant(out, planner, a.avr, oracle, a.mqtt, paper), []
+        camera = "ORACLE calibration" if oracle else "PAPER 003's method" if paper else "self-calibrated camera"
         print("\nplanner %s%s:" % (planner, ", ORACLE calibration (the renderer's own intrinsics; for comparison, "
-                                               "not a result)" if oracle else ", self-calibrated camera"))
+                                               "not a result)" if oracle else
+                                   ", PAPER 003's method (bounding-box centre, reference square; camera.method: paper)"
+                                   if paper else ", self-calibrated camera"))
         for seed in seeds:
-            r = one(path, seed, out, a.mqtt)
+            r = one(path, seed, out, a.mqtt, cam_error=paper)
             res.append(r)
             if r["ok"] and label not in first and not oracle:
                 first[label] = r["run_dir"]
@@ -189,6 +219,16 @@ def main():
                      r["contacts"][0], r["contacts"][1],
                      "(%.0f, %.0f) mm" % tuple(r["object_end"][:2]) if r["object_end"] else "-",
                      "" if r["ok"] else "  cause: " + str(r["cause"])))
+            if paper:
+                c = r["camera"]
+                print("           camera (%s): robots' poses within 85 mm of their robot %s, rms %s mm, worst %s mm, "
+                      "heading error median %s deg (the robots' middle one); farther off %s"
+                      % ((r["method_line"] or "NO method line on stderr")[:12], c and c["poses"],
+                         c and c["rms_mm"] is not None and "%.1f" % c["rms_mm"],
+                         c and c["worst_mm"] is not None and "%.1f" % c["worst_mm"],
+                         c and c["heading_median_deg"] is not None and "%.1f" % c["heading_median_deg"], c and c["far"]))
+                if not (r["method_line"] or "").startswith("method paper"):   # a defect of ours: a missed bar
+                    r["ok"], r["cause"], r["wrong_method"] = False, "the camera did not say it used paper 003's method", True
             if r["chain"]:
                 c = r["chain"]
                 print("           chain: command to motion median %s ms, worst %s ms (%d commands); %d frames up, %d down, "
@@ -200,8 +240,7 @@ def main():
                 if len(r["step_cycles"]) != 3:
                     r["ok"], r["cause"] = False, "%d of 3 AVR robots reported robot_step" % len(r["step_cycles"])
         ok = [r for r in res if r["ok"]]
-        print("drill: %d/%d seeds, object in the corner (planner %s, %s)"
-              % (len(ok), len(res), planner, "ORACLE calibration" if oracle else "self-calibrated camera"))
+        print("drill: %d/%d seeds, object in the corner (planner %s, %s)" % (len(ok), len(res), planner, camera))
         print("  commands %.1f (heading trims %.1f), makespan %.2f s (mean of the seeds that succeeded; max %.2f s), cell conflicts %d in all, "
               "robot-robot contacts %d" % (mean([r["commands"] for r in ok]), mean([r["trims"] for r in ok]), mean([r["makespan_s"] for r in ok]),
                                           max([r["makespan_s"] for r in ok] or [float("nan")]),
@@ -218,8 +257,19 @@ def main():
             mv, pl = res[0]["moves"], res[0]["planned"]
             print("  moves to the role cells, D1 vs BFS: %s; planned makespan d1 %s steps, multi %s steps"
                   % (", ".join("%s %d/%d" % (k, v[0], v[1]) for k, v in sorted(mv.items())), pl.get("d1"), pl.get("multi")))
+        if paper:
+            cams = [r["camera"] for r in res if r["camera"] and r["camera"]["poses"]]
+            n = sum(c["poses"] for c in cams)
+            print("  camera error over the seeds, robots' poses within 85 mm of their robot: rms %s mm, worst %s mm, "
+                  "heading error median %s deg (seeds' middle); %d of %d poses farther off"
+                  % (n and "%.1f" % (sum(c["rms_mm"] ** 2 * c["poses"] for c in cams) / n) ** 0.5,
+                     cams and "%.1f" % max(c["worst_mm"] for c in cams),
+                     cams and "%.1f" % sorted(c["heading_median_deg"] for c in cams)[len(cams) // 2],
+                     sum(c["far"] for c in cams), n + sum(c["far"] for c in cams)))
         for r in res:
-            if not r["ok"]:
+            if not r["ok"] and paper and not r.get("wrong_method"):
+                print("  paper 003's method, seed %d failed (reported, not a missed bar of ours): %s" % (r["seed"], r["cause"]))
+            elif not r["ok"]:
                 missed.append("planner %s seed %d: %s" % (label, r["seed"], r["cause"]))
         t = res_doc.table("The Drill, planner %s%s" % (planner, ", oracle calibration (labelled, for comparison)" if oracle else ""), conditions)
         dev = ("planner multi is ours" if planner != "d1" else "robots placed one after the other (our reading of D1)") + \

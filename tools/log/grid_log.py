@@ -5,6 +5,12 @@
                           worst / rms error of the camera against the truth at
                           the frame's time (position mm, heading deg), ids seen
                           that are not robots of the run, repeated ids in a frame
+    robot_errors(log, far_mm=85)
+                       -> the robots' camera poses against the truth, split:
+                          per robot the poses within far_mm of its own true
+                          position (count, rms and worst mm, heading median
+                          and p95 deg), and the poses farther away (a wrong
+                          robot named, or none near: count, and the first)
     tracks(log)        -> the true track of every robot and object, one point
                           per tick: {"R01": [(t_s, x_mm, y_mm, theta_rad), ...],
                           "objects": {1: [...]}}
@@ -68,6 +74,39 @@ def camera_check(log):
     for e in per.values():
         e["rms_mm"] = math.sqrt(e.pop("sq_mm") / max(1, e["frames"]))
     return {"frames": len(frames), "markers": per, "unknown_ids": strangers, "repeated_ids": repeats}
+
+
+def robot_errors(log, far_mm=85.0):
+    truth, frames = {}, []
+    for m in lcmlog.messages(log, channels=("SIM_TICK", "CAMERA_POSES")):
+        if m.msg is None:
+            continue
+        if m.channel == "SIM_TICK":
+            truth[m.msg.utime] = {p.robot_id: (p.x_mm, p.y_mm, p.theta_rad) for p in m.msg.truth}
+        else:
+            frames.append(m.msg)
+    near, heads, far, first_far = {}, {}, 0, None
+    for f in frames:
+        t = truth.get(f.utime)
+        for p in (f.poses if t else []):
+            if not p.robot_id or p.robot_id not in t:
+                continue
+            x, y, th = t[p.robot_id]
+            d, key = math.hypot(p.x_mm - x, p.y_mm - y), "R%02d" % p.robot_id
+            if d > far_mm:
+                far += 1
+                first_far = first_far or {"t_s": f.utime * 1e-6, "robot": key, "camera_mm": [p.x_mm, p.y_mm],
+                                          "truth_mm": [x, y]}
+                continue
+            near.setdefault(key, []).append(d)
+            if p.has_heading:
+                heads.setdefault(key, []).append(_wrap_deg(p.theta_rad - th))
+    out = {}
+    for key, ds in near.items():
+        h = sorted(heads.get(key, [])) or [float("nan")]
+        out[key] = {"poses": len(ds), "rms_mm": math.sqrt(sum(d * d for d in ds) / len(ds)), "worst_mm": max(ds),
+                    "heading_median_deg": h[len(h) // 2], "heading_p95_deg": h[int(0.95 * (len(h) - 1))]}
+    return {"robots": out, "far": far, "far_mm": far_mm, "first_far": first_far}
 
 
 def tracks(log):

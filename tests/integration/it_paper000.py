@@ -153,14 +153,14 @@ def test_paper000_ours():
         if by != "cc":
             check_told(log, t_s, shape, by)
     rows = exp_000.arena_rows(log, scenario=path)
-    r2 = exp_000.shares(rows[2])["event"][0]
+    r2 = exp_000.shares(rows[2], exp_000.formed_ms(rows))["event"][0]   # from the formation's first forming
     import sys
     p = subprocess.run([sys.executable, os.path.join(ROOT, "tools", "exp", "exp_000.py"), "arena", "--seeds", "0"],
                        capture_output=True, text=True, timeout=60)
     check(p.returncode != 0 and "--seeds" in p.stderr and "must be >= 1" in p.stderr,
           "exp_000 arena --seeds 0: refused, naming --seeds (%d: %s)" % (p.returncode, p.stderr.strip()[:100]))
-    check(r2 >= 30.0, "R2 within 8 cm of its slot at >= 30 %% of its coordination events (the paper's laws in "
-                      "test_paper000_arena's run: ~20 %%): %.1f %%" % r2)
+    check(r2 >= 44.0, "R2 within 8 cm of its slot at >= 44 %% of its coordination events from the formation's first "
+                      "forming (the paper's laws on seed 1: 39.3 %%, make exp-000): %.1f %%" % r2)
 
 
 def test_paper000_by_hand():
@@ -244,8 +244,79 @@ def test_formation_avr():
               "(within 25 mm of it, under 150), at the end %.1f / %.1f mm, in the line %d samples"
               % (rid, a[rid][0], h[rid][0], a[rid][1], h[rid][1], a[rid][2]))
 
-TESTS = [test_paper000_arena, test_paper000_central, test_paper000_ours, test_paper000_by_hand, test_formation_avr]
+
+def metric_rows(err_of, t_end_ms=10000, target_v_mm_s=0.0):
+    """Synthetic rows of exp_000: the target at (1000 + v t, 1000) heading +x, the line's slots (0, -400 k), each
+    follower err_of(rid, t_ms) mm behind its slot (along -x) at each 100 ms sample, an event every second."""
+    rows = {}
+    for k, rid in enumerate(exp_000.FOLLOWERS, 1):
+        rows[rid] = []
+        for t in range(0, t_end_ms, 100):
+            tx = 1000.0 + target_v_mm_s * t * 1e-3
+            rows[rid].append({"t_ms": t, "id": rid, "x": tx - err_of(rid, t), "y": 1000.0 - 400.0 * k, "th": 0.0,
+                              "tx": tx, "ty": 1000.0, "tth": 0.0, "formation": 1, "fwd": 0, "left": -400 * k,
+                              "event": int(t % 1000 == 0)})
+    return rows
+
+
+def test_paper000_metric():
+    """exp_000's metric on rows built by hand: the formation first forms when every follower is within 10 cm at
+    once (5.0 s here), shares count from then on (R2 5/5 events; from its own first sample under 10 cm 7/8), a
+    formation that never forms counts no sample; the step's-goal bound falls 75 mm a step behind a slot moving
+    200 mm a step at 125 mm/s; after a 1.3 m switch the bound is below the paper's R2 share under every reading
+    but "each formation from its own forming", and report_readings() writes a row per reading and names it."""
+    def err(rid, t):
+        return {2: 200.0 if t < 2000 or 3000 <= t < 4000 else 50.0, 3: 150.0 if t < 3000 else 90.0, 4: 40.0,
+                5: 300.0 if t < 5000 else 0.0}[rid]
+    rows = metric_rows(err)
+    t0 = exp_000.formed_ms(rows)
+    check(t0 == 5000, "formed at the first sample with all four within 100 mm: %s ms (want 5000)" % t0)
+    got = {rid: exp_000.shares(rows[rid], t0)["event"] for rid in exp_000.FOLLOWERS}
+    want = {2: (100.0, 100.0, 5), 3: (0.0, 100.0, 5), 4: (100.0, 100.0, 5), 5: (100.0, 100.0, 5)}
+    check(got == want, "shares from the forming (8 cm %%, 10 cm %%, events): %s (want %s)" % (got, want))
+    own = exp_000.shares(rows[2])["event"]
+    check(own == (87.5, 87.5, 8), "R2 from its own first sample under 10 cm: %s (want 7 of 8 events, 87.5 %%)"
+          % (own,))
+    never = metric_rows(lambda rid, t: 300.0 if rid == 5 else 0.0)
+    t1 = exp_000.formed_ms(never)
+    check(t1 == exp_000.NEVER and exp_000.shares(never[2], t1)["event"] == (0.0, 0.0, 0),
+          "R5 never within 10 cm: never formed (%s), R2 counts no sample: %s" % (t1, exp_000.shares(never[2], t1)))
+    moving = metric_rows(lambda rid, t: 0.0, t_end_ms=5000, target_v_mm_s=200.0)
+    goals = exp_000.step_goals(moving[2], 125.0, 1000)
+    e = [round(exp_000.goal_error_mm(r), 1) for r in goals]
+    check(e == [0.0, 75.0, 150.0, 225.0], "step's goal at 125 mm/s behind a slot 200 mm a step ahead: %s mm "
+                                          "(want 0, 75, 150, 225)" % e)
+    # A 1.3 m switch at 5 s (line -> column, R2's slot 1300 mm back): no reading reaches 96.3 % for R2
+    switch = metric_rows(lambda rid, t: 0.0, t_end_ms=30000)
+    for rid in exp_000.FOLLOWERS:
+        for r in switch[rid]:
+            if r["t_ms"] >= 5000:
+                r.update(formation=2, fwd=-1300 * (1 if rid == 2 else 0) - 300 * (rid - 1), left=0)
+    readings = [f(switch) for _, f in exp_000.BOUND_READINGS]
+    r2 = [round(rd[2][0], 1) for rd in readings]
+    check(len(readings) == 5 and all(x < exp_000.PAPER[2][0] for x in r2[:2] + r2[3:]),
+          "R2's bound after a 1.3 m switch, under the readings: %s %% (all but 'each formation from its own "
+          "forming' below the paper's 96.3 %%)" % r2)
+    import contextlib
+    import io
+    import results
+    table = results.Results("000", "t").table("t", "")
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        reached = exp_000.report_readings([readings, readings], table)
+    rows = [r for r in table.rows if r["quantity"].startswith("bound under a reading: ")]
+    each = exp_000.BOUND_READINGS[2][0]
+    check(reached == [each] and len(rows) == 5 and rows[0]["ours"].startswith("56.7 / ") and
+          rows[0]["verdict"].startswith("below the paper's for R2") and rows[2]["verdict"] ==
+          "reaches the paper's shares" and "a reading under which the bound reaches the paper's shares: " + each
+          in out.getvalue(), "report_readings: 5 table rows (the paper's metric: %s, %s), only 'each formation from "
+          "its own forming' reaching the paper's shares here, and said so: %s"
+          % (rows[0]["ours"] if rows else None, rows[0]["verdict"] if rows else None, reached))
+
+
+TESTS = [test_paper000_metric, test_paper000_arena, test_paper000_central, test_paper000_ours, test_paper000_by_hand,
+         test_formation_avr]
 
 if __name__ == "__main__":
     print("usage: it_paper000 is a module of tests/integration/run_all.py: "
-          "run_all.py paper000_arena paper000_central paper000_ours paper000_by_hand")
+          "run_all.py paper000_metric paper000_arena paper000_central paper000_ours paper000_by_hand formation_avr")

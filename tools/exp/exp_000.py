@@ -4,8 +4,11 @@
 Per follower R2-R5, the share of samples within 8 cm and within 10 cm of its
 desired position (TRUE pose against the slot computed from the TRUE target
 pose and the formation of the moment), sampled at the robot's coordination
-events from its first one under 10 cm (as the paper did), and also every
-control cycle T; median and worst over the seeds; then contacts and the
+events from the formation's first forming on (as the paper counts; formed:
+every follower within 10 cm of its slot at once, ours), and also every
+control cycle T; median and worst over the seeds; the bound (a point at
+v_max straight for the slot, from the truth) and ours / bound, and, on the
+paper's line, the bound under each reading of the paper's metric; then contacts and the
 minimum separation, and the ablation lines (no tags, no self-assessment,
 no potential field), and our extensions (target prediction, the potential
 field's guard, heading correction between tag fixes).
@@ -60,18 +63,46 @@ def slot_error_mm(row):
     return math.hypot(row["x"] - xd, row["y"] - yd)
 
 
-def shares(rows):
-    """Per robot: (% < 80 mm, % < 100 mm, n) at coordination events and every cycle, from
-    the first sample under 100 mm on; rows are one robot's, in time order."""
+FORMED_MM = 100.0   # formed: every follower within the paper's looser "fine" (10 cm) of its slot at once (ours)
+NEVER = math.inf    # formed_ms() of a run whose formation never formed: no sample counts
+
+
+def formed_ms(rows, err=None):
+    """The formation's first forming, from which the paper counts ("From the formation firstly forming on"):
+    the first sample time [ms] at which every follower is within FORMED_MM of its slot at once (the paper does
+    not say what "formed" is; ours: its own 10 cm, all four together), NEVER if that never happens. rows: {id:
+    rows} on common sample times; err(row): a row's error (default slot_error_mm)."""
+    err = err or slot_error_mm
+    by_t = {}
+    for rid in FOLLOWERS:
+        for r in rows.get(rid, []):
+            if r["formation"] > 0:
+                by_t.setdefault(r["t_ms"], []).append(err(r))
+    return next((t for t in sorted(by_t) if len(by_t[t]) == len(FOLLOWERS) and max(by_t[t]) < FORMED_MM), NEVER)
+
+
+def shares(rows, from_ms=None):
+    """Per robot: (% < 80 mm, % < 100 mm, n) at coordination events and every cycle; rows are one robot's, in
+    time order. Counted from from_ms on (the paper's metric: from_ms = formed_ms() of the run, the formation's
+    first forming; NEVER: no sample, 0 %), or with from_ms None from this robot's own first sample under 100 mm
+    (ours: the reading exp_000 used before)."""
     out = {}
     for kind, pick in (("event", lambda r: r["event"] == 1), ("cycle", lambda r: r["t_ms"] % CYCLE_MS == 0)):
-        errs = [slot_error_mm(r) for r in rows if r["formation"] > 0 and pick(r)]
-        first = next((i for i, e in enumerate(errs) if e < 100.0), None)
-        errs = errs[first:] if first is not None else []
-        n = len(errs)
-        out[kind] = (100.0 * sum(e < 80.0 for e in errs) / n if n else 0.0,
-                     100.0 * sum(e < 100.0 for e in errs) / n if n else 0.0, n)
+        if from_ms is None:
+            errs = [slot_error_mm(r) for r in rows if r["formation"] > 0 and pick(r)]
+            first = next((i for i, e in enumerate(errs) if e < 100.0), None)
+            errs = errs[first:] if first is not None else []
+        else:
+            errs = [slot_error_mm(r) for r in rows if r["formation"] > 0 and pick(r) and r["t_ms"] >= from_ms]
+        out[kind] = share_of(errs)
     return out
+
+
+def share_of(errs):
+    """(% < 80 mm, % < 100 mm, n) of a list of errors [mm]; (0, 0, 0) when empty."""
+    n = len(errs)
+    return (100.0 * sum(e < 80.0 for e in errs) / n if n else 0.0,
+            100.0 * sum(e < 100.0 for e in errs) / n if n else 0.0, n)
 
 
 def read_csv(path):
@@ -213,6 +244,112 @@ def chaser(rows, v_max_mm_s=V_MAX_MM_S):
     return out
 
 
+def step_goals(rows, v_max_mm_s=V_MAX_MM_S, step_ms=CYCLE_MS):
+    """The step's-goal reading (ours) of the paper's "distance between the actual and desired position": a point
+    that starts where the robot is, takes at each step's start the slot of that moment (eq 9 from the TRUE target
+    pose) as its goal and moves straight for it at v_max, at most v_max * step a step; the row at each step's end
+    with the error against that step's goal. Rows of one robot, in time order."""
+    out, x, y, goal = [], rows[0]["x"], rows[0]["y"], None
+    for r in rows:
+        if r["t_ms"] % step_ms:
+            continue
+        if goal is not None:
+            out.append(dict(r, x=x, y=y, goal=goal))
+        c, s = math.cos(r["tth"]), math.sin(r["tth"])
+        goal = (r["tx"] + r["fwd"] * c - r["left"] * s, r["ty"] + r["fwd"] * s + r["left"] * c) \
+            if r["formation"] > 0 else None
+        if goal:
+            d = math.hypot(goal[0] - x, goal[1] - y)
+            step = min(d, v_max_mm_s * step_ms * 1e-3)
+            if d > 0:
+                x, y = x + step * (goal[0] - x) / d, y + step * (goal[1] - y) / d
+    return [r for r in out if r["goal"] is not None]
+
+
+def goal_error_mm(r):
+    return math.hypot(r["x"] - r["goal"][0], r["y"] - r["goal"][1])
+
+
+# The bound (a follower that moves perfectly, from the truth) under each reading of the paper's metric that we
+# found in its text; each at the paper's line's samples. (label, function of the run's rows -> {id: share_of()})
+def _bound_formed(rows):
+    ch = {rid: chaser(rows[rid]) for rid in FOLLOWERS}
+    t0 = formed_ms(ch)
+    return {rid: shares(ch[rid], t0)["event"] for rid in FOLLOWERS}
+
+
+def _bound_own(rows):
+    return {rid: shares(chaser(rows[rid]))["event"] for rid in FOLLOWERS}
+
+
+def _bound_each_formation(rows):
+    """Each formation counted from its own forming: after a switch, the samples until every chaser is within
+    FORMED_MM of its new slot are left out."""
+    ch = {rid: chaser(rows[rid]) for rid in FOLLOWERS}
+    kinds = sorted({r["formation"] for rid in FOLLOWERS for r in ch[rid] if r["formation"] > 0})
+    out = {rid: [] for rid in FOLLOWERS}
+    for k in kinds:
+        part = {rid: [r for r in ch[rid] if r["formation"] == k] for rid in FOLLOWERS}
+        t0 = formed_ms(part)
+        for rid in FOLLOWERS:
+            out[rid] += [slot_error_mm(r) for r in part[rid] if r["event"] == 1 and r["t_ms"] >= t0]
+    return {rid: share_of(out[rid]) for rid in FOLLOWERS}
+
+
+def _bound_goal(v_max_mm_s, step_ms):
+    def f(rows):
+        g = {rid: step_goals(rows[rid], v_max_mm_s, step_ms) for rid in FOLLOWERS}
+        t0 = formed_ms(g, goal_error_mm)
+        return {rid: share_of([goal_error_mm(r) for r in g[rid] if r["t_ms"] >= t0]) for rid in FOLLOWERS}
+    return f
+
+
+BOUND_READINGS = [
+    ("the paper's metric: at each event, eq 9's slot, from the formation's first forming (v_max 125 mm/s)",
+     _bound_formed),
+    ("as above, each robot from its own first sample under 10 cm (ours, exp_000's earlier reading)", _bound_own),
+    ("each formation from its own forming (the samples of each switch's re-forming left out)", _bound_each_formation),
+    ("the step's goal: the slot at the step's start, measured at its end (T 1 s, v_max 125 mm/s)",
+     _bound_goal(V_MAX_MM_S, CYCLE_MS)),
+    ("the step's goal with T 0.5 s, v_max 250 mm/s (still 12.5 cm a step, the paper's 4 % note)",
+     _bound_goal(2 * V_MAX_MM_S, CYCLE_MS // 2)),
+]
+
+
+def reaches_paper(med):
+    """The robots whose bound {id: (s8, s10)} falls below the paper's share within 8 or 10 cm."""
+    return [rid for rid in FOLLOWERS if med[rid][0] < PAPER[rid][0] or med[rid][1] < PAPER[rid][1]]
+
+
+def report_readings(per_seed_readings, table=None):
+    """The bound under each reading, medians over the seeds, with the robots that stay below the paper's shares."""
+    print("  the bound under each reading of the paper's metric (ours; a point at the slot's pace from the truth, "
+          "on the paper's line's runs; R2 / R3 / R4 / R5 within 8 cm | within 10 cm):")
+    reached = []
+    for k, (label, _) in enumerate(BOUND_READINGS):
+        med = {rid: (statistics.median(ps[k][rid][0] for ps in per_seed_readings),
+                     statistics.median(ps[k][rid][1] for ps in per_seed_readings)) for rid in FOLLOWERS}
+        short = reaches_paper(med)
+        got = "%s | %s" % (" / ".join("%.1f" % med[rid][0] for rid in FOLLOWERS),
+                           " / ".join("%.1f" % med[rid][1] for rid in FOLLOWERS))
+        verdict = "reaches the paper's shares" if not short else \
+            "below the paper's for " + ", ".join("R%d" % rid for rid in short)
+        print("    %s: %s  [%s]" % (label, got, verdict))
+        if not short:
+            reached.append(label)
+        if table is not None:
+            table.row("bound under a reading: %s" % label, "%s | %s" % (
+                " / ".join("%.1f" % PAPER[rid][0] for rid in FOLLOWERS),
+                " / ".join("%.1f" % PAPER[rid][1] for rid in FOLLOWERS)), got,
+                "median of %d seed(s), the paper's line's runs" % len(per_seed_readings),
+                "S000-1 reconstructed (assumed); the reading (ours)", verdict)
+    print("    %s" % ("a reading under which the bound reaches the paper's shares: " + "; ".join(reached) if reached
+                      else "no reading lets a follower that moves perfectly reach the paper's shares on S000-1 as "
+                           "reconstructed: the target's turns in place and the switches move the slots faster than "
+                           "v_max (docs/paper000.md)"))
+    return reached
+
+
 def variant(text, edits):
     """S000-1's text with a line's edits: formation keys set, the rfid section dropped."""
     for key, value in edits.items():
@@ -234,15 +371,30 @@ def run_arena(scenario, seed, runs_dir, in_process=True):
     rows = arena_rows(os.path.join(run_dir, "bus.lcmlog"), scenario=scenario)
     v = s["validator"]
     sw = switches(os.path.join(run_dir, "bus.lcmlog"), scenario)
+    chasers = {rid: chaser(rows[rid]) for rid in FOLLOWERS}
+    t_form, t_bound = formed_ms(rows), formed_ms(chasers)
     return rows, v["robot_robot_contacts"], v["robot_obstacle_contacts"] + v["robot_wall_contacts"], \
-        v["min_separation_mm"], sw, s["truth_hash"], {rid: shares(chaser(rows[rid])) for rid in FOLLOWERS}
+        v["min_separation_mm"], sw, s["truth_hash"], {rid: shares(chasers[rid], t_bound) for rid in FOLLOWERS}, \
+        t_form, {rid: shares(rows[rid]) for rid in FOLLOWERS}, [f(rows) for _, f in BOUND_READINGS]
+
+
+def formed_line(per_seed, seeds):
+    """When the formation first formed, over the seeds: 'at 8.6-8.8 s in 20 of 20 seeds' (never: named)."""
+    t = [ps[7] for ps in per_seed]
+    got = [x * 1e-3 for x in t if x != NEVER]
+    never = [sd for sd, x in zip(seeds, t) if x == NEVER]
+    return ("at %.1f-%.1f s in %d of %d seeds" % (min(got), max(got), len(got), len(t)) if got else
+            "in none of %d seeds" % len(t)) + ("; never in seed(s) %s (no sample counts: 0 %%)"
+                                                % ",".join(map(str, never)) if never else "")
 
 
 def report_arena(label, per_seed, seeds, table=None):
-    """The issue's lines for one variant: per robot at events (paper beside) and every cycle (ours), the
-    chaser's shares at the same samples (the bound, ours, from the truth) and ours / bound; its rows into
-    table (results.py) if given."""
+    """The issue's lines for one variant: per robot at events (paper beside) and every cycle (ours), counted from
+    the formation's first forming, the chaser's shares at the same samples (the bound, ours, from the truth)
+    and ours / bound, and each robot from its own first sample under 10 cm (ours, the earlier reading); its rows
+    into table (results.py) if given."""
     print("%s  [%d seeds]" % (label, len(per_seed)))
+    print("  formation first formed (every follower within 10 cm at once) %s" % formed_line(per_seed, seeds))
     medians = {}
     for rid in FOLLOWERS:
         for kind in ("event", "cycle"):
@@ -262,11 +414,17 @@ def report_arena(label, per_seed, seeds, table=None):
         ratio = "%.2f" % (medians[rid][0] / b8) if b8 > 0 else "-"
         print("      bound (ours, from the truth: a point at %.0f mm/s heading straight for the slot): within "
               "8 cm %5.1f %%, within 10 cm %5.1f %%; ours / bound (8 cm) %s" % (V_MAX_MM_S, b8, b10, ratio))
+        o8 = statistics.median([ps[8][rid]["event"][0] for ps in per_seed])
+        o10 = statistics.median([ps[8][rid]["event"][1] for ps in per_seed])
+        print("      from its own first sample under 10 cm (ours, the earlier reading): within 8 cm %5.1f %%, "
+              "within 10 cm %5.1f %%" % (o8, o10))
         if table is not None:
             m8, m10 = medians[rid]
             table.row("%s: R%d within 8 / 10 cm [%%]" % (label, rid), "%.1f / %.1f" % PAPER[rid],
-                      "%.1f / %.1f" % (m8, m10), "median of %d seed(s); bound (ours) %.1f / %.1f; ours / bound %s"
-                      % (len(per_seed), b8, b10, ratio), "S000-1 reconstructed (assumed)",
+                      "%.1f / %.1f" % (m8, m10), "median of %d seed(s), from the formation's first forming (%s); "
+                      "bound (ours) %.1f / %.1f; ours / bound %s; from each robot's own first sample under 10 cm "
+                      "(ours) %.1f / %.1f" % (len(per_seed), formed_line(per_seed, seeds), b8, b10, ratio, o8, o10),
+                      "S000-1 reconstructed (assumed); formed = all four within 10 cm at once (ours)",
                       "met (>= the paper's)" if m8 >= PAPER[rid][0] and m10 >= PAPER[rid][1]
                       else "missed (< the paper's)")
     rr, ro = sum(ps[1] for ps in per_seed), sum(ps[2] for ps in per_seed)
@@ -319,7 +477,8 @@ def arena(a, kinematic=False):
           % ("kinematic engine: ideal unicycles" if kinematic else "ODE",
              "lockstep LCM" if a.bus else "one process, the lockstep's order"))
     print("metric: TRUE position against the slot from the TRUE target pose and the formation in force, at each "
-          "robot's coordination events from its first sample under 10 cm (and every cycle T = 1 s, ours)")
+          "robot's coordination events from the formation's first forming on, as the paper counts (formed: every "
+          "follower within 10 cm of its slot at once, ours), and every cycle T = 1 s (ours)")
     print("S000-1 as reconstructed (assumed): the target's path and speed, the triggers, T = 1 s, v_max = 125 mm/s, "
           "d_safe = 250 mm; the paper gives the target's start and end, the followers' starts, the 0-0.5 disturbance "
           "per step and the metric")
@@ -329,11 +488,13 @@ def arena(a, kinematic=False):
     res.note("S000-1 is our reconstruction (assumed): the target's path and speed, the switch thresholds, T = 1 s, "
              "v_max = 125 mm/s and d_safe = 250 mm are ours; the paper gives the target's start and end, the "
              "followers' starts, the 0-0.5 disturbance per step and the metric (distance to the desired position "
-             "from the formation's first forming, within 8 and 10 cm). The bound (ours) is a point that moves at "
-             "v_max straight for its slot, from the truth: no reading of a follower does better on these samples.")
+             "from the formation's first forming, within 8 and 10 cm; formed = every follower within 10 cm of its slot "
+             "at once is ours). The bound (ours) is a point that moves at v_max straight for its slot, from the "
+             "truth: no follower does better on these samples. The bound lines under each reading of the "
+             "paper's metric say whether any reading lets it reach the paper's shares.")
     table = res.table("S000-1: share of samples within 8 / 10 cm of the desired position, per follower",
                       "%s; each robot's firmware, the switches decided by the robots unless the line says otherwise; "
-                      "at each robot's coordination events from its first sample under 10 cm"
+                      "at each robot's coordination events from the formation's first forming"
                       % ("the arena's kinematic engine" if kinematic else "ODE arena"))
     missed = []
     for i, (label, edits) in enumerate(ARENA_LINES):
@@ -345,8 +506,17 @@ def arena(a, kinematic=False):
         runs = os.path.join(out, "line%d" % i)
         with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
             done = list(pool.map(lambda sd: run_arena(path, sd, runs, not a.bus), seeds))
-        per_seed = [({rid: shares(r[0][rid]) for rid in FOLLOWERS},) + r[1:] for r in done]
+        per_seed = [({rid: shares(r[0][rid], r[7]) for rid in FOLLOWERS},) + r[1:] for r in done]
         line_missed = report_arena(label, per_seed, seeds, table)
+        if i == 0:
+            reached = report_readings([ps[9] for ps in per_seed], table)
+            res.note("The bound under each reading of the paper's metric (%d seed(s) of the paper's line): %s" % (
+                len(per_seed), ("it reaches the paper's shares under: " + "; ".join(reached)) if reached else
+                "under none does it reach the paper's shares. R2's 100 % within 10 cm allows no sample after the "
+                "forming more than 10 cm off, but S000-1's target turns in place (63, -63 and 16 deg; ours), which "
+                "swings R2's line slot, 400 mm out, by 0.42 m in about 1 s, and each switch moves the slots by "
+                "up to 1.3 m, at v_max = 125 mm/s (ours); so S000-1 as reconstructed stays, labelled assumed, and "
+                "the readings are reported beside it (docs/paper000.md)"))
         for sd, r in zip(seeds, done):
             res.hash("%s, seed %d" % (label, sd), r[5])
         if main_line:

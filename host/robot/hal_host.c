@@ -4,8 +4,11 @@
  * Every field taken from the bus is checked here before the firmware sees
  * it; a bad message is counted per channel, reported rate-limited (a line
  * a second per channel at most) and ignored:
- *   SIM_TICK    decodes; run_id is this run's (FTB_RUN_ID); tick and utime
- *               go forward; each hosted robot's sensors appear once, with
+ *   SIM_TICK    the lockstep participant's rules (common/participant.h, as
+ *               the command center's and avrsim's): it decodes; run_id is this
+ *               run's (FTB_RUN_ID); period and utime fit the scenario's tick;
+ *               no tick we have not acked is skipped; then, when the tick is
+ *               taken, each hosted robot's sensors appear once, with
  *               16-bit encoder counters, a 16-bit tag id, finite ranges; a
  *               radio delivery's receiver mask has a bit per robot of the
  *               tick and none beyond, and it comes from a robot 1..255 other
@@ -36,6 +39,7 @@
 #include "msg_pose_fix_lcm.h"
 #include "msg_sim_tick_lcm.h"
 #include "msg_task_lcm.h"
+#include "participant.h"
 
 /* Messages one robot's channel holds between two steps: every peer's
  * broadcast of one tick fits (SCN_MAX_ROBOTS). RAM: RX_SLOTS * RX_BYTES
@@ -84,18 +88,14 @@ static int from_cc(hal_channel_t ch) { return ROWS[ch].dir == RADIO_FROM_CC || R
 static struct {
     tx_t *tx;                  /* the bus, or one process (transport.h) */
     char name[24];             /* process name */
-    char ch_ack[32];
-    int64_t run_id;            /* this run's identity (FTB_RUN_ID), in SIM_TICK and SIM_ACK */
+    participant_t part;        /* the lockstep: SIM_TICK in, SIM_ACK_<name> out, repeats answered */
     int n, cur;
     hosted_t r[HAL_HOST_MAX_ROBOTS];
     int16_t hosted_by_id[NEIGH_ID_MAX + 1];   /* robot id -> index into r, -1 not hosted */
     double idle_timeout_s;
-    int have_tick;             /* a new tick arrived and waits to be run */
     int32_t tick;              /* last tick run (-1 before the first) */
     int64_t utime;
-    int ended;                 /* the arena said the run is over */
     int exit_status;
-    int acked;                 /* ack for .tick already sent */
     int16_t ack_ids[HAL_HOST_MAX_ROBOTS];
     ftb_motor_cmd_t ack_motors[HAL_HOST_MAX_ROBOTS];
     ftb_sim_ack_t ack;
@@ -206,49 +206,31 @@ static int check_sensors(const ftb_sim_tick_t *t, int idx[])
     return 0;
 }
 
-static void on_tick(void *user, const char *channel, const void *data, int size)
+/* Tick t, handed over by the participant: each hosted robot's sensors and
+ * radio deliveries into its state. 0, or -1 if its sensors are bad (reported:
+ * the tick is not run and not acked). */
+static int take_sensors(const ftb_sim_tick_t *t)
 {
-    (void)user;
-    ftb_sim_tick_t t;
     int idx[HAL_HOST_MAX_ROBOTS];
-    if (msg_sim_tick_decode_lcm(&t, data, size) < 0) {   /* counts first */
-        bus_bad_message(H.name, channel, size);
-        return;
+    if (check_sensors(t, idx) != 0)
+        return -1;
+    for (int k = 0; k < H.n; k++) {
+        const ftb_sim_robot_sensors_t *s = &t->robots[idx[k]];
+        hosted_t *r = &H.r[k];
+        r->enc_left = s->encoder.left_ticks;
+        r->enc_right = s->encoder.right_ticks;
+        r->rfid_tag_id = (uint16_t)s->rfid_tag_id;
+        /* outside [0, utime]: the core takes it as now */
+        r->rfid_read_ms = s->rfid_read_utime >= 0 && s->rfid_read_utime <= t->utime
+                          ? (uint32_t)(s->rfid_read_utime / 1000) : (uint32_t)(t->utime / 1000);
+        r->n_ranges = (uint8_t)s->n_ranges;
+        for (int i = 0; i < s->n_ranges; i++)   /* [mm], 0..65534 */
+            r->range_mm[i] = (uint16_t)lrintf(fminf(fmaxf(s->range_mm[i], 0.0f), 65534.0f));
     }
-    if (t.run_id != H.run_id) {
-        reject(channel, "run_id %lld is not this run's (%lld)", (long long)t.run_id, (long long)H.run_id);
-    } else if (t.tick < -1) {
-        reject(channel, "tick %d", (int)t.tick);
-    } else if (t.tick == -1) {
-        H.ended = 1;
-    } else if (t.tick == H.tick && H.acked) {
-        TX_PUBLISH(H.tx, ftb_sim_ack_t, H.ch_ack, &H.ack);   /* our ack went missing */
-    } else if (t.tick > H.tick) {
-        if (t.utime < H.utime || t.utime < 0 || t.period_us <= 0)
-            reject(channel, "tick %d: utime %lld / period %d us do not follow tick %d's utime %lld",
-                   (int)t.tick, (long long)t.utime, (int)t.period_us, (int)H.tick, (long long)H.utime);
-        else if (check_sensors(&t, idx) == 0) {
-            for (int k = 0; k < H.n; k++) {
-                const ftb_sim_robot_sensors_t *s = &t.robots[idx[k]];
-                hosted_t *r = &H.r[k];
-                r->enc_left = s->encoder.left_ticks;
-                r->enc_right = s->encoder.right_ticks;
-                r->rfid_tag_id = (uint16_t)s->rfid_tag_id;
-                /* outside [0, utime]: the core takes it as now */
-                r->rfid_read_ms = s->rfid_read_utime >= 0 && s->rfid_read_utime <= t.utime
-                                  ? (uint32_t)(s->rfid_read_utime / 1000) : (uint32_t)(t.utime / 1000);
-                r->n_ranges = (uint8_t)s->n_ranges;
-                for (int i = 0; i < s->n_ranges; i++)   /* [mm], 0..65534 */
-                    r->range_mm[i] = (uint16_t)lrintf(fminf(fmaxf(s->range_mm[i], 0.0f), 65534.0f));
-            }
-            take_radio(&t, idx);
-            H.tick = t.tick;
-            H.utime = t.utime;
-            H.have_tick = 1;
-            H.acked = 0;
-        }
-    }
-    ftb_sim_tick_t_decode_cleanup(&t);
+    take_radio(t, idx);
+    H.tick = t->tick;
+    H.utime = t->utime;
+    return 0;
 }
 
 /* Why a message for ch (exact length and hash already checked) is bad, or
@@ -333,22 +315,21 @@ void hal_host_set_bounds(double x_min_mm, double x_max_mm, double y_min_mm, doub
     H.have_bounds = 1;
 }
 
-int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double idle_timeout_s,
+int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, int tick_ms, double idle_timeout_s,
                    int64_t run_id)
 {
-    if (n < 1 || n > HAL_HOST_MAX_ROBOTS)
+    if (n < 1 || n > HAL_HOST_MAX_ROBOTS || tick_ms < 1)
         return -1;
     memset(&H, 0, sizeof H);
     H.tx = tx;
     H.n = n;
     H.tick = -1;
-    H.run_id = run_id;
     H.idle_timeout_s = idle_timeout_s;
     for (int id = 0; id <= NEIGH_ID_MAX; id++)
         H.hosted_by_id[id] = -1;
     snprintf(H.name, sizeof H.name, "%s", name);
-    snprintf(H.ch_ack, sizeof H.ch_ack, "SIM_ACK_%s", name);
-    if (tx_subscribe(tx, "SIM_TICK", on_tick, NULL, SUB_QUEUE))
+    participant_cfg_t pcfg = { H.name, run_id, tick_ms, tick_ms };   /* a robot takes part in every tick */
+    if (participant_init(&H.part, tx, name, &pcfg))
         return -1;
     for (int k = 0; k < n; k++) {
         hosted_t *r = &H.r[k];
@@ -369,7 +350,6 @@ int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double id
         r->fault_exit_s = getenv(env) ? atof(getenv(env)) : -1.0;
         H.ack_ids[k] = (int16_t)ids[k];
     }
-    H.ack.run_id = run_id;
     H.ack.n_robots = (int16_t)n;
     H.ack.robot_ids = H.ack_ids;
     H.ack.motors = H.ack_motors;
@@ -384,11 +364,11 @@ void hal_host_select(int i) { H.cur = i; }
  * here), -1 the run has ended. */
 static int take_tick(void)
 {
-    if (H.ended)
+    int got = participant_take(&H.part);
+    if (got == 0)
         return -1;
-    if (!H.have_tick)
+    if (got != 1 || take_sensors(participant_tick(&H.part)) != 0)
         return 0;
-    H.have_tick = 0;
     if (H.tick == 0) {
         /* Tick 0 is the start barrier: ack only. Until everyone has acked
          * it, some process may not be listening yet, so nothing sent then
@@ -437,13 +417,10 @@ int hal_host_wait_tick(void)
 
 void hal_host_send_ack(void)
 {
-    H.ack.utime = H.utime;
-    H.ack.tick = H.tick;
     H.ack.flags = 0;
     for (int k = 0; k < H.n; k++)
         H.ack_motors[k].utime = H.utime;
-    TX_PUBLISH(H.tx, ftb_sim_ack_t, H.ch_ack, &H.ack);
-    H.acked = 1;
+    participant_ack(&H.part, &H.ack);   /* utime, run_id and tick: the tick's; kept for a repeat */
 }
 
 /* ---- hal.h, for the selected robot ---- */
@@ -456,7 +433,7 @@ uint8_t hal_robot_id(void) { return (uint8_t)H.r[H.cur].id; }
  * hal_host_wait_tick() once for all. */
 int hal_wait_tick(void)
 {
-    if (H.acked == 0 && H.tick >= 0)
+    if (H.part.acked_tick != H.tick && H.tick >= 0)
         hal_host_send_ack();
     return hal_host_wait_tick();
 }

@@ -31,11 +31,13 @@
 /* Bind the HAL to a transport (owned by the caller: the bus, or one
  * process) for n robots.
  * name: process name for messages and the ack channel (R03, or R01-R03).
+ * tick_ms: the scenario's tick (a SIM_TICK of another period is refused).
  * idle_timeout_s: wall time without SIM_TICK after which the arena is taken
  * to be gone. run_id: this run's identity (cli.run_id, FTB_RUN_ID): a
  * SIM_TICK of another run is counted and ignored; the acks carry it.
- * Returns 0 or -1 (n out of range, a subscription failed). */
-int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, double idle_timeout_s,
+ * The lockstep is common/participant.h's, as the command center's.
+ * Returns 0 or -1 (n or tick_ms out of range, a subscription failed). */
+int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, int tick_ms, double idle_timeout_s,
                    int64_t run_id);
 
 /* After hal_host_setup(): a pose fix more than HAL_HOST_FIX_MARGIN_MM outside

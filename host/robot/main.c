@@ -52,7 +52,7 @@ int main(int argc, char **argv)
         return 3;
     }
     tx_t *tx = tx_lcm(lcm);
-    if (!tx || hal_host_setup(tx, name, cli.ids, cli.n_ids, 10.0 + scn.ack_timeout_s, cli.run_id)) {
+    if (!tx || hal_host_setup(tx, name, cli.ids, cli.n_ids, scn.tick_ms, 10.0 + scn.ack_timeout_s, cli.run_id)) {
         fprintf(stderr, "%s: cannot subscribe on %s\n", name, cli.lcm_url);
         return 3;
     }

@@ -123,7 +123,7 @@ int main(int argc, char **argv)
     if (rc)
         return rc;
     if (robots_host_init(robots, &scn, ids, scn.n_robots, name) ||
-        hal_host_setup(tx, name, ids, scn.n_robots, 10.0 + scn.ack_timeout_s, cli.run_id)) {
+        hal_host_setup(tx, name, ids, scn.n_robots, scn.tick_ms, 10.0 + scn.ack_timeout_s, cli.run_id)) {
         fprintf(stderr, "batch: the robots cannot be set up\n");
         return 2;
     }

@@ -24,12 +24,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         lcm_destroy(lcm);
         return 0;
     }
-    hal_host_setup(tx, "FUZZ", ids, 2, 0.0, 0);
+    hal_host_setup(tx, "FUZZ", ids, 2, 10, 0.0, 0);
     lcm_publish(lcm, "SIM_TICK", data, (unsigned)size);
     lcm_publish(lcm, "TASK_R01", data, (unsigned)size);
     lcm_publish(lcm, "POSE_FIX_R02", data, (unsigned)size);
     while (lcm_handle_timeout(lcm, 0) > 0)
         ;
+    hal_host_poll_tick();   /* a tick the participant took: its sensors and radio into the robots */
     for (int k = 0; k < 2; k++) {
         robot_input_t in;
         uint8_t buf[RADIO_RX_MAX_LEN];

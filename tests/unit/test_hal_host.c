@@ -60,7 +60,7 @@ static int setup(void **state)
     assert_non_null(lcm);
     tx = tx_lcm(lcm);
     assert_non_null(tx);
-    assert_int_equal(hal_host_setup(tx, "T", ids, 2, 0.5, RUN_ID), 0);
+    assert_int_equal(hal_host_setup(tx, "T", ids, 2, 10, 0.5, RUN_ID), 0);
     ftb_sim_ack_t_subscribe(lcm, "SIM_ACK_T", on_ack, NULL);
     lcm_subscribe(lcm, "RADIO_R.*", on_radio_out, NULL);
     n_acks = 0;
@@ -179,10 +179,12 @@ static void test_bad_ticks_counted_and_ignored(void **state)
     uint8_t buf[2048];
     long before = bus_bad_on("SIM_TICK");
     start();
+    hal_host_send_ack();   /* tick 1's: the arena sends tick 2 only then */
     /* GIVEN, before a good tick 2: tick 5 of another run, a tick 3 with
      * an encoder of 70000, one with robot 2 twice, one without robot 1, one
-     * with a NaN range, one with utime going back, and a good tick cut
-     * short (its counts do not fit) */
+     * with a NaN range, one with utime going back, a good tick cut short
+     * (its counts do not fit), a good tick 3 (it skips tick 2, not yet run
+     * and acked) and a tick 2 whose period is not the scenario's 10 ms */
     make_tick(&k, 5);
     k.t.run_id = RUN_ID + 1;
     k.s[0].encoder.left_ticks = 4444;
@@ -209,19 +211,27 @@ static void test_bad_ticks_counted_and_ignored(void **state)
     int n = ftb_sim_tick_t_encode(buf, 0, sizeof buf, &k.t);
     assert_true(n > 0);
     lcm_publish(lcm, "SIM_TICK", buf, (unsigned)(n - 1));
+    make_tick(&k, 3);
+    k.s[0].encoder.left_ticks = 333;
+    publish(&k);
+    make_tick(&k, 2);
+    k.t.period_us = 20000;
+    k.t.utime = 40000;
+    publish(&k);
     make_tick(&k, 2);
     k.s[0].encoder.left_ticks = 222;
     publish(&k);
-    /* WHEN waited for THEN tick 2 is run with its own values, and the seven
-     * bad ones are counted on SIM_TICK */
+    /* WHEN waited for THEN tick 2 is run with its own values, and the nine
+     * others are counted on SIM_TICK */
     assert_int_equal(hal_host_wait_tick(), 0);
     memset(&in, 0, sizeof in);
     hal_host_select(0);
     hal_read_inputs(&in);
     assert_int_equal(in.now_ms, 20);
     assert_int_equal(in.enc_left_ticks, 222);
-    assert_int_equal(bus_bad_on("SIM_TICK") - before, 7);
+    assert_int_equal(bus_bad_on("SIM_TICK") - before, 9);
     /* AND the end of the run (tick -1) of another run does not end ours */
+    hal_host_send_ack();
     make_tick(&k, -1);
     k.t.run_id = 5;
     publish(&k);
@@ -239,6 +249,7 @@ static void test_radio_deliveries(void **state)
     ftb_radio_msg_t m;
     long before = bus_bad_on("SIM_TICK");
     start();
+    hal_host_send_ack();
     /* GIVEN tick 2 delivering robot 1's broadcast to robot 2, a NaN one
      * from 3 to 2, one whose receiver mask has 2 words for the 2 robots and
      * one with a bit beyond robots[1] */
@@ -296,6 +307,7 @@ static void test_command_center_messages_checked(void **state)
     publish_task("TASK_R01", 20000, 1, FTB_TASK_T_KIND_STRAIGHT, 100);
     ftb_pose_fix_t f = { .utime = 5000, .x_mm = NAN, .has_heading = 0 };
     ftb_pose_fix_t_publish(lcm, "POSE_FIX_R02", &f);
+    hal_host_send_ack();
     make_tick(&k, 2);
     publish(&k);
     assert_int_equal(hal_host_wait_tick(), 0);

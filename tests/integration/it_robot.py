@@ -527,7 +527,7 @@ def test_firmware_output():
 
 
 def test_spy_headless():
-    """make spy on a machine without a display: tools/launch/deps.sh installs xvfb, xvfb-run runs lcm-spy, and what the user sees has our 19 types found and no ClassDiscoverer trace (the missing commons-io jar of xmlgraphics-commons is on the class path)."""
+    """make spy on a machine without a display: tools/launch/deps.sh installs xvfb, xvfb-run runs lcm-spy, and what the user sees has every one of our types found (lcmtypes/*.lcm and the old log shapes of lcmtypes/legacy/) and no ClassDiscoverer trace (the missing commons-io jar of xmlgraphics-commons is on the class path)."""
     import signal
     import subprocess
     import time
@@ -541,7 +541,9 @@ def test_spy_headless():
     time.sleep(40)   # the JVM's start and its scan of the class path, on a loaded machine (its stdout comes at exit)
     os.killpg(p.pid, signal.SIGTERM)
     out = p.communicate(timeout=30)[0]
-    check("Found 19 LCM types" in out and "ClassDiscoverer" not in out and "spy: watching udpm://239.255.76.98:7698" in out,
+    import glob
+    n_types = len(glob.glob(os.path.join(ROOT, "lcmtypes", "*.lcm")) + glob.glob(os.path.join(ROOT, "lcmtypes", "legacy", "*.lcm")))
+    check(n_types >= 19 and ("Found %d LCM types" % n_types) in out and "ClassDiscoverer" not in out and "spy: watching udpm://239.255.76.98:7698" in out,
           "lcm-spy under xvfb-run: %s" % out.strip().replace("\n", " | ")[:400])
 
 

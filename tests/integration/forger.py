@@ -18,8 +18,10 @@ MODE:
   formation  a FORMATION_CMD numbered far ahead (seq 30000) that the robots
            refuse (n_slots 0, robot_id 300), at tick 100
   fix      POSE_FIX_R01 at (3e38, 3e38) mm, heading 3e38 rad, on ticks 50..59
-  requests 400 valid TASK_REQUESTs for robot 1 (stop 10 ms each) at tick 2,
-           signed (with --key and --as CTL_x) as a controller may send them
+  requests 400 valid TASK_REQUESTs for robot 1 (stop 10 ms each) from tick 2,
+           0.5 ms apart (a burst the receiver's socket buffer holds on a
+           loaded machine: all 400 at once lost 234 in a CI run), signed
+           (with --key and --as CTL_x) as a controller may send them
   owner    as a participant that owns neither: RADIO_R01 (robot 1's broadcast)
            and SIM_ACK_<the robots' process> with robot 1 at full duty, on
            every tick from 2 (with --key and --as CC: signed, but not the
@@ -113,6 +115,7 @@ def main():
                 r = task_request_t()
                 r.utime, r.run_id, r.robot_id, r.kind, r.value, r.speed_mm_s = m.utime, m.run_id, 1, 3, 10.0, 0.0
                 pub("TASK_REQUEST", r.encode())
+                time.sleep(0.0005)
         if a.mode == "fix" and 50 <= m.tick <= 59:
             f = pose_fix_t()
             f.utime, f.ref_utime, f.x_mm, f.y_mm, f.theta_rad, f.has_heading = m.utime, m.utime, 3e38, 3e38, 3e38, 1

@@ -98,9 +98,9 @@ def test_trust_impostor_status():
 
 
 def test_trust_many_requests():
-    """Defect 14: 400 valid TASK_REQUESTs for R01 at tick 2, signed as a controller (stop 10 ms each): the command center appends them up to the 256-task limit and counts the rest as bad; no genuine status is counted bad, the table says 2/2 with the requested ones apart (not 256/2 or 7/8), the truth confirms the scenario's 2, and the refused requests are in summary.json's bad_messages_elsewhere."""
+    """Defect 14: 400 valid TASK_REQUESTs for R01 from tick 2, 0.5 ms apart, signed as a controller (stop 10 ms each): the command center appends them up to the 256-task limit and counts the rest as bad; no genuine status is counted bad, the table says 2/2 with the requested ones apart (not 256/2 or 7/8), the truth confirms the scenario's 2, and the refused requests are in summary.json's bad_messages_elsewhere."""
     runs = trust_runs("requests")
-    rc, out, err, s, sent = run_with_forger("requests", runs, "--key", runs, "--as", "CTL_TEST", speed="max")
+    rc, out, err, s, sent = run_with_forger("requests", runs, "--key", runs, "--as", "CTL_TEST")
     check(sent.get("TASK_REQUEST") == 400, "the forger sent %s" % sent)
     check(rc == 0 and s is not None and s["result"] == "ok", "the run is ok: exit %d, %s" % (
         rc, s and (s["result"], s["end_reason"])))

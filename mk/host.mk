@@ -24,7 +24,7 @@ $(BIN)/%:
 	$(CC) $(filter %.o,$^) $(HOST_LIBS) $(HOST_LDLIBS) -o $@
 
 # LD_PRELOAD shim that keeps lcm-logger from dropping messages (see the file)
-$(BUILD)/lib/liblogger_unbounded.so: tools/log/logger_unbounded.c
+$(BUILD)/lib/liblogger_unbounded.so: common/shim/logger_unbounded.c
 	@mkdir -p $(dir $@)
 	$(CC) -std=c99 -Wall -Wextra -Werror -O2 -shared -fPIC $< -o $@ -ldl -llcm
 

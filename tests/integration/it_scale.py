@@ -128,7 +128,7 @@ def test_two_hosts():
 def test_every_subscription_filtered():
     """No program subscribes past bus_subscribe(): a plain lcm_subscribe() beside it would have its channel dropped by the socket filter."""
     skip = {os.path.join("common", "bus_filter.c"),        # the one call
-            os.path.join("tools", "log", "logger_unbounded.c")}   # lcm-logger's shim: wraps lcm_subscribe itself
+            os.path.join("common", "shim", "logger_unbounded.c")}   # lcm-logger's shim: wraps lcm_subscribe itself
     found = []
     for top in ("common", "sim", "host", "firmware", "tools"):
         for folder, _, files in os.walk(os.path.join(ROOT, top)):

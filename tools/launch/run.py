@@ -77,7 +77,7 @@ LOGGER_SHIM = os.path.join(ROOT, "build", "lib", "liblogger_unbounded.so")
 # renders and tracks the frame afterwards, while the lockstep goes on, so
 # it runs on the logger's CPU, where that work overlaps the lockstep's
 # instead of adding to it. lcm-logger still takes every message: its queue
-# limit is lifted (tools/log/logger_unbounded.c) and the kernel buffers what
+# limit is lifted (common/shim/logger_unbounded.c) and the kernel buffers what
 # arrives while the camera has the CPU (summary.json log_ticks_recorded
 # shows it: ticks + 3).
 _cpus = sorted(os.sched_getaffinity(0))
@@ -856,7 +856,7 @@ def main():
     t_start = time.monotonic()
     try:
         # LCM 1.3.1's lcm-logger drops messages whenever its 30-message queue
-        # fills; the preloaded shim lifts that limit (tools/log/logger_unbounded.c).
+        # fills; the preloaded shim lifts that limit (common/shim/logger_unbounded.c).
         # It dies with us by SIGINT, with which it closes the log cleanly.
         logger_env = dict(env, LD_PRELOAD=LOGGER_SHIM)
         logger_out = open(os.path.join(run_dir, "lcm-logger.txt"), "w")   # its chatter, off the terminal

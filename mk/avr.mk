@@ -199,11 +199,11 @@ BOARD_CHECK   := $(BUILD)/bin/board-check
 BOARD_LIST_H  := $(BUILD)/gen/board_list.h
 $(BOARD_LIST_H): avr-flags-check
 	$(call avr_write_stamp,$(foreach b,$(AVR_BOARDS),AVR_BOARD_ROW("$(b)", "$(call avr_board_field,$(b),MCU)")))
-$(BOARD_CHECK): tools/launch/board_check.c common/board.c common/board.h boards/chips.h $(BOARD_LIST_H)
+$(BOARD_CHECK): tools/launch/board_check.c common/board.c common/board.h common/cli_table.c common/cli_table.h boards/chips.h $(BOARD_LIST_H)
 	@mkdir -p $(dir $@)
 	$(AVR_SAY)echo "  cc       $@"
 	$(Q)$(CC) -std=c99 -O1 -g -D_DEFAULT_SOURCE -Wall -Wextra -Werror -Icommon -I$(BUILD)/gen \
-	    tools/launch/board_check.c common/board.c -o $@
+	    tools/launch/board_check.c common/board.c common/cli_table.c -o $@
 $(call OBJ,common/board.c): $(BOARD_LIST_H)
 HOST_CFLAGS += -I$(BUILD)/gen
 HOST_BINS += $(BOARD_CHECK)

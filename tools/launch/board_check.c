@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "board.h"
+#include "cli_table.h"
 
 static const char USAGE[] =
     "usage: board-check BOARD.H [--header OUT.H --include PATH]\n"
@@ -21,60 +22,65 @@ static const char USAGE[] =
     "  --boards         list the boards the host was built with (name mcu)\n"
     "Exit status: 0 the board is good, 2 it is not (file:line: BOARD_FIELD: why) or bad usage.\n";
 
-int main(int argc, char **argv)
+/* --new NAME CHIP: print a board file for CHIP to fill in (make new-board). */
+static int new_board(const char *name, const char *chip)
 {
-    const char *path = NULL, *header = NULL, *include = NULL;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            fputs(USAGE, stdout);
-            return 0;
-        } else if (strcmp(argv[i], "--chips") == 0) {
-            for (int k = 0; k < avr_chip_count(); k++) {
-                const avr_chip_t *c = avr_chip_at(k);
-                printf("%s %s %u %u %s\n", c->name, c->mmcu, (unsigned)c->flash_b, (unsigned)c->ram_b,
-                       c->board[0] ? c->board : "-");
-            }
-            return 0;
-        } else if (strcmp(argv[i], "--boards") == 0) {
-            for (int k = 0; k < avr_board_count(); k++)
-                printf("%s %s\n", avr_board_name(k), avr_board_mcu(k));
-            return 0;
-        } else if (strcmp(argv[i], "--new") == 0 && i + 2 < argc) {
-            const char *name = argv[i + 1];
-            const avr_chip_t *c = avr_chip_find(argv[i + 2]);
-            size_t len = strlen(name);
-            char names[512];
-            if (len == 0 || len >= AVR_BOARD_NAME_LEN || strspn(name, "abcdefghijklmnopqrstuvwxyz0123456789_") != len ||
-                strcmp(name, "chips") == 0) {
-                fprintf(stderr, "board-check: NAME '%s' is not a board name (a-z, 0-9, _; at most %d; not 'chips')\n",
-                        name, AVR_BOARD_NAME_LEN - 1);
-                return 2;
-            }
-            if (!c) {
-                avr_chip_names(names, sizeof names);
-                fprintf(stderr, "board-check: MCU '%s' is not a chip of boards/chips.h (%s)\n", argv[i + 2], names);
-                return 2;
-            }
-            if (avr_board_template(c, name, stdout)) {
-                fprintf(stderr, "board-check: the %s has not the pins for a board (boards/chips.h)\n", c->name);
-                return 2;
-            }
-            return 0;
-        } else if (strcmp(argv[i], "--header") == 0 && i + 1 < argc) {
-            header = argv[++i];
-        } else if (strcmp(argv[i], "--include") == 0 && i + 1 < argc) {
-            include = argv[++i];
-        } else if (argv[i][0] != '-' && !path) {
-            path = argv[i];
-        } else {
-            fprintf(stderr, "board-check: unknown argument '%s'\n%s", argv[i], USAGE);
-            return 2;
-        }
-    }
-    if (!path) {
-        fputs(USAGE, stderr);
+    if (!chip)
+        return cli_refuse("board-check", USAGE, "--new NAME CHIP: CHIP is missing");
+    const avr_chip_t *c = avr_chip_find(chip);
+    size_t len = strlen(name);
+    char names[512];
+    if (len == 0 || len >= AVR_BOARD_NAME_LEN || strspn(name, "abcdefghijklmnopqrstuvwxyz0123456789_") != len ||
+        strcmp(name, "chips") == 0) {
+        fprintf(stderr, "board-check: NAME '%s' is not a board name (a-z, 0-9, _; at most %d; not 'chips')\n",
+                name, AVR_BOARD_NAME_LEN - 1);
         return 2;
     }
+    if (!c) {
+        avr_chip_names(names, sizeof names);
+        fprintf(stderr, "board-check: MCU '%s' is not a chip of boards/chips.h (%s)\n", chip, names);
+        return 2;
+    }
+    if (avr_board_template(c, name, stdout)) {
+        fprintf(stderr, "board-check: the %s has not the pins for a board (boards/chips.h)\n", c->name);
+        return 2;
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    const char *path = NULL, *header = NULL, *include = NULL, *new_name = NULL;
+    int chips = 0, boards = 0;
+    const cli_opt_t opts[] = {
+        {.name = "--header", .str = &header},
+        {.name = "--include", .str = &include},
+        {.name = "--chips", .flag = &chips},
+        {.name = "--boards", .flag = &boards},
+        {.name = "--new", .str = &new_name},   /* --new NAME CHIP: CHIP is the positional argument */
+        {.name = "BOARD.H", .str = &path},
+        {0},
+    };
+    int rc = cli_options(argc, argv, "board-check", USAGE, opts);
+    if (rc >= 0)
+        return rc;
+    if (chips) {
+        for (int k = 0; k < avr_chip_count(); k++) {
+            const avr_chip_t *c = avr_chip_at(k);
+            printf("%s %s %u %u %s\n", c->name, c->mmcu, (unsigned)c->flash_b, (unsigned)c->ram_b,
+                   c->board[0] ? c->board : "-");
+        }
+        return 0;
+    }
+    if (boards) {
+        for (int k = 0; k < avr_board_count(); k++)
+            printf("%s %s\n", avr_board_name(k), avr_board_mcu(k));
+        return 0;
+    }
+    if (new_name)
+        return new_board(new_name, path);
+    if (!path)
+        return cli_refuse("board-check", USAGE, "BOARD.H is missing");
     static avr_board_t b;
     char err[600];
     if (avr_board_load(&b, path, err, sizeof err)) {

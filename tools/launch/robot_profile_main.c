@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli_table.h"
 #include "robot_cfg_host.h"
 #include "robot_profile.h"
 #include "scenario.h"
@@ -117,30 +118,17 @@ int main(int argc, char **argv)
 {
     const char *path = NULL, *header = NULL;
     int id = 0;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            fputs(USAGE, stdout);
-            return 0;
-        } else if (strcmp(argv[i], "--header") == 0 && i + 1 < argc) {
-            header = argv[++i];
-        } else if (strcmp(argv[i], "--id") == 0 && i + 1 < argc) {
-            char *end;
-            id = (int)strtol(argv[++i], &end, 10);
-            if (*end || id < 1 || id > SCN_MAX_ROBOT_ID) {
-                fprintf(stderr, "robot-profile: --id %s: expected a robot number 1..%d\n", argv[i], SCN_MAX_ROBOT_ID);
-                return 2;
-            }
-        } else if (argv[i][0] != '-' && !path) {
-            path = argv[i];
-        } else {
-            fprintf(stderr, "robot-profile: unknown argument '%s'\n%s", argv[i], USAGE);
-            return 2;
-        }
-    }
-    if (!path) {
-        fputs(USAGE, stderr);
-        return 2;
-    }
+    const cli_opt_t opts[] = {
+        {.name = "--header", .str = &header},
+        {.name = "--id", .num = &id, .lo = 1, .hi = SCN_MAX_ROBOT_ID},
+        {.name = "FILE", .str = &path},
+        {0},
+    };
+    int rc = cli_options(argc, argv, "robot-profile", USAGE, opts);
+    if (rc >= 0)
+        return rc;
+    if (!path)
+        return cli_refuse("robot-profile", USAGE, "FILE is missing");
     static scenario_t s;
     char err[1024];
     scn_robot_model_t m;

@@ -62,8 +62,9 @@ static int rx_task(robot_loop_t *lp, robot_input_t *in, uint8_t *buf)
 
 /* A position fix. One that refers to the last status sent (ref_utime == its utime)
  * corrects the estimate by (fix - what that status reported); an older one
- * is stale: ignored. Refused (robot_pose_fix) when the robot is not in
- * camera master mode or a value is not finite. */
+ * is stale: ignored. Refused when a value is not finite or has_heading is
+ * not 0 or 1 (msg_pose_fix_check), and by robot_pose_fix when the robot is
+ * not in camera master mode. */
 typedef char fix_xy_theta_in_a_row[offsetof(msg_pose_fix_t, theta_rad) - offsetof(msg_pose_fix_t, x_mm) ==
                                    2 * sizeof(float) ? 1 : -1];
 static int rx_pose_fix(robot_loop_t *lp, robot_input_t *in, uint8_t *buf)
@@ -111,12 +112,12 @@ static int rx_peer(robot_loop_t *lp, robot_input_t *in, uint8_t *buf)
     for (i = 0; i < 5; i++) {
         float f = pf[i];
         if (i == 2)
-            f = angle_wrap_rad(f);             /* non-finite: unchanged, refused below */
-        else if (i > 2) {                      /* v [mm/s], w [rad/s]: saturated; NaN refused below */
+            f = angle_wrap_rad(f);             /* finite: msg_radio_msg_check refused the rest */
+        else if (i > 2) {                      /* v [mm/s], w [rad/s]: saturated */
             float lim = i == 4 ? 32.767f : 32767.0f;
             f = f > lim ? lim : f < -lim ? -lim : f;
         }
-        if (to_i16(f, (i == 2 || i == 4) ? 1000.0f : 1.0f, &v[i]) != ERR_OK)   /* rad -> mrad */
+        if (to_i16(f, (i == 2 || i == 4) ? 1000.0f : 1.0f, &v[i]) != ERR_OK)   /* rad -> mrad; a pose beyond int16 */
             return ERR_RANGE;
     }
     m->from_id = (uint8_t)p->from_id;

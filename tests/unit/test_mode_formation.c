@@ -153,6 +153,13 @@ static void test_near_the_wall_it_decides_the_column_and_tells_once(void **state
     odom_set_pose(&t->r.odom, 1000.0f, 1950.0f, -1.5708f);
     assert_int_equal(step(&t->r, 130, 0, &t->b), 0);
     assert_int_equal(t->r.mode.formation.seq, 2);
+    /* WHEN the start shape is the column itself (start: column) THEN near
+     * the wall it decides nothing: the column in force is not decided again
+     * each step (no decision 3, nothing told) */
+    t->c.modes.formation.start_kind = FORMATION_COLUMN;
+    assert_int_equal(step(&t->r, 140, 0, &t->b), 0);
+    assert_int_equal(step(&t->r, 150, 0, &t->b), 0);
+    assert_int_equal(t->r.mode.formation.seq, 2);
 }
 
 static void test_the_last_slot_decides_the_wedge(void **state)

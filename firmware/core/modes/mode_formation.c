@@ -100,7 +100,7 @@ static void mf_decide(mode_formation_t *s, const robot_t *r)
     if (kind == FORMATION_COLUMN && c->wedge_switch && s->coord.slot + 1u == s->coord.shape.n_slots &&
         y_mm < (float)c->wedge_below_y_mm)
         next = FORMATION_WEDGE;
-    if (next && mf_take(s, c, next, (int16_t)(s->seq + 1), 0) == ERR_OK) {
+    if (next && next != kind && mf_take(s, c, next, (int16_t)(s->seq + 1), 0) == ERR_OK) {
         s->telling = 1;                        /* at this step's end, not the next */
         s->tell = 0;
     }

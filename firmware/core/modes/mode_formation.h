@@ -97,7 +97,7 @@ typedef struct {
     int16_t seq;                 /* seq of that command */
     int16_t e_mm;                /* last self-assessment e [mm] (broadcast), -1 = none */
     uint8_t rules;               /* COORD_RULE_* of the last step */
-    uint8_t decided_by;          /* the robot that decided the formation in force, 0 = the command center */
+    uint8_t decided_by;          /* the robot that decided the formation in force; 0 = this robot itself, or the command center's command */
     uint8_t tell;                /* a decision to tell the others at this step's end (set by msg/step) */
     uint8_t telling;             /* ... this step's (radio, now 1) */
     coord_t coord;               /* A10's state; its shape and slot */

@@ -105,6 +105,17 @@ void scenario_cell_centre(const scn_grid_t *g, int col, int row, double *x_mm, d
     *y_mm = g->origin_y_mm + (row + 0.5) * g->cell_mm;
 }
 
+void scenario_obstacle_extent(const scn_obstacle_t *o, double *hx_mm, double *hy_mm)
+{
+    if (o->kind == SCN_OBST_CYLINDER) {
+        *hx_mm = *hy_mm = o->radius_mm;
+        return;
+    }
+    double c = fabs(cos(o->theta_rad)), sn = fabs(sin(o->theta_rad));
+    *hx_mm = 0.5 * (o->length_mm * c + o->width_mm * sn);
+    *hy_mm = 0.5 * (o->length_mm * sn + o->width_mm * c);
+}
+
 double scenario_obstacle_distance_mm(const scn_obstacle_t *o, double px, double py)
 {
     double dx = px - o->x_mm, dy = py - o->y_mm;

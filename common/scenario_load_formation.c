@@ -67,9 +67,11 @@ static int check_walls(yc_t *L, const yaml_node_t *sw, const scenario_t *s)
             return yc_fail(L, sw, "formation.switch", "the robots know at most %d walls of the road (obstacles "
                            "of kind wall): the scenario has more (switch.by: command_center takes any)",
                            SCN_SWITCH_MAX_WALLS);
-        if (fabs(o->x_mm) > 30000 || fabs(o->y_mm) > 30000 || o->length_mm > 30000 || o->width_mm > 30000)
-            return yc_fail(L, sw, "formation.switch", "obstacles[%d] (a wall at (%g, %g) mm) is beyond the "
-                           "robots' +-30000 mm", i, o->x_mm, o->y_mm);
+        double hx, hy;   /* the robots hold its ends in int16 mm */
+        scenario_obstacle_extent(o, &hx, &hy);
+        if (fabs(o->x_mm) + hx > 32767 || fabs(o->y_mm) + hy > 32767)
+            return yc_fail(L, sw, "formation.switch", "obstacles[%d] (a wall at (%g, %g) mm) reaches beyond the "
+                           "robots' +-32767 mm (int16)", i, o->x_mm, o->y_mm);
         if (fabs(sin(2.0 * o->theta_rad)) > 1e-6)
             return yc_fail(L, sw, "formation.switch", "obstacles[%d] (a wall at (%g, %g) mm) is not along x or y: "
                            "the robots know axis-aligned walls (switch.by: command_center takes any)",

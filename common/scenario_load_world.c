@@ -139,13 +139,7 @@ static int load_obstacles(yc_t *L, const yaml_node_t *root, scenario_t *s)
             return -1;
         const scn_obstacle_t *o = &w->obstacles[w->n_obstacles];
         double hx, hy;   /* its half extents along x and y */
-        if (o->kind == SCN_OBST_CYLINDER) {
-            hx = hy = o->radius_mm;
-        } else {
-            double c = fabs(cos(o->theta_rad)), sn = fabs(sin(o->theta_rad));
-            hx = 0.5 * (o->length_mm * c + o->width_mm * sn);
-            hy = 0.5 * (o->length_mm * sn + o->width_mm * c);
-        }
+        scenario_obstacle_extent(o, &hx, &hy);
         if (o->x_mm + hx <= s->x_min_mm || o->x_mm - hx >= s->x_max_mm ||
             o->y_mm + hy <= s->y_min_mm || o->y_mm - hy >= s->y_max_mm)
             return yc_fail(L, yaml_document_get_node(L->doc, list->data.sequence.items.start[i]), p,

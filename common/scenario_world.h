@@ -91,6 +91,9 @@ void scenario_footprint(const struct scenario *s, double *centre_back_mm, double
  * it and beside it (front corners, wheel boxes). */
 void scenario_turn_reach(const struct scenario *s, double *back_reach_mm, double *front_reach_mm);
 
+/* Obstacle o's half extents along x and y [mm] (a cylinder: its radius). */
+void scenario_obstacle_extent(const scn_obstacle_t *o, double *hx_mm, double *hy_mm);
+
 /* Distance [mm] from point (px, py) to obstacle o's shape (0 inside). */
 double scenario_obstacle_distance_mm(const scn_obstacle_t *o, double px, double py);
 

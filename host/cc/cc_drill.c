@@ -227,10 +227,8 @@ static int aligned(cc_t *c, int i, uint8_t h, double now_s)
  * the axle with the default chassis, 27.5 mm into that cell). */
 static gridplan_cell_t behind(const cc_t *c, int b)
 {
-    static const int8_t dc[4] = { 0, 1, 0, -1 }, dr[4] = { 1, 0, -1, 0 };   /* N E S W */
-    uint8_t back = (uint8_t)((heading_of(c->robots[b].cam_used.theta_rad) + 2) % 4);
-    return (gridplan_cell_t){ (int8_t)(c->robots[b].cam_used.col + dc[back]),
-                              (int8_t)(c->robots[b].cam_used.row + dr[back]) };
+    gridplan_cell_t at = { (int8_t)c->robots[b].cam_used.col, (int8_t)c->robots[b].cam_used.row };
+    return gridplan_next(at, (uint8_t)((heading_of(c->robots[b].cam_used.theta_rad) + 2) % 4));
 }
 
 /* Why cell x is held by a robot other than i (into why), or NULL: the
@@ -429,11 +427,11 @@ static void push(cc_t *c, int lo, int hi, int planned, int next_phase, double no
         ready &= aligned(c, d->d.robot_of_role[k], k == GRIDDRILL_B ? d->d.push_b : d->d.push_a, now_s);
     if (!ready)
         return;
-    static const int8_t dc[4] = { 0, 1, 0, -1 }, dr[4] = { 1, 0, -1, 0 };   /* N E S W */
     for (int k = lo; k <= hi; k++) {   /* team A's robots together */
         int i = d->d.robot_of_role[k];
         uint8_t h = k == GRIDDRILL_B ? d->d.push_b : d->d.push_a;
-        gridplan_cell_t next = { (int8_t)(c->robots[i].cam_used.col + dc[h]), (int8_t)(c->robots[i].cam_used.row + dr[h]) };
+        gridplan_cell_t at = { (int8_t)c->robots[i].cam_used.col, (int8_t)c->robots[i].cam_used.row };
+        gridplan_cell_t next = gridplan_next(at, h);
         send(c, i, 'F', now_s);
         claim(c, i, &next, 1);
         d->trims_now[i] = 0;

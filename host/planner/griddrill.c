@@ -122,21 +122,19 @@ int griddrill_plan(int cols, int rows, gridplan_cell_t ref, const gridplan_cell_
 int griddrill_turn_sweep(gridplan_cell_t at, uint8_t heading, int quarters, double back_reach_mm,
                          double front_reach_mm, double cell_mm, gridplan_cell_t out[GRIDDRILL_SWEEP_MAX])
 {
-    static const int8_t dc[4] = { 0, 1, 0, -1 }, dr[4] = { 1, 0, -1, 0 };   /* N E S W */
     int q = abs(quarters), step = quarters > 0 ? 1 : 3, n = 0;
     if (q < 1 || q > 2 || heading > GRID_W || !(cell_mm > 0) || front_reach_mm > 0.5 * cell_mm)
         return ERR_RANGE;
     int side = back_reach_mm > 0.5 * cell_mm, diag = back_reach_mm > cell_mm * M_SQRT1_2;
     uint8_t back = (uint8_t)((heading + 2) % 4);
     if (side)
-        out[n++] = (gridplan_cell_t){ (int8_t)(at.col + dc[back]), (int8_t)(at.row + dr[back]) };
+        out[n++] = gridplan_next(at, back);
     for (int k = 0; k < q; k++) {
         uint8_t next = (uint8_t)((back + step) % 4);
         if (diag)
-            out[n++] = (gridplan_cell_t){ (int8_t)(at.col + dc[back] + dc[next]),
-                                          (int8_t)(at.row + dr[back] + dr[next]) };
+            out[n++] = gridplan_next(gridplan_next(at, back), next);
         if (side)
-            out[n++] = (gridplan_cell_t){ (int8_t)(at.col + dc[next]), (int8_t)(at.row + dr[next]) };
+            out[n++] = gridplan_next(at, next);
         back = next;
     }
     return n;

@@ -339,6 +339,12 @@ int gridplan_multi_valid(const gridplan_multi_t *p)
     return 1;
 }
 
+gridplan_cell_t gridplan_next(gridplan_cell_t at, uint8_t heading)
+{
+    static const int8_t dc[4] = { 0, 1, 0, -1 }, dr[4] = { 1, 0, -1, 0 };   /* N E S W */
+    return (gridplan_cell_t){ (int8_t)(at.col + dc[heading % 4]), (int8_t)(at.row + dr[heading % 4]) };
+}
+
 int gridplan_heading(gridplan_cell_t a, gridplan_cell_t b)
 {
     int dc = b.col - a.col, dr = b.row - a.row;

@@ -108,4 +108,8 @@ int gridplan_commands(const gridplan_cell_t *path, int len, uint8_t heading, cha
 /* Heading of the move a -> b (4-connected), or -1. */
 int gridplan_heading(gridplan_cell_t a, gridplan_cell_t b);
 
+/* The cell next to at in heading (GRID_N row + 1, GRID_E col + 1, GRID_S
+ * row - 1, GRID_W col - 1; heading taken mod 4); it may lie off the grid. */
+gridplan_cell_t gridplan_next(gridplan_cell_t at, uint8_t heading);
+
 #endif

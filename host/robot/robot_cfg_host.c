@@ -174,8 +174,8 @@ void robot_cfg_formation_from_scenario(mode_formation_cfg_t *c, const scenario_t
     c->n_walls = 0;
     for (int i = 0; i < s->world.n_obstacles && c->n_walls < MODE_FORMATION_MAX_WALLS; i++) {
         const scn_obstacle_t *o = &s->world.obstacles[i];
-        double ac = fabs(cos(o->theta_rad)), as = fabs(sin(o->theta_rad));
-        double hx = 0.5 * (ac * o->length_mm + as * o->width_mm), hy = 0.5 * (as * o->length_mm + ac * o->width_mm);
+        double hx, hy;
+        scenario_obstacle_extent(o, &hx, &hy);
         if (o->kind == SCN_OBST_WALL)
             c->wall[c->n_walls++] = (mode_formation_wall_t){ (int16_t)lround(o->x_mm - hx), (int16_t)lround(o->x_mm + hx),
                                                              (int16_t)lround(o->y_mm - hy), (int16_t)lround(o->y_mm + hy) };

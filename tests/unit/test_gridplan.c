@@ -261,6 +261,23 @@ static void test_random_grids_properties(void **state)
     assert_true(d1_ok > 200);   /* the property was exercised on most grids */
 }
 
+/* gridplan_next: the four neighbours, and gridplan_heading's inverse */
+static void test_next_cell(void **state)
+{
+    (void)state;
+    gridplan_cell_t at = { 3, 3 };
+    static const int8_t want[4][2] = { { 3, 4 }, { 4, 3 }, { 3, 2 }, { 2, 3 } };   /* N E S W */
+    for (uint8_t h = 0; h < 4; h++) {
+        gridplan_cell_t n = gridplan_next(at, h);
+        assert_int_equal(n.col, want[h][0]);
+        assert_int_equal(n.row, want[h][1]);
+        assert_int_equal(gridplan_heading(at, n), h);
+        assert_int_equal(gridplan_next(at, (uint8_t)(h + 4)).col, n.col);   /* mod 4 */
+    }
+    /* off the grid is allowed: the caller checks */
+    assert_int_equal(gridplan_next((gridplan_cell_t){ 0, 0 }, GRID_W).col, -1);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -275,6 +292,7 @@ int main(void)
         cmocka_unit_test(test_multi_rejects_bad_input_and_validator_catches_conflicts),
         cmocka_unit_test(test_commands),
         cmocka_unit_test(test_random_grids_properties),
+        cmocka_unit_test(test_next_cell),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -112,6 +112,14 @@ static void test_bad_sections(void **state)
     assert_int_equal(load(HEAD ROBOTS "formation: {target: 1, followers: [2], start: line,\n"
                           "            switch: {column_within_mm: 40000}}\n"), -1);
     assert_non_null(strstr(after_path(), "formation.switch.column_within_mm"));
+    /* GIVEN a road wall whose end lies beyond the robots' int16 mm (centre
+     * 30000, 6000 long: its end at 33000) THEN refused, not wrapped */
+    assert_int_equal(load("name: t\nseed: 1\nduration_s: 10\narena: {x_mm: [0, 40000], y_mm: [0, 3000], walls: false}\n"
+                          "radio: {range_mm: 5000, loss_probability: 0.05, latency_ms: 20, period_ms: 100}\n"
+                          ROBOTS "obstacles:\n  - wall: {from_mm: [27000, 1800], to_mm: [33000, 1800], thickness_mm: 200}\n"
+                          "formation: {target: 1, followers: [2], start: line, switch: {column_within_mm: 300}}\n"), -1);
+    assert_string_equal(after_path(), ":12: formation.switch: obstacles[0] (a wall at (30000, 1800) mm) reaches "
+                                      "beyond the robots' +-32767 mm (int16)");
     /* GIVEN no radio THEN refused: the followers could not hear the target */
     assert_int_equal(load("name: t\nseed: 1\nduration_s: 10\narena: {x_mm: [0, 3000], y_mm: [0, 3000]}\n"
                           ROBOTS "formation: {target: 1, followers: [2], start: line}\n"), -1);

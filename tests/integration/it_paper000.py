@@ -44,7 +44,7 @@ def check_told(log, t_s, shape, by):
     for rid in exp_000.FOLLOWERS:
         if rid == decider:
             continue
-        relay = [m[0] for m in msgs if m[1] == rid and m[2] == exp_000.KIND_FORMATION and m[3] == kind
+        relay = [m[0] for m in msgs if m[1] == rid and m[2] == exp_000.lcm_types()[1].KIND_FORMATION and m[3] == kind
                  and m[5] == decider]
         states = [m[3] for m in msgs if m[1] == rid and m[2] == 1 and m[0] >= t_ms + 200]
         check(relay and t_ms <= relay[0] <= t_ms + 100 and states and all(f == kind for f in states[:50]),
@@ -126,7 +126,7 @@ def test_paper000_central():
     check(len(sw) == 1 and sw[0][1] == "column" and sw[0][2] == "cc" and 10.0 <= sw[0][0] <= 16.0
           and re.search(r"cc: t=[0-9.]+ s: formation column \(command 2\)", err),
           "line -> column between 10 and 16 s, decided by the command center (its stderr says so): %s" % sw)
-    told = [m for m in radio(log) if m[2] == exp_000.KIND_FORMATION]
+    told = [m for m in radio(log) if m[2] == exp_000.lcm_types()[1].KIND_FORMATION]
     check(not told, "no robot decides or relays a formation: %d KIND_FORMATION messages" % len(told))
 
 

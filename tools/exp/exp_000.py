@@ -116,8 +116,19 @@ def read_csv(path):
     return rows
 
 
-SHAPE_NAMES = {1: "line", 2: "column", 3: "wedge", 4: "diamond", 5: "custom"}
-KIND_FORMATION = 6   # radio_msg_t.KIND_FORMATION: a robot's formation decision (arg: its seq)
+def lcm_types():
+    """lcm-gen's Python module of lcmtypes/ (make build writes it): the messages' constants, defined once there."""
+    path = os.path.join(ROOT, "build", "lcmtypes", "python")
+    if path not in sys.path:
+        sys.path.insert(0, path)
+    from ftb import formation_cmd_t, radio_msg_t
+    return formation_cmd_t, radio_msg_t
+
+
+def shape_names():
+    """{formation kind: its name} from formation_cmd_t's constants (LINE = 1, ...)."""
+    f = lcm_types()[0]
+    return {getattr(f, n.upper()): n for n in ("line", "column", "wedge", "diamond", "custom")}
 
 
 def shape_slots(scenario, kind):
@@ -126,7 +137,7 @@ def shape_slots(scenario, kind):
     import json
     import types
     p = subprocess.run([os.path.join(ROOT, "build", "bin", "formation-cmd"), "--scenario", scenario, "--shape",
-                        SHAPE_NAMES[kind], "--print"], capture_output=True, text=True, timeout=30)
+                        shape_names()[kind], "--print"], capture_output=True, text=True, timeout=30)
     if p.returncode != 0:
         sys.exit("exp_000: formation-cmd --print failed (%d): %s" % (p.returncode, p.stderr.strip()))
     return types.SimpleNamespace(**json.loads(p.stdout))
@@ -140,7 +151,8 @@ def decisions(log, scenario=SCENARIO, followers=FOLLOWERS):
     import types
     sys.path[:0] = [os.path.join(ROOT, "tools", d) for d in ("launch", "log", "bench")]
     import lcmlog
-    out, seen, shapes = [], set(), {}
+    out, seen, shapes, names = [], set(), {}, shape_names()
+    kind_formation = lcm_types()[1].KIND_FORMATION   # a robot's formation decision (arg: its seq)
     chans = {"FORMATION_CMD"} | {"RADIO_R%02d" % i for i in followers}
     for ch, _, m in lcmlog.messages(log, chans):
         if ch == "FORMATION_CMD":
@@ -149,7 +161,7 @@ def decisions(log, scenario=SCENARIO, followers=FOLLOWERS):
                 out.append(types.SimpleNamespace(utime=m.utime, seq=m.seq, formation=m.formation, by=0,
                                                  robot_id=list(m.robot_id), forward_mm=list(m.forward_mm),
                                                  left_mm=list(m.left_mm)))
-        elif m.kind == KIND_FORMATION and m.peer_id == 0 and m.formation in SHAPE_NAMES:
+        elif m.kind == kind_formation and m.peer_id == 0 and m.formation in names:
             if m.formation not in shapes:
                 shapes[m.formation] = shape_slots(scenario, m.formation)
             sh = shapes[m.formation]
@@ -162,7 +174,8 @@ def decisions(log, scenario=SCENARIO, followers=FOLLOWERS):
 def switches(log, scenario=SCENARIO):
     """[(t_s, shape, by)] of a run's switches: every decision after the start (by: "R<n>" the robot that decided,
     "cc" the command center or a user's formation-cmd)."""
-    return [(d.utime * 1e-6, SHAPE_NAMES.get(d.formation, "?"), "R%d" % d.by if d.by else "cc")
+    names = shape_names()
+    return [(d.utime * 1e-6, names.get(d.formation, "?"), "R%d" % d.by if d.by else "cc")
             for d in decisions(log, scenario)[1:]]
 
 

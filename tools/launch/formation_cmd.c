@@ -30,6 +30,7 @@
 #include "bus_auth.h"
 #include "bus.h"
 #include "bus_filter.h"
+#include "cli_table.h"
 #include "formation.h"
 #include "formation_plan.h"
 #include "ftb_formation_cmd_t.h"
@@ -107,37 +108,36 @@ int main(int argc, char **argv)
     static scenario_t scn;
     static const char *const shapes[] = { "line", "column", "wedge", "diamond", NULL };
     const char *path = NULL, *shape = NULL, *url = getenv("LCM_DEFAULT_URL");
-    const char *run_dir = NULL;
+    const char *run_dir = NULL, *listen = NULL;
     static char run_url[512];
-    long seq = -1;
+    int seq = -1, print_only = 0;
     double listen_s = 2.0;
-    int print_only = 0;
-    for (int i = 1; i < argc; i++) {
-        int more = i + 1 < argc;
-        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
-            fputs(USAGE, stdout);
-            return 0;
-        } else if (!strcmp(argv[i], "--scenario") && more) path = argv[++i];
-        else if (!strcmp(argv[i], "--shape") && more) shape = argv[++i];
-        else if (!strcmp(argv[i], "--lcm") && more) url = argv[++i];
-        else if (!strcmp(argv[i], "--run") && more) run_dir = argv[++i];
-        else if (!strcmp(argv[i], "--seq") && more) seq = strtol(argv[++i], NULL, 10);
-        else if (!strcmp(argv[i], "--listen") && more) listen_s = atof(argv[++i]);
-        else if (!strcmp(argv[i], "--print")) print_only = 1;
-        else {
-            fprintf(stderr, "formation-cmd: unknown or incomplete argument '%s'\n%s", argv[i], USAGE);
-            return 2;
-        }
-    }
+    const cli_opt_t opts[] = {
+        {.name = "--scenario", .str = &path},
+        {.name = "--shape", .str = &shape},
+        {.name = "--lcm", .str = &url},
+        {.name = "--run", .str = &run_dir},
+        {.name = "--seq", .num = &seq, .lo = 0, .hi = 32767},
+        {.name = "--listen", .str = &listen},
+        {.name = "--print", .flag = &print_only},
+        {0},
+    };
+    int rc = cli_options(argc, argv, "formation-cmd", USAGE, opts);
+    if (rc >= 0)
+        return rc;
     int kind = 0;
     for (int k = 0; shape && shapes[k]; k++)
         if (!strcmp(shape, shapes[k]))
             kind = FORMATION_LINE + k;
-    if (!path || !kind || seq < -1 || seq > 32767 || !(listen_s >= 0 && listen_s <= 60)) {
-        fprintf(stderr, "formation-cmd: need --scenario FILE and --shape line|column|wedge|diamond; "
-                        "--seq in 0..32767, --listen in 0..60 s\n");
-        return 2;
-    }
+    char *end = NULL;
+    if (listen)
+        listen_s = strtod(listen, &end);
+    if (!path)
+        return cli_refuse("formation-cmd", USAGE, "--scenario FILE is missing");
+    if (!kind)
+        return cli_refuse("formation-cmd", USAGE, "--shape: line, column, wedge or diamond");
+    if (listen && (end == listen || *end || !(listen_s >= 0 && listen_s <= 60)))
+        return cli_refuse("formation-cmd", USAGE, "--listen: seconds in 0..60");
     char err[512];
     formation_plan_t plan;
     if (scenario_load(&scn, path, err, sizeof err) != 0) {

@@ -173,9 +173,9 @@ def test_lf_wedge():
 
 def test_lf_table_theta():
     """Table 1's theta_e, re-derived so one definition serves every row: on a collateral row (S001-T6,
-    1000 mm at 135 deg, in-process) the paper's theta_L - theta_F is geometric (over 15 deg for a follower that
-    keeps its slot) while the re-derived one (the reference point's direction of motion less the front point's)
-    stays within 5 deg; the follower keeps l within 30 mm."""
+    1000 mm at 135 deg, in-process), before its role switch, the paper's theta_L - theta_F is geometric (over
+    15 deg for a follower that keeps its slot) while the re-derived one (the reference point's direction of
+    motion less the front point's) stays within 5 deg; the follower keeps l within 30 mm."""
     path = scenario("paper001_t6")
     rc, out, err, run_dir, s = run(path, "--in-process")
     check(rc == 0 and s is not None, "paper001_t6 in-process exits 0 (%d) %s" % (rc, err.strip()[-300:]))
@@ -184,12 +184,63 @@ def test_lf_table_theta():
     log = os.path.join(run_dir, "bus.lcmlog")
     h = lf_log.scenario_h_mm(path)
     check(h == 114.0, "T6's h_mm is 114 (the robot's geometry): %s" % h)
-    dl, dphi, the_lf, n = lf_log.follow_errors(log, 1, 2, 1000, 135, h, 30.0)
-    the, m = lf_log.track_heading_error(log, 1, 2, 1000, 135, h, 30.0)
-    check(n > 8000 and dl < 30 and dphi < 2.0, "T6 over 30-120 s (%d ticks): mean |dl| %.1f mm < 30, |dphi| %.2f"
-          " deg < 2" % (n, dl, dphi))
-    check(the_lf > 15.0, "theta_L - theta_F on the 2.3 m circle at 135 deg is geometric: %.1f deg > 15" % the_lf)
-    check(m > 400 and the < 5.0, "re-derived theta_e (%d samples of 0.2 s): %.2f deg < 5" % (m, the))
+    b = lf_log.table_errors(log, 1, 2, 1000, 135, h, 30.0)["before"]
+    check(b["n"] > 3000 and b["dl"] < 30 and b["dphi"] < 2.0, "T6 over 30 s to the grant (%d ticks): mean |dl| %.1f"
+          " mm < 30, |dphi| %.2f deg < 2" % (b["n"], b["dl"], b["dphi"]))
+    check(b["thlf"] > 15.0, "theta_L - theta_F on the 2.3 m circle at 135 deg is geometric: %.1f deg > 15" % b["thlf"])
+    check(b["n_theta"] > 150 and b["theta"] < 5.0, "re-derived theta_e (%d samples of 0.2 s): %.2f deg < 5"
+          % (b["n_theta"], b["theta"]))
+
+
+TABLE_REQUEST_S = (70.0, 76.0)   # T1's box is at the follower's reference at 75 s; seen ~800 mm before
+
+
+def test_lf_table_switch():
+    """Table 1 under the paper's conditions ("before and after switching of roles"), row T1 (900 mm, 270 deg,
+    in-process): its box sits where exp_001.table_box() puts it (a moved copy is refused, exit 2); R2 asks for
+    the lead once, at 70-76 s, R1 grants within 50 ms, R2 hands it back within 10 s; the errors over 30 s to the
+    grant and from it to 120 s (R1 following at eq 4's 90 deg while switched) within stated bounds; no contact."""
+    import exp_001
+    path = scenario("paper001_t1")
+    exp_001.check_box(path, 900, 270)
+    moved = os.path.join(RUNS, "lf_table_switch_moved.yaml")
+    os.makedirs(RUNS, exist_ok=True)
+    with open(moved, "w") as f:
+        f.write(open(path).read().replace("box: {x_mm: -3007,", "box: {x_mm: -2907,"))
+    try:
+        exp_001.check_box(moved, 900, 270)
+        code = 0
+    except SystemExit as e:
+        code = e.code
+    check(code == 2, "a box 100 mm off the rule's place is refused: exit %s" % code)
+    rc, out, err, run_dir, s = run(path, "--in-process")
+    check(rc == 0 and s is not None, "paper001_t1 in-process exits 0 (%d) %s" % (rc, err.strip()[-300:]))
+    if not s:
+        return
+    log = os.path.join(run_dir, "bus.lcmlog")
+    sw = lf_log.switches(log)
+    req = [t for t, k, f, p in sw if k == lf_log.REQUEST and f == 2 and p == 1]
+    grant = [t for t, k, f, p in sw if k == lf_log.GRANT and f == 1 and p == 2]
+    rel = [t for t, k, f, p in sw if k == lf_log.RELEASE and f == 2 and p == 1]
+    check(len(sw) == 3 and len(req) == 1 and TABLE_REQUEST_S[0] <= req[0] <= TABLE_REQUEST_S[1],
+          "R2 asked once, at %s s (in %s s); %d switch messages in all" % ([round(t, 2) for t in req],
+                                                                          TABLE_REQUEST_S, len(sw)))
+    check(len(grant) == 1 and req and 0 < grant[0] - req[0] <= 0.05,
+          "R1 granted at %s s, within 50 ms of the request" % [round(t, 2) for t in grant])
+    check(len(rel) == 1 and grant and 2.0 < rel[0] - grant[0] < 10.0,
+          "R2 released at %s s, 2-10 s after the grant (T_clear 2 s)" % [round(t, 2) for t in rel])
+    e = lf_log.table_errors(log, 1, 2, 900, 270, lf_log.scenario_h_mm(path), 30.0)
+    b, a = e["before"], e["after"]
+    check(b["n"] > 4000 and b["dl"] < 10 and b["dphi"] < 1.0 and b["theta"] < 1.0,
+          "before the grant (%d ticks): |dl| %.1f mm < 10, |dphi| %.2f deg < 1, theta_e %.2f deg < 1"
+          % (b["n"], b["dl"], b["dphi"], b["theta"]))
+    check(a["n"] > 4000 and a["dl"] < 25 and a["dphi"] < 3.0 and a["theta"] < 8.0,
+          "after the grant (%d ticks): |dl| %.1f mm < 25, |dphi| %.2f deg < 3, theta_e %.2f deg < 8"
+          % (a["n"], a["dl"], a["dphi"], a["theta"]))
+    check(a["dl"] > b["dl"], "the switch costs separation: |dl| after %.1f mm > before %.1f mm" % (a["dl"], b["dl"]))
+    v = s["validator"]
+    c = (v["robot_robot_contacts"], v["robot_obstacle_contacts"], v["robot_wall_contacts"])
+    check(c == (0, 0, 0), "no contact (robot-robot, robot-obstacle, robot-wall: %s)" % (c,))
 
 
 def test_lf_kinematic():
@@ -234,7 +285,7 @@ def test_lf_kinematic():
           % (p.returncode, p.stderr.strip()[-200:]))
 
 
-TESTS = [test_lf_table_theta, test_lf_role_switch, test_lf_e1, test_lf_two_requests, test_lf_centralized, test_lf_wedge,
+TESTS = [test_lf_table_theta, test_lf_table_switch, test_lf_role_switch, test_lf_e1, test_lf_two_requests, test_lf_centralized, test_lf_wedge,
          test_lf_kinematic]
 
 if __name__ == "__main__":

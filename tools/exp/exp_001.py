@@ -8,14 +8,19 @@ the paper's (Kuppan Chetty, Singaperumal & Nagarajan).
 By default in the lockstep ODE arena (in-process, tools/launch/run.py
 --in-process), each robot running its own firmware in the leader-follower
 mode (P3-DX model): Table 1 from the scenarios scenarios/paper001_t1..t7.yaml
-(the leader's state heard on the arena's radio medium at 5 Hz with 5 % loss,
-1 % wheel slip per tick, h = 114 mm by the robot's geometry), measured from
-the truth in each run's log (SIM_TICK, read with tools/log/lcmlog.py) over
-30-120 s, one line per row beside the paper's, the mean over all seven rows
-(theta_e re-derived so one definition serves every row: lf_log.
-track_heading_error; the paper's theta_L - theta_F printed beside it), rows
-T5-T7 again with h = 50 mm (the value once fitted on T1-T4, so those rows are
-left out), the truth hashes and T1 again (same seed, same hash); then the
+under the conditions the paper's table states: role switching on, the errors
+"before and after switching of roles" (one box per row, placed by a rule:
+table_box(), checked against each file; the leader's state heard on the
+arena's radio medium at 5 Hz with 5 % loss, 1 % wheel slip per tick, h =
+114 mm by the robot's geometry), measured from the truth in each run's log
+(SIM_TICK, read with tools/log/lcmlog.py) over 30-120 s before and after the
+grant (lf_log.table_errors), one line per row beside the paper's, the mean
+over all seven rows (theta_e re-derived so one definition serves every row;
+the paper's theta_L - theta_F printed beside it), each row's switch times and
+its errors split at the grant, the seven rows again without the box and the
+switch (the table's runs until issue 24: a labelled variant), rows T5-T7
+again with h = 50 mm (the value once fitted on T1-T4, so those rows are left
+out), the truth hashes and T1 again (same seed, same hash); then the
 role switch S001-E2 (scenarios/paper001_e2.yaml: request, grant, release
 times beside the paper's, the settling of the separation after each switch,
 tools/log/lf_log.py) and the same with noise over 5 seeds (--quick: 2).
@@ -27,7 +32,8 @@ docs/img too with DOCS_IMG=1).
 (tools/launch/run.py --kinematic: ideal unicycles, the same firmware, radio
 medium, slip and loss), in one process, and adds Table 1's mean line without
 our state prediction (predict: false) and in the centralized mode (mode:
-centralized: the leader computes the follower's command and sends it).
+centralized: the leader computes the follower's command and sends it; no box
+and no switch there, as the loader does not combine it with role switching).
 
 Exit 1 if a bar (docs/paper001_004.md) is missed (each miss is printed), 0
 otherwise.
@@ -73,6 +79,46 @@ def arena_stats(log, ld, phid, h_mm, t0_s=30.0):
     return dl, dphi, the
 
 
+# Table 1's obstacle, by a rule (ours, not fitted; the paper says only that its switches are for an obstacle
+# "in the follower path"): one box of the paper's smaller size beside the path the follower's reference point
+# runs on the leader's ideal circle (SafeWander's 160 mm/s, 4 deg/s from (0, 0) heading 0: the scenarios' start),
+# at the place it reaches at TABLE_BOX_T_S (the middle of the 30-120 s statistics window), on the side away
+# from the leader, its near edge on the follower's body edge (the P3-DX's 381 mm width): in the follower's
+# sonars' reach (800 mm ahead), outside the leader's lane in every row (the follower's path comes as close as
+# 180 mm to the leader's at phi^d 157 deg).
+TABLE_BOX_MM = (200, 180)        # [paper]: the smaller of experiment 2's two boxes; long side along the path
+TABLE_BOX_T_S = 75.0             # ours: the middle of the 30-120 s window
+P3DX_WIDTH_MM = 381.0            # scenarios/models/p3dx.yaml chassis_width_mm
+WANDER_MM_S, WANDER_DEG_S = 160.0, 4.0   # [paper]
+
+
+def table_box(ld, phid_deg):
+    """(x_mm, y_mm, theta_deg) of Table 1's box for a row (l^d, phi^d) by the rule above."""
+    import math
+    w = math.radians(WANDER_DEG_S)
+    R = WANDER_MM_S / w
+    th = w * TABLE_BOX_T_S
+    lx, ly = R * math.sin(th), R - R * math.cos(th)       # the leader's ideal circle about (0, R)
+    rx, ry = lx + ld * math.cos(math.radians(phid_deg) + th), ly + ld * math.sin(math.radians(phid_deg) + th)
+    rr = math.hypot(rx, ry - R)                           # the follower's path: a circle of radius rr about the ICC
+    away = 1.0 if rr > R else -1.0                        # outward if the follower is outside the leader's circle
+    off = away * (P3DX_WIDTH_MM / 2 + TABLE_BOX_MM[1] / 2)
+    return rx + off * rx / rr, ry + off * (ry - R) / rr, math.degrees(th) % 180.0
+
+
+def check_box(path, ld, phid):
+    """The scenario's box is where table_box() puts it (within 1 mm and 1 deg), else exit 2 naming the file."""
+    import re
+    m = re.search(r"box: \{x_mm: (-?[0-9.]+), y_mm: (-?[0-9.]+), size_mm: \[(\d+), (\d+)\], theta_deg: (-?[0-9.]+)",
+                  open(path).read())
+    want = table_box(ld, phid)
+    if not m or abs(float(m.group(1)) - want[0]) > 1 or abs(float(m.group(2)) - want[1]) > 1 or \
+            (int(m.group(3)), int(m.group(4))) != TABLE_BOX_MM or abs(float(m.group(5)) - want[2]) > 1:
+        print("exp_001: %s: its box is not where the rule puts it: (%.0f, %.0f) mm, %.0f deg, %d x %d mm"
+              % (path, want[0], want[1], want[2], TABLE_BOX_MM[0], TABLE_BOX_MM[1]), file=sys.stderr)
+        sys.exit(2)
+
+
 def scenario_path(name):
     return os.path.join(ROOT, "scenarios", name + ".yaml")
 
@@ -94,9 +140,21 @@ def variant(out, name, **subs):
     return dst
 
 
+def no_switch(out, name, tag="nosw", extra=()):
+    """scenarios/<name>.yaml without its box and its role switching (the table's runs before issue 24)."""
+    import re
+    txt = open(scenario_path(name)).read()
+    box = re.search(r"obstacles:\n  - box: .*\n", txt)
+    if not box:
+        sys.exit("exp_001: %s has no box to take out" % scenario_path(name))
+    return variant(out, name, tag=tag, replace=[(box.group(0), ""), ("  role_switching: true\n", "")] + list(extra))
+
+
 def arena_rows(out, scenarios, paper_rows=PAPER):
-    """Table 1 rows run in the arena (in-process): [(paper row, (%l, %phi, %theta), (|dl|, |dphi|, theta_e),
-    hash, run, theta_L - theta_F)], theta_e re-derived (lf_log.track_heading_error), %theta = 100 theta_e / 360."""
+    """Table 1 rows run in the arena (in-process): [dict(p: paper row, pct: (%l, %phi, %theta), raw: (|dl|, |dphi|,
+    theta_e), hash, run, thlf: theta_L - theta_F, err: lf_log.table_errors, sw: (requests, grants, releases),
+    contacts)] over 30-120 s, before and after the switch; theta_e re-derived; %l = 100 |dl| / l^d,
+    %phi = 100 |dphi| / phi^d (the row's, as the paper's columns), %theta = 100 theta_e / 360."""
     import lf_log
     from runlib import measured_run
     rows = []
@@ -104,84 +162,162 @@ def arena_rows(out, scenarios, paper_rows=PAPER):
         run_dir, summary = measured_run(path, runs_dir=out)
         log = os.path.join(run_dir, "bus.lcmlog")
         h = lf_log.scenario_h_mm(path)
-        dl, dphi, the_lf = arena_stats(log, p[2], p[3], h)
-        the, _ = lf_log.track_heading_error(log, 1, 2, p[2], p[3], h, 30.0)
-        rows.append((p, (pct(dl, p[2]), pct(dphi, p[3]), pct(the, 360.0)), (dl, dphi, the),
-                     summary.get("truth_hash"), run_dir, the_lf))
+        e = lf_log.table_errors(log, 1, 2, p[2], p[3], h, 30.0)
+        if e["all"]["n"] == 0:
+            sys.exit("exp_001: %s: no SIM_TICK with robots 1 and 2 after 30 s" % log)
+        a = e["all"]
+        v = summary["validator"]
+        rows.append({"p": p, "pct": (pct(a["dl"], p[2]), pct(a["dphi"], p[3]), pct(a["theta"], 360.0)),
+                     "raw": (a["dl"], a["dphi"], a["theta"]), "hash": summary.get("truth_hash"), "run": run_dir,
+                     "thlf": a["thlf"], "err": e, "sw": switch_times(log),
+                     "contacts": v["robot_robot_contacts"] + v["robot_obstacle_contacts"] + v["robot_wall_contacts"]})
     return rows
 
 
-def means(rows):
+def means(rows, key="pct"):
     """Table 1 means over every row given (the paper's mean line is over all seven)."""
     n = len(rows)
-    return tuple(sum(r[1][i] for r in rows) / n for i in range(3))
+    return tuple(sum(r[key][i] for r in rows) / n for i in range(3))
+
+
+def phase_pct(r, phase):
+    e, p = r["err"][phase], r["p"]
+    return pct(e["dl"], p[2]), pct(e["dphi"], p[3]), pct(e["theta"], 360.0)
 
 
 TABLE_CONDITIONS = ("leader R1: SafeWander 160 mm/s, 4 deg/s (ICC 2.3 m) [paper]; follower R2: eq 3, k1 = k2 = 0.5515 "
-                    "[paper], front point h = 114 mm (ours, by the robot's geometry, not fitted: the body's front edge, a quarter of the P3-DX's 455 mm ahead of its axle); the leader's "
-                    "state on the radio at 5 Hz [paper], 5 % lost, brought up to now by its age (ours); own odometry "
-                    "with 1 % wheel slip per tick (ours); P3-DX on ODE; 120 s, statistics over 30-120 s of the truth "
-                    "(ours); no obstacles and no role switch (ours: the paper's table is 'before and after switching "
-                    "of roles' and does not say what triggered its switches)")
+                    "[paper], front point h = 114 mm (ours, by the robot's geometry, not fitted: the body's front edge, "
+                    "a quarter of the P3-DX's 455 mm ahead of its axle); role switching on, errors before and after "
+                    "the switch [paper: 'mean value before and after switching of roles']; the switch caused by one "
+                    "200 x 180 mm box [paper's size] placed by a rule (ours, not fitted: beside the follower's ideal "
+                    "path at the place it reaches at 75 s, on the side away from the leader, its near edge on the "
+                    "follower's body edge); T_clear 2 s (ours); the leader's state on the radio at 5 Hz [paper], 5 % "
+                    "lost, brought up to now by its age (ours); own odometry with 1 % wheel slip per tick (ours); "
+                    "P3-DX on ODE; 120 s, statistics over 30-120 s of the truth (ours: the paper gives no durations)")
 THETA_NOTE = ("theta_e re-derived (ours): the angle between the direction the reference point moves (eq 1) and the "
               "direction the follower's front point moves, so one definition serves every row; the paper's own "
               "theta_r = theta_L makes theta_L - theta_F geometric on a circle (20-30 deg for phi^d 135/157/202 in any "
               "rigid formation, against the paper's 1-2 deg), printed as 'thL-thF'; %theta = 100 theta_e / 360 "
-              "(assumed: the paper does not give its formula)")
+              "(assumed: the paper does not give its formula); after the grant the follower is R1, at eq 4's "
+              "phi^d + 180 deg; %phi divides by the row's phi^d either way (ours)")
+
+
+def judge(m, label):
+    """Missed bars of a seven-row mean line: each % below the paper's mean."""
+    return ["Table 1 mean %%%s %.2f >= paper %.2f (%s)" % (name, ours, paper, label)
+            for name, ours, paper in zip(("l", "phi", "theta"), m, PAPER_MEAN) if not ours < paper]
 
 
 def arena_table(out, res):
     """Table 1 in the ODE arena beside the paper's, the seven-row mean line; the missed bars."""
     print("paper 001, Table 1 (S001-T1..T7) in the %s (in-process), scenarios/paper001_t<row>.yaml, seed = row."
           % ENGINE)
-    print("conditions: " + TABLE_CONDITIONS.replace("P3-DX on ODE", "P3-DX on the " + ENGINE.replace(" arena", "")))
+    print("conditions: " + (TABLE_CONDITIONS if ENGINE == "ODE arena" else
+                            TABLE_CONDITIONS.replace("P3-DX on ODE", "P3-DX on the " + ENGINE)))
     print("* " + THETA_NOTE + "\n")
-    rows = arena_rows(out, [scenario_path("paper001_%s" % p[0].lower()) for p in PAPER])
-    t = res.table("Table 1: formation errors (S001-T1..T7)", TABLE_CONDITIONS)
+    paths = [scenario_path("paper001_%s" % p[0].lower()) for p in PAPER]
+    for p, path in zip(PAPER, paths):
+        check_box(path, p[2], p[3])
+    rows = arena_rows(out, paths)
+    t = res.table("Table 1: formation errors before and after the role switch (S001-T1..T7)", TABLE_CONDITIONS)
+    print("  mean over 30-120 s, before the grant and after it (the paper's 'before and after switching of roles'):")
     print("  row  l^d phi^d |  |dl| mm    | |dphi| deg  | theta_e deg |     %l      |    %phi     |   %theta    | thL-thF")
     print("                 | ours paper  | ours paper  | ours paper  | ours paper  | ours paper  | ours paper  | ours")
-    for p, a, raw, _, _, the_lf in rows:
+    for r in rows:
+        p, a, raw = r["p"], r["pct"], r["raw"]
         print("  %-4s %4d %4d  | %5.1f %4.0f  | %5.2f %4.2f  | %5.2f %4.1f  | %5.2f %4.2f  | %5.2f %4.2f  | %5.2f %4.2f  | %5.1f"
               % (p[0], p[2], p[3], raw[0], p[5], raw[1], p[6], raw[2], p[4], a[0], p[7], a[1], p[8], a[2], p[9],
-                 the_lf))
-        cond = "l^d %d mm, phi^d %d deg (%s)" % (p[2], p[3], p[1])
-        for name, i, j, unit in (("|dl| mm", 0, 5, ""), ("|dphi| deg", 1, 6, "")):
-            t.row("%s %s" % (p[0], name), p[j], round(raw[i], 2), cond, "", results.at_most(raw[i], p[j]))
+                 r["thlf"]))
+        cond = "l^d %d mm, phi^d %d deg (%s); one role switch" % (p[2], p[3], p[1])
+        for name, i, j in (("|dl| mm", 0, 5), ("|dphi| deg", 1, 6)):
+            t.row("%s %s" % (p[0], name), p[j], round(raw[i], 2), cond, "box placed by a rule (ours)",
+                  results.at_most(raw[i], p[j]))
         t.row("%s theta_e deg" % p[0], p[4], round(raw[2], 2), cond, "theta_e re-derived (ours)",
               results.at_most(raw[2], p[4]))
-        t.row("%s theta_L - theta_F deg" % p[0], None, round(the_lf, 2), cond,
+        for name, i, j in (("%l", 0, 7), ("%phi", 1, 8), ("%theta", 2, 9)):
+            t.row("%s %s" % (p[0], name), p[j], round(a[i], 2), cond,
+                  "%theta = 100 theta_e / 360 (assumed)" if i == 2 else "", results.at_most(a[i], p[j]))
+        t.row("%s theta_L - theta_F deg" % p[0], None, round(r["thlf"], 2), cond,
               "the paper's own definition (theta_r = theta_L); geometric on a circle", "not judged")
     m = means(rows)
     print("mean over T1-T7: l %.2f %% (paper %.2f %%)  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%;"
-          " theta_e re-derived, ours)" % (m[0], PAPER_MEAN[0], m[1], PAPER_MEAN[1], m[2], PAPER_MEAN[2]))
+          " theta_e re-derived, ours)  [%s]" % (m[0], PAPER_MEAN[0], m[1], PAPER_MEAN[1], m[2], PAPER_MEAN[2],
+                                               verdicts(m)))
     for name, i in (("%l", 0), ("%phi", 1), ("%theta", 2)):
-        t.row("mean %s over T1-T7" % name, PAPER_MEAN[i], round(m[i], 2), "all seven rows, as the paper's mean line",
-              "theta_e re-derived (ours); %theta = 100 theta_e / 360 (assumed)" if i == 2 else "",
-              results.at_most(m[i], PAPER_MEAN[i]))
-    missed = ["Table 1 mean %%%s %.2f >= paper %.2f" % (name, ours, paper)
-              for name, ours, paper in zip(("l", "phi", "theta"), m, PAPER_MEAN) if not ours < paper]
+        t.row("mean %s over T1-T7" % name, PAPER_MEAN[i], round(m[i], 2),
+              "all seven rows, as the paper's mean line; before and after the switch",
+              "theta_e re-derived (ours); %theta = 100 theta_e / 360 (assumed); box by a rule (ours)" if i == 2
+              else "box by a rule (ours)", results.at_most(m[i], PAPER_MEAN[i]))
+    missed = judge(m, "before and after the switch")
+    print("  the switch in each row (R2 asks, R1 grants, R2 releases; t in s) and the same errors split at the grant:")
+    print("  row  request grant release contacts | before: |dl| mm |dphi| deg theta_e deg | after: |dl| mm |dphi| deg"
+          " theta_e deg")
+    for r in rows:
+        req, grant, rel = r["sw"]
+        b, a = r["err"]["before"], r["err"]["after"]
+        print("  %-4s %7s %5s %7s %8d | %15.1f %10.2f %11.2f | %14.1f %10.2f %11.2f"
+              % (r["p"][0], fmt(req), fmt(grant), fmt(rel), r["contacts"], b["dl"], b["dphi"], b["theta"],
+                 a["dl"], a["dphi"], a["theta"]))
+        t.row("%s switch: request / grant / release s" % r["p"][0], "a switch ('before and after')",
+              "%s / %s / %s" % (fmt(req), fmt(grant), fmt(rel)), "the box by the rule (ours)", "T_clear 2 s (ours)",
+              "met" if len(grant) == 1 and len(rel) == 1 else "missed")
+        t.row("%s contacts" % r["p"][0], 0, r["contacts"], "", "", "met" if r["contacts"] == 0 else "missed")
+        if len(grant) != 1 or len(rel) != 1 or len(req) != 1:
+            missed.append("Table 1 %s: %d requests, %d grants, %d releases (one switch expected)"
+                          % (r["p"][0], len(req), len(grant), len(rel)))
+        if r["contacts"]:
+            missed.append("Table 1 %s: %d contacts" % (r["p"][0], r["contacts"]))
+    for phase in ("before", "after"):
+        mp = tuple(sum(phase_pct(r, phase)[i] for r in rows) / len(rows) for i in range(3))
+        print("      %s the grant only: l %.2f %%  phi %.2f %%  theta %.2f %% (paper's mean over both: %.2f, %.2f,"
+              " %.2f %%; not judged)" % (phase, mp[0], mp[1], mp[2], *PAPER_MEAN))
+        for name, i in (("%l", 0), ("%phi", 1), ("%theta", 2)):
+            t.row("mean %s over T1-T7, %s the grant only" % (name, phase), PAPER_MEAN[i], round(mp[i], 2),
+                  "%s the switch" % phase, "one side of the paper's 'before and after' (ours)", "not judged")
+    # the table's runs before issue 24: no box, no role switch (a labelled variant)
+    nosw = arena_rows(out, [no_switch(out, "paper001_%s" % p[0].lower()) for p in PAPER])
+    mn = means(nosw)
+    print("      no box, no role switch (ours; the table's runs until issue 24, T1's truth hash %s): l %.2f %%  phi"
+          " %.2f %%  theta %.2f %% (paper %.2f, %.2f, %.2f %%) [%s; not the paper's conditions]"
+          % (nosw[0]["hash"], mn[0], mn[1], mn[2], *PAPER_MEAN, verdicts(mn)))
+    for name, i in (("%l", 0), ("%phi", 1), ("%theta", 2)):
+        t.row("mean %s over T1-T7, no box, no switch" % name, PAPER_MEAN[i], round(mn[i], 2),
+              "no obstacle, no role switch", "not the paper's conditions (ours)",
+              results.at_most(mn[i], PAPER_MEAN[i]) + " (not the paper's conditions)")
     # h = 50 mm was once fitted to the paper's theta_e of rows T1-T4: those rows are left out of this line
     h50 = arena_rows(out, [variant(out, "paper001_%s" % p[0].lower(), tag="h50", replace=[
         ("h_mm: 114", "h_mm: 50")]) for p in PAPER[4:]], PAPER[4:])
     m50 = means(h50)
     pm = tuple(sum(p[k] for p in PAPER[4:]) / 3.0 for k in (7, 8, 9))
-    print("      h = 50 mm instead (fitted on T1-T4, so only T5-T7 here): l %.2f %% (paper %.2f %%)  phi %.2f %%"
-          " (paper %.2f %%)  theta %.2f %% (paper %.2f %%)" % (m50[0], pm[0], m50[1], pm[1], m50[2], pm[2]))
+    print("      h = 50 mm instead (fitted on T1-T4, so only T5-T7 here; with the switch): l %.2f %% (paper %.2f %%)"
+          "  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%); %s"
+          % (m50[0], pm[0], m50[1], pm[1], m50[2], pm[2], run_notes(h50)))
     for name, i in (("%l", 0), ("%phi", 1), ("%theta", 2)):
         t.row("mean %s over T5-T7, h = 50 mm" % name, round(pm[i], 2), round(m50[i], 2),
               "as above but h = 50 mm", "h fitted on T1-T4 (those rows left out)", results.at_most(m50[i], pm[i]))
-    print("truth hashes: " + "  ".join("%s %s" % (r[0][0], r[3]) for r in rows))
+    print("truth hashes: " + "  ".join("%s %s" % (r["p"][0], r["hash"]) for r in rows))
     for r in rows:
-        res.hash("paper001_%s" % r[0][0].lower(), r[3])
+        res.hash("paper001_%s" % r["p"][0].lower(), r["hash"])
     from runlib import measured_run
     _, again = measured_run(scenario_path("paper001_t1"), runs_dir=out)
-    same = again.get("truth_hash") == rows[0][3]
+    same = again.get("truth_hash") == rows[0]["hash"]
     print("T1 again: truth hash %s (%s)" % (again.get("truth_hash"), "the same" if same else "DIFFERENT"))
     t.row("T1 run twice: truth hash", None, again.get("truth_hash"), "same seed", "",
           "same hash" if same else "DIFFERENT hash")
     if not same:
-        missed.append("T1 twice: truth hashes %s and %s" % (rows[0][3], again.get("truth_hash")))
+        missed.append("T1 twice: truth hashes %s and %s" % (rows[0]["hash"], again.get("truth_hash")))
     return missed
+
+
+def run_notes(rows):
+    """'k of n rows with one switch, c contacts': what a variant's runs did."""
+    one = sum(1 for r in rows if len(r["sw"][0]) == 1 and len(r["sw"][1]) == 1 and len(r["sw"][2]) == 1)
+    return "%d of %d rows with one switch, %d contacts" % (one, len(rows), sum(r["contacts"] for r in rows))
+
+
+def verdicts(m):
+    return ", ".join("%s %s" % (name, "held" if ours < paper else "MISSED")
+                     for name, ours, paper in zip(("l", "phi", "theta"), m, PAPER_MEAN))
 
 
 def switch_times(log):
@@ -349,15 +485,18 @@ def arena_e1(out, res):
 
 
 def kinematic_modes(out, res):
-    """--kinematic only: Table 1's mean line without our state prediction and in the centralized mode
-    (on the kinematic engine they cost seconds); nothing judged: the paper has neither."""
+    """--kinematic only: Table 1's mean line without our state prediction (with the switch) and in the
+    centralized mode (which the loader does not combine with role switching: no box, no switch there);
+    on the kinematic engine they cost seconds; nothing judged: the paper has neither."""
     t = res.table("Table 1, other modes (S001-T1..T7, kinematic engine)", "as Table 1; predict: false (the law "
-                  "on the state as heard), or mode: centralized (the leader computes the follower's command from "
-                  "its heard state and sends it: two radio hops)")
-    for tag, label, edit in (("plain", "without state prediction (predict: false)", ("  predict: true\n", "  predict: false\n")),
-                             ("cen", "centralized (mode: centralized), with prediction",
-                              ("  predict: true\n", "  predict: true\n  mode: centralized\n"))):
-        rows = arena_rows(out, [variant(out, "paper001_%s" % p[0].lower(), tag=tag, replace=[edit]) for p in PAPER])
+                  "on the state as heard, with the switch), or mode: centralized (the leader computes the follower's "
+                  "command from its heard state and sends it: two radio hops; no box, no switch)")
+    for tag, label, make in (
+            ("plain", "without state prediction (predict: false), with the switch",
+             lambda name: variant(out, name, tag="plain", replace=[("  predict: true\n", "  predict: false\n")])),
+            ("cen", "centralized (mode: centralized), with prediction, no box, no switch (ours)",
+             lambda name: no_switch(out, name, "cen", [("  predict: true\n", "  predict: true\n  mode: centralized\n")]))):
+        rows = arena_rows(out, [make("paper001_%s" % p[0].lower()) for p in PAPER])
         m = means(rows)
         print("      %s: l %.2f %% (paper %.2f %%)  phi %.2f %% (paper %.2f %%)  theta %.2f %% (paper %.2f %%)"
               % (label, m[0], PAPER_MEAN[0], m[1], PAPER_MEAN[1], m[2], PAPER_MEAN[2]))

@@ -13,6 +13,9 @@ and tests/integration/it_lf.py.
     follow_errors(log, ...) -> mean |dl|, |dphi|, theta_e while one robot follows the other
     track_heading_error(log, ...) -> mean |theta_e| re-derived for every row: the direction of
                             the reference point's motion (eq 1) less that of the follower's front point
+    table_errors(log, ...) -> Table 1's errors of a two-robot run with a role switch, before the
+                            first grant and after it (whichever robot follows, at eq 4's bearing
+                            while the roles are switched), and over both
     scenario_h_mm(path)  -> the leader_follower section's h_mm (the followers' front point)
 
 Kinds are radio_msg_t.KIND_* (lcmtypes/radio_msg_t.lcm). Separation: the
@@ -136,6 +139,58 @@ def track_heading_error(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s
         n += 1
         s += abs(math.degrees(math.remainder(math.atan2(dr[1], dr[0]) - math.atan2(df[1], df[0]), 2 * math.pi)))
     return (s / n if n else float("nan")), n
+
+
+def table_errors(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s=30.0, window_s=0.2):
+    """Paper 001's Table 1 errors, "mean value before and after switching of roles", of a two-robot run:
+    {"before": ..., "after": ..., "all": ...}, each a dict of mean |l - l^d| [mm] ("dl"), |phi - phi^d| [deg]
+    ("dphi"), the re-derived theta_e [deg] ("theta", as track_heading_error), |theta_L - theta_F| [deg]
+    ("thlf") and the tick samples ("n", "n_theta"), over t >= t0_s. "before": until the first LEAD_GRANT
+    (leader_id leads, follower_id follows at phi^d); "after": from it on: while the roles are switched the
+    lender follows the borrower at phi^d + pi (eq 4, l^d unchanged), after the release as before. The
+    follower's true front point (h_mm ahead of its axle) from the leader's true axle centre, whichever
+    robot follows."""
+    events = [(t, k, f, p) for t, k, f, p in switches(log) if k in (GRANT, RELEASE)]
+    phid = math.radians(phid_deg)
+    acc = {k: [0, 0.0, 0.0, 0.0, 0, 0.0] for k in ("before", "after")}   # n, dl, dphi, thlf, n_theta, theta
+    pair, bearing, phase, prev = (leader_id, follower_id), phid, "before", None
+    for t, tr in truth(log):
+        while events and t >= events[0][0]:
+            _, kind, frm, peer = events.pop(0)
+            pair = (peer, frm)   # a grant: the granter follows the grantee; a release: the releaser follows
+            bearing = phid if pair == (leader_id, follower_id) else math.fmod(phid + math.pi, 2 * math.pi)
+            phase, prev = "after", None
+        L, F = tr.get(pair[0]), tr.get(pair[1])
+        if L is None or F is None:
+            continue
+        front = (F.x_mm + h_mm * math.cos(F.theta_rad), F.y_mm + h_mm * math.sin(F.theta_rad))
+        ref = (L.x_mm + ld_mm * math.cos(bearing + L.theta_rad), L.y_mm + ld_mm * math.sin(bearing + L.theta_rad))
+        a = acc[phase]
+        if t >= t0_s:
+            fx, fy = front[0] - L.x_mm, front[1] - L.y_mm
+            a[0] += 1
+            a[1] += abs(math.hypot(fx, fy) - ld_mm)
+            a[2] += abs(math.degrees(math.remainder(math.atan2(fy, fx) - L.theta_rad - bearing, 2 * math.pi)))
+            a[3] += abs(math.degrees(math.remainder(L.theta_rad - F.theta_rad, 2 * math.pi)))
+        if prev is None:
+            prev = (t, ref, front)
+            continue
+        if t - prev[0] < window_s:
+            continue
+        _, r0, f0 = prev
+        prev = (t, ref, front)
+        dr, df = (ref[0] - r0[0], ref[1] - r0[1]), (front[0] - f0[0], front[1] - f0[1])
+        if t < t0_s or math.hypot(*dr) < 1e-3 or math.hypot(*df) < 1e-3:
+            continue
+        a[4] += 1
+        a[5] += abs(math.degrees(math.remainder(math.atan2(dr[1], dr[0]) - math.atan2(df[1], df[0]), 2 * math.pi)))
+
+    def mean(a):
+        nan = float("nan")
+        return {"n": a[0], "dl": a[1] / a[0] if a[0] else nan, "dphi": a[2] / a[0] if a[0] else nan,
+                "thlf": a[3] / a[0] if a[0] else nan, "n_theta": a[4], "theta": a[5] / a[4] if a[4] else nan}
+    both = [x + y for x, y in zip(acc["before"], acc["after"])]
+    return {"before": mean(acc["before"]), "after": mean(acc["after"]), "all": mean(both)}
 
 
 def separation_error(leader, follower, ld_mm, h_mm):

@@ -415,7 +415,7 @@ flash-check: ## make flash end to end for every board: avrdude's arduino program
 	    $(MAKE) --no-print-directory flash BOARD=$$b PROGRAMMER=arduino PORT={pty} BAUD=115200; done
 
 # ---- real robots on the bus: build/bin/serial-bridge (host/bridge) ----
-BRIDGE_OBJ := $(call OBJ,host/bridge/main.c host/bridge/serial_line.c host/bridge/radio_channel.c) $(BUILD)/obj/avrsim/avr_frame.o
+BRIDGE_OBJ := $(call OBJ,host/bridge/main.c host/bridge/serial_line.c) $(BUILD)/obj/avrsim/avr_frame.o
 $(call OBJ,host/bridge/main.c): HOST_CFLAGS += -Ifirmware/port/avr -Ihost/bridge -DAVR_FRAME_MAX_PAYLOAD=255
 $(BIN)/serial-bridge: $(BRIDGE_OBJ) $(HOST_LIBS)
 HOST_BINS += $(BIN)/serial-bridge
@@ -427,7 +427,7 @@ RELAY_CORE := firmware/relay/relay.c proto/frame_check.c
 MQTT_CFLAGS := -Ifirmware/relay -Ihost/bridge -DAVR_FRAME_MAX_PAYLOAD=255
 $(call OBJ,host/bridge/mqtt_bridge.c host/relay/main.c $(RELAY_CORE)): HOST_CFLAGS += $(MQTT_CFLAGS)
 $(BIN)/mqtt-bridge: HOST_LDLIBS += -lmosquitto
-$(BIN)/mqtt-bridge: $(call OBJ,host/bridge/mqtt_bridge.c host/bridge/mqtt_link.c host/bridge/radio_channel.c proto/frame_check.c) \
+$(BIN)/mqtt-bridge: $(call OBJ,host/bridge/mqtt_bridge.c host/bridge/mqtt_link.c proto/frame_check.c) \
                     $(BUILD)/obj/avrsim/avr_frame.o $(HOST_LIBS)
 $(BIN)/relay: HOST_LDLIBS += -lmosquitto
 $(BIN)/relay: $(call OBJ,host/relay/main.c host/bridge/mqtt_link.c host/bridge/serial_line.c $(RELAY_CORE)) \

@@ -40,6 +40,7 @@
 #include "msg_sim_tick_lcm.h"
 #include "msg_task_lcm.h"
 #include "participant.h"
+#include "radio_channel.h"
 
 /* Messages one robot's channel holds between two steps: every peer's
  * broadcast of one tick fits (SCN_MAX_ROBOTS). RAM: RX_SLOTS * RX_BYTES
@@ -339,10 +340,7 @@ int hal_host_setup(tx_t *tx, const char *name, const int ids[], int n, int tick_
             H.hosted_by_id[ids[k]] = (int16_t)k;
         channel_robot(r->name, sizeof r->name, "", ids[k]);
         for (int ch = 0; ch < HAL_CH_COUNT; ch++) {
-            if (ROWS[ch].dir == RADIO_FROM_CC_ALL)   /* one channel for all: each robot subscribes */
-                snprintf(r->ch[ch], sizeof r->ch[ch], "%s", ROWS[ch].prefix);
-            else
-                channel_robot(r->ch[ch], sizeof r->ch[ch], ROWS[ch].prefix, ids[k]);
+            radio_channel_name(r->ch[ch], sizeof r->ch[ch], (hal_channel_t)ch, ids[k]);   /* FORMATION_CMD: one for all */
             if (from_cc(ch) && tx_subscribe(tx, r->ch[ch], on_message, r, SUB_QUEUE))
                 return -1;
         }

@@ -9,6 +9,18 @@
 
 #include "msg_sim_ack_lcm.h"   /* generated (proto/msggen.py) */
 #include "lockstep.h"
+#include "medium.h"
+#include "msg_sim_tick.h"
+#include "msg_sim_radio_rx.h"
+#include "scenario.h"
+
+/* The lockstep messages' [max] counts (lcmtypes/sim_*.lcm, checked by the
+ * generated code) are the arena's own limits: a change of one is a build
+ * error here until the other follows. */
+typedef char lockstep_limits_agree[MSG_SIM_TICK_N_ROBOTS_MAX == SCN_MAX_ROBOTS &&
+                                   MSG_SIM_ACK_N_ROBOTS_MAX == SCN_MAX_ROBOTS &&
+                                   MSG_SIM_RADIO_RX_N_MASK_MAX == (SCN_MAX_ROBOTS + 15) / 16 &&
+                                   MSG_SIM_TICK_N_RADIO_MAX == MEDIUM_MAX_PER_TICK ? 1 : -1];
 
 static part_t *add_part(acks_t *a, const char *name, int robot_index, double period_ms)
 {

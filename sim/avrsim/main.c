@@ -66,6 +66,7 @@
 #include "bus_filter.h"
 #include "channel.h"
 #include "cli.h"
+#include "radio_channel.h"
 #include "ftb_radio_msg_t.h"
 #include "ftb_sim_ack_t.h"
 #include "ftb_sim_tick_t.h"
@@ -477,10 +478,7 @@ int main(int argc, char **argv)
      * one channel for all robots, is frame channel HAL_CH_FORMATION; an
      * image without formation mode drops those frames) */
 #define X_CH(name, prefix, type, dir, len, per_step, handler)                                           \
-    if ((dir) == RADIO_FROM_CC_ALL)                                                                      \
-        snprintf(R.ch[HAL_CH_##name], sizeof R.ch[0], "%s", prefix);                                     \
-    else                                                                                                 \
-        channel_robot(R.ch[HAL_CH_##name], sizeof R.ch[0], prefix, R.id);                                \
+    radio_channel_name(R.ch[HAL_CH_##name], sizeof R.ch[0], HAL_CH_##name, R.id);                        \
     if (((dir) == RADIO_FROM_CC || (dir) == RADIO_FROM_CC_ALL) && R.pty < 0)                             \
         lcm_subscription_set_queue_capacity(                                                             \
             bus_subscribe(R.lcm, R.ch[HAL_CH_##name], on_cc_message, (void *)(intptr_t)HAL_CH_##name),   \

@@ -1,6 +1,6 @@
 /* radio_channel: the LCM channel of a radio_table.h row for robot nn, and
- * back, for the sides that carry a robot's frames to and from the bus (the
- * serial bridge, the MQTT bridge). The spelling is common/channel.h's:
+ * back, for every side that carries a robot's messages to and from the bus
+ * (the host HAL, avrsim, the serial bridge, the MQTT bridge). The spelling is common/channel.h's:
  * <prefix>Rnn (TASK_R07), or the prefix alone for a row of every robot
  * (RADIO_FROM_CC_ALL: FORMATION_CMD).
  */

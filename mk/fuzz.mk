@@ -19,7 +19,7 @@ $(FUZZ_DIR)/fuzz_scenario: tests/fuzz/fuzz_scenario.c tests/fuzz/driver.c $(FUZZ
 $(FUZZ_DIR)/fuzz_radio: tests/fuzz/fuzz_radio.c tests/fuzz/driver.c $(SHELL_SRC) $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lm -o $@
-$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/participant.c common/bus.c common/bus_filter.c common/transport.c common/bus_auth.c $(FUZZ_CORE) $(LCM_STAMP)
+$(FUZZ_DIR)/fuzz_sim_tick: tests/fuzz/fuzz_sim_tick.c tests/fuzz/driver.c host/robot/hal_host.c common/participant.c common/radio_channel.c common/bus.c common/bus_filter.c common/transport.c common/bus_auth.c $(FUZZ_CORE) $(LCM_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(FUZZ_CFLAGS) -Ihost/robot $(filter %.c,$^) $(FUZZ_LCM_C) -w -llcm -lsodium -lm -o $@
 $(FUZZ_DIR)/fuzz_avr_frame: tests/fuzz/fuzz_avr_frame.c tests/fuzz/driver.c proto/avr_frame.c $(LCM_STAMP)

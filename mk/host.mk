@@ -37,6 +37,12 @@ UNIT_BINS := $(patsubst tests/unit/%.c,$(BUILD)/test/%,$(UNIT_SRC))
 # tests of the ports link the port's objects too (with their own fake HAL)
 $(BUILD)/test/test_robot_loop: $(call OBJ,$(SHELL_SRC))
 $(BUILD)/test/test_hal_host: $(call OBJ,host/robot/hal_host.c)
+# test_robot_profile compares robot-profile's header with the host robot's configuration
+$(BUILD)/gen/test_profile_r02.h: $(BIN)/robot-profile scenarios/paper000_track.yaml
+	@mkdir -p $(dir $@)
+	$(BIN)/robot-profile scenarios/paper000_track.yaml --id 2 --header $@ >/dev/null
+$(call OBJ,tests/unit/test_robot_profile.c): $(BUILD)/gen/test_profile_r02.h
+$(BUILD)/test/test_robot_profile: $(call OBJ,host/robot/robot_cfg_host.c)
 $(BUILD)/test/%: $(BUILD)/obj/tests/unit/%.o $(HOST_LIBS)
 	@mkdir -p $(dir $@)
 	$(CC) $(filter %.o,$^) $(HOST_LIBS) $(HOST_LDLIBS) -lcmocka -o $@

@@ -72,7 +72,7 @@ static int write_modes(FILE *f, const scenario_t *s, int id)
         fconst(k[i], sizeof k[i], v[i]);
     fprintf(f, "/* robot %d's formation mode (%s: formation, robot_model, its walls), for\n"
                " * modes/mode_formation.h */\n"
-               "#if MODE_FORMATION_MAX_WALLS < %u\n"
+               "#if defined(MODE_FORMATION_MAX_WALLS) && MODE_FORMATION_MAX_WALLS < %u   /* else the default, 4 */\n"
                "#error \"the scenario's road has %u walls, beyond this build's MODE_FORMATION_MAX_WALLS\"\n"
                "#endif\n"
                "#define ROBOT_P_FORMATION_CFG { .laws = { \\\n"

@@ -12,11 +12,15 @@ void neigh_init(neigh_t *n)
 /* index of id's entry, or n->count if none */
 static uint8_t neigh_find(const neigh_t *n, uint8_t id)
 {
+#if NEIGH_INDEX
+    return n->at[id] ? (uint8_t)(n->at[id] - 1u) : n->count;
+#else
     uint8_t i;
     for (i = 0; i < n->count; i++)
         if (n->e[i].msg.from_id == id)
             break;
     return i;
+#endif
 }
 
 int neigh_update(neigh_t *n, const neigh_msg_t *m, uint32_t now_ms)
@@ -38,7 +42,13 @@ int neigh_update(neigh_t *n, const neigh_msg_t *m, uint32_t now_ms)
             if ((uint32_t)(now_ms - n->e[i].heard_ms) > (uint32_t)(now_ms - n->e[oldest].heard_ms))
                 oldest = i;
         i = oldest;
+#if NEIGH_INDEX
+        n->at[n->e[i].msg.from_id] = 0;   /* the evicted peer is no longer found */
+#endif
     }
+#if NEIGH_INDEX
+    n->at[m->from_id] = (uint8_t)(i + 1u);
+#endif
     n->e[i].msg = *m;
     n->e[i].heard_ms = now_ms;
     return ERR_OK;

@@ -9,6 +9,10 @@
  * or an older one (seq not after the stored one, 16-bit wrap) is ignored.
  * A new peer takes a free entry or, when the table is full, the entry heard
  * longest ago. neigh_get() gives the entry and its age. World frame.
+ *
+ * Entries stay in the order they were taken (e[0 .. count-1]; an evicted
+ * entry's place goes to the newcomer): the modes that walk the table see the
+ * same order with or without the index below.
  */
 #ifndef NEIGH_H
 #define NEIGH_H
@@ -40,6 +44,18 @@
 
 #define NEIGH_ID_MAX 255    /* robot ids are 1..255 (SCN_MAX_ROBOT_ID): every uint8 but 0 */
 
+/* An id -> entry index (NEIGH_ID_MAX + 1 bytes): neigh_get() and
+ * neigh_update() find a peer in one read instead of a walk of the table.
+ * Paper 002's 50-robot runs take 2450 deliveries and 2450 look-ups a tick
+ * (docs/scale.md). Worth its 256 B of RAM only for a large table: on by
+ * default above 8 entries (the host's 64), off on the AVR (2, 5) and the
+ * ESP8266 (8), where the walk is as short as the index is dear. Either way
+ * the same answers (tests/unit/test_neigh.c runs both). */
+#ifndef NEIGH_INDEX
+#define NEIGH_INDEX (NEIGH_MAX > 8)
+#endif
+typedef char neigh_max_fits_the_index[NEIGH_MAX >= 1 && NEIGH_MAX <= 254 ? 1 : -1];
+
 typedef struct {
     uint8_t from_id;       /* sender robot nn, 1..NEIGH_ID_MAX */
     int8_t  kind;          /* NEIGH_KIND_* */
@@ -63,6 +79,9 @@ typedef struct {
 typedef struct {
     uint8_t count;                  /* entries in use: e[0 .. count-1] */
     neigh_entry_t e[NEIGH_MAX];
+#if NEIGH_INDEX
+    uint8_t at[NEIGH_ID_MAX + 1];   /* id -> 1 + its index in e[], 0 = none; only neigh.c writes it */
+#endif
 } neigh_t;
 
 void neigh_init(neigh_t *n);

@@ -1,7 +1,9 @@
 /* test_neigh: CMocka unit tests of firmware/core/neigh: the neighbour table
  * (last message heard from each peer, its age), newer-only updates with
  * 16-bit sequence wrap, the oldest entry making room when full, bad ids
- * and kinds refused. */
+ * and kinds refused; the id index (NEIGH_INDEX) against a walk of the
+ * entries for every id 1..255. Built as it is (libcore: NEIGH_MAX 64, the
+ * index) and by test_neigh_walk.c (NEIGH_MAX 5, no index, neigh.c built in). */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -10,6 +12,38 @@
 
 #include "err.h"
 #include "neigh.h"
+
+/* What neigh_get() must say, by a walk of e[0 .. count-1]: the index of id's entry or -1 */
+static int walk(const neigh_t *n, uint8_t id)
+{
+    for (int i = 0; i < n->count; i++)
+        if (n->e[i].msg.from_id == id)
+            return i;
+    return -1;
+}
+
+/* Every id 0..255: neigh_get() finds exactly the entries the walk finds, with their message;
+ * returns how many ids were found */
+static int check_all_ids(const neigh_t *n, uint32_t now_ms)
+{
+    int found = 0;
+    for (int id = 0; id <= NEIGH_ID_MAX; id++) {
+        neigh_msg_t got;
+        uint32_t age_ms;
+        int i = walk(n, (uint8_t)id);
+        int rc = neigh_get(n, (uint8_t)id, now_ms, &got, &age_ms);
+        if (i < 0) {
+            assert_int_equal(rc, ERR_RANGE);
+            continue;
+        }
+        assert_int_equal(rc, ERR_OK);
+        assert_int_equal(got.from_id, id);
+        assert_int_equal(got.x_mm, n->e[i].msg.x_mm);
+        assert_int_equal(age_ms, now_ms - n->e[i].heard_ms);
+        found++;
+    }
+    return found;
+}
 
 static neigh_msg_t msg(uint8_t from, int16_t seq, int16_t x_mm)
 {
@@ -126,6 +160,57 @@ static void test_bad_ids_and_kinds_refused(void **state)
     assert_int_equal(n.count, 2);
 }
 
+static void test_every_id_inserted_evicted_and_found(void **state)
+{
+    neigh_t n;
+    neigh_msg_t m;
+    (void)state;
+    neigh_init(&n);
+    /* GIVEN an empty table THEN no id 0..255 is found */
+    assert_int_equal(check_all_ids(&n, 0), 0);
+    /* WHEN ids 1..255 are heard in turn, id i at 10 i ms THEN after each the table holds
+     * min(i, NEIGH_MAX) entries, found by id exactly as by a walk, and the last min(i, NEIGH_MAX) ids
+     * heard are the ones held (the oldest makes room) */
+    for (int id = 1; id <= NEIGH_ID_MAX; id++) {
+        m = msg((uint8_t)id, 0, (int16_t)(3 * id));
+        assert_int_equal(neigh_update(&n, &m, 10u * (uint32_t)id), ERR_OK);
+        int held = id < NEIGH_MAX ? id : NEIGH_MAX;
+        assert_int_equal(n.count, held);
+        assert_int_equal(check_all_ids(&n, 10u * (uint32_t)id), held);
+        assert_int_equal(neigh_get(&n, (uint8_t)(id - held + 1), 0, NULL, NULL), ERR_OK);
+        if (id > held)
+            assert_int_equal(neigh_get(&n, (uint8_t)(id - held), 0, NULL, NULL), ERR_RANGE);
+    }
+    /* AND a repeat of a held id changes nothing, an evicted one heard again comes back */
+    m = msg(NEIGH_ID_MAX, 0, 1);
+    assert_int_equal(neigh_update(&n, &m, 5000), 1);
+    m = msg(1, 7, 11);
+    assert_int_equal(neigh_update(&n, &m, 5000), ERR_OK);
+    assert_int_equal(n.count, NEIGH_MAX);
+    assert_int_equal(check_all_ids(&n, 5000), NEIGH_MAX);
+    assert_int_equal(neigh_get(&n, 1, 5000, &m, NULL), ERR_OK);
+    assert_int_equal(m.x_mm, 11);
+}
+
+static void test_entries_keep_their_order(void **state)
+{
+    neigh_t n;
+    neigh_msg_t m;
+    (void)state;
+    neigh_init(&n);
+    /* GIVEN ids 200, 3, 77 heard in that order and 3 again THEN e[] is 200, 3, 77 (taken order) */
+    const uint8_t ids[3] = { 200, 3, 77 };
+    for (int k = 0; k < 3; k++) {
+        m = msg(ids[k], 0, (int16_t)k);
+        assert_int_equal(neigh_update(&n, &m, (uint32_t)k), ERR_OK);
+    }
+    m = msg(3, 1, 9);
+    assert_int_equal(neigh_update(&n, &m, 10), ERR_OK);
+    for (int k = 0; k < 3 && k < NEIGH_MAX; k++)
+        assert_int_equal(n.e[k].msg.from_id, ids[k]);
+    assert_int_equal(check_all_ids(&n, 10), 3 < NEIGH_MAX ? 3 : NEIGH_MAX);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -134,6 +219,8 @@ int main(void)
         cmocka_unit_test(test_full_table_drops_the_oldest),
         cmocka_unit_test(test_bad_ids_and_kinds_refused),
         cmocka_unit_test(test_ids_up_to_255_taken),
+        cmocka_unit_test(test_every_id_inserted_evicted_and_found),
+        cmocka_unit_test(test_entries_keep_their_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

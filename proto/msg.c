@@ -1,6 +1,8 @@
 /* msg: see msg.h. */
 #include "msg.h"
 
+#include <string.h>
+
 #ifndef __AVR__
 #define PROTO_RD(p) (*(p))
 #else
@@ -37,7 +39,40 @@ void proto_reverse(uint8_t *p, const uint8_t *desc, uint8_t n)
 }
 #else
 /* One walk for both directions: each primitive is read whole, then
- * written byte-reversed, at C's alignment in the struct. */
+ * written byte-reversed, at C's alignment in the struct. Each size is one
+ * load, one byte swap and one store (memcpy: any alignment on either side;
+ * the compilers make it one move): a 50-robot run decodes 2450 peer
+ * broadcasts a tick (docs/scale.md). */
+__attribute__((always_inline)) static inline void proto_swap1(uint8_t *to, const uint8_t *from, uint8_t size)
+{
+    switch (size) {
+    case 1:
+        *to = *from;
+        break;
+    case 2: {
+        uint16_t v;
+        memcpy(&v, from, 2);
+        v = __builtin_bswap16(v);
+        memcpy(to, &v, 2);
+        break;
+    }
+    case 4: {
+        uint32_t v;
+        memcpy(&v, from, 4);
+        v = __builtin_bswap32(v);
+        memcpy(to, &v, 4);
+        break;
+    }
+    default: {   /* 8: a descriptor's sizes are 1, 2, 4, 8 (two bits) */
+        uint64_t v;
+        memcpy(&v, from, 8);
+        v = __builtin_bswap64(v);
+        memcpy(to, &v, 8);
+        break;
+    }
+    }
+}
+
 static uint8_t *proto_swap(uint8_t *wire, uint8_t *mem, const uint8_t *desc, uint8_t n, uint8_t to_wire)
 {
     unsigned off = 0;
@@ -47,16 +82,18 @@ static uint8_t *proto_swap(uint8_t *wire, uint8_t *mem, const uint8_t *desc, uin
         uint8_t a = size < PROTO_MAX_ALIGN ? size : (uint8_t)PROTO_MAX_ALIGN;
         desc++;
         off = (off + a - 1u) & ~(unsigned)(a - 1u);
-        while (cnt-- > 0) {
-            uint8_t t[8], i;
-            uint8_t *from = to_wire ? mem + off : wire, *to = to_wire ? wire : mem + off;
-            for (i = 0; i < size; i++)
-                t[i] = from[i];
-            for (i = 0; i < size; i++)
-                to[i] = t[size - 1u - i];
-            wire += size;
-            off += size;
-        }
+        if (to_wire)
+            while (cnt-- > 0) {
+                proto_swap1(wire, mem + off, size);
+                wire += size;
+                off += size;
+            }
+        else
+            while (cnt-- > 0) {
+                proto_swap1(mem + off, wire, size);
+                wire += size;
+                off += size;
+            }
     }
     return wire;
 }

@@ -114,18 +114,31 @@ part_t *acks_part(acks_t *a, const char *name)
     return NULL;
 }
 
-/* Does the process acking as `proc` host robot index idx? */
-static int owns(const acks_t *a, const char *proc, int idx)
+/* The robots a process named `proc` hosts by its name (no FTB_ACK_OWNERS):
+ * Rnn the robot nn, Raa-Rbb the robots aa..bb; *lo > *hi: none. Read once
+ * per ack, not once per robot in it. */
+static void name_range(const char *proc, int *lo, int *hi)
+{
+    int used = 0;
+    char c;
+    if (sscanf(proc, "R%3d%n%c", lo, &used, &c) == 1 && proc[used] == '\0') {
+        *hi = *lo;
+        return;
+    }
+    used = 0;
+    if (sscanf(proc, "R%3d-R%3d%n", lo, hi, &used) == 2 && used > 0 && proc[used] == '\0')
+        return;
+    *lo = 1;
+    *hi = 0;
+}
+
+/* Does the process acking as `proc` (robots lo..hi by its name) host robot index idx? */
+static int owns(const acks_t *a, const char *proc, int lo, int hi, int idx)
 {
     if (a->n_owners)
         return strcmp(a->owner[idx], proc) == 0;
-    int id = a->scn->robots[idx].id, lo, hi, used = 0;
-    char c;
-    if (sscanf(proc, "R%3d%n%c", &lo, &used, &c) == 1 && proc[used] == '\0')
-        return id == lo;
-    if (sscanf(proc, "R%3d-R%3d%n", &lo, &hi, &used) == 2 && proc[used] == '\0')
-        return lo <= id && id <= hi;
-    return 0;
+    int id = a->scn->robots[idx].id;
+    return lo <= id && id <= hi;
 }
 
 void acks_take(acks_t *a, const char *channel, const void *data, int len, int32_t tick)
@@ -161,15 +174,19 @@ void acks_take(acks_t *a, const char *channel, const void *data, int len, int32_
                 named->flags = m.flags;
             }
         }
+        int lo = 1, hi = 0;
+        if (!a->n_owners && m.n_robots > 0)
+            name_range(proc, &lo, &hi);
         for (int k = 0; k < m.n_robots; k++) {
             int idx = scenario_robot_index(a->scn, m.robot_ids[k]);
             const ftb_motor_cmd_t *c = &m.motors[k];
             if (named && named->robot_index < 0)
                 break;
-            snprintf(detail, sizeof detail, "robot %d", m.robot_ids[k]);
             if (idx < 0) {
+                snprintf(detail, sizeof detail, "robot %d", m.robot_ids[k]);
                 rejects_add(a->rejects, channel, "robot not in the scenario", detail);
-            } else if (!owns(a, proc, idx)) {
+            } else if (!owns(a, proc, lo, hi, idx)) {
+                snprintf(detail, sizeof detail, "robot %d", m.robot_ids[k]);
                 rejects_add(a->rejects, channel, "robot hosted by another process", detail);
             } else if (c->duty_left_permille < -1000 || c->duty_left_permille > 1000 ||
                        c->duty_right_permille < -1000 || c->duty_right_permille > 1000) {

@@ -430,6 +430,8 @@ void kin_displace(kin_world_t *k, int i, double dx_mm, double dy_mm, double dthe
 uint16_t kin_ticks_per_rev(const kin_world_t *k, int i) { return k->r[i].ticks_per_rev; }
 int kin_robots_touched(const kin_world_t *k, int i, int j)
 {
+    if (k->n_touched == 0)
+        return 0;   /* most ticks: no pair touches (the validator asks for every pair) */
     uint64_t key = i < j ? (uint64_t)i << 32 | (uint32_t)j : (uint64_t)j << 32 | (uint32_t)i;
     return bsearch(&key, k->touched, (size_t)k->n_touched, sizeof key, cmp_u64) != NULL;
 }

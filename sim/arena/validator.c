@@ -13,6 +13,15 @@ static void robot_name(const val_t *v, int i, char *out, size_t n)
     channel_robot(out, n, "", v->scn->robots[i].id);
 }
 
+/* Robot i's name in me[8], made the first time it is asked for (me[0] == 0
+ * before): an snprintf only when an event is noted, not per robot and tick */
+static const char *name_once(const val_t *v, int i, char me[8])
+{
+    if (!me[0])
+        robot_name(v, i, me, 8);
+    return me;
+}
+
 static void note(val_event_t *e, double t_s, const char *a, const char *b)
 {
     if (e->have)
@@ -113,7 +122,7 @@ void val_after_tick(val_t *v, const phys_world_t *w, double t_s, double tick_s, 
     const int n = s->n_robots;
     for (int i = 0; i < n; i++) {
         char me[8], other[32];
-        robot_name(v, i, me, sizeof me);
+        me[0] = '\0';   /* its name only when an event is noted: no snprintf per robot and tick */
         phys_touch_t t;
         phys_get_touch(w, i, &t);
         if (t.wall != -1 && v->prev_touch[i].wall == -1) {
@@ -122,14 +131,14 @@ void val_after_tick(val_t *v, const phys_world_t *w, double t_s, double tick_s, 
                 snprintf(other, sizeof other, "wall");
             else
                 snprintf(other, sizeof other, "wall obstacles[%d]", t.wall);
-            note(&v->first_wall, t_s, me, other);
-            note(&v->first_contact, t_s, me, other);
+            note(&v->first_wall, t_s, name_once(v, i, me), other);
+            note(&v->first_contact, t_s, name_once(v, i, me), other);
         }
         if (t.obstacle != -1 && v->prev_touch[i].obstacle == -1) {
             v->robot_obstacle++;
             snprintf(other, sizeof other, "obstacles[%d]", t.obstacle);
-            note(&v->first_obstacle, t_s, me, other);
-            note(&v->first_contact, t_s, me, other);
+            note(&v->first_obstacle, t_s, name_once(v, i, me), other);
+            note(&v->first_contact, t_s, name_once(v, i, me), other);
         }
         v->prev_touch[i] = t;
         for (int j = i + 1; j < n; j++) {
@@ -137,8 +146,8 @@ void val_after_tick(val_t *v, const phys_world_t *w, double t_s, double tick_s, 
             if (now && !v->prev_rr[i][j]) {
                 v->robot_robot++;
                 robot_name(v, j, other, sizeof other);
-                note(&v->first_rr, t_s, me, other);
-                note(&v->first_contact, t_s, me, other);
+                note(&v->first_rr, t_s, name_once(v, i, me), other);
+                note(&v->first_contact, t_s, name_once(v, i, me), other);
             }
             v->prev_rr[i][j] = now;
         }
@@ -148,7 +157,7 @@ void val_after_tick(val_t *v, const phys_world_t *w, double t_s, double tick_s, 
                             p.y_mm > s->y_max_mm;
         if (out && !v->prev_out[i]) {
             v->out_of_arena++;
-            note(&v->first_out, t_s, me, "arena border");
+            note(&v->first_out, t_s, name_once(v, i, me), "arena border");
         }
         v->prev_out[i] = out;
         if (abs(duty_l[i]) >= 1000 || abs(duty_r[i]) >= 1000)

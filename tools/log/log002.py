@@ -112,18 +112,93 @@ RADIO = struct.Struct(">qhhbfffffbbbhh")     # utime, from_id, seq, kind, x, y, 
 #                                              peer, arg
 
 
-def _truth(data):
-    """(tick, utime, {robot_id: (x_mm, y_mm, theta_rad)}) of a SIM_TICK's bytes."""
+def _truth_raw(data):
+    """(tick, utime, (id, x_mm, y_mm, theta_rad, id, ...)) of a SIM_TICK's bytes: robots[]'s order."""
     utime, _, tick, _, n = TICK_HEAD.unpack_from(data, 8)
     at = 8 + TICK_HEAD.size
-    for _ in range(n):
-        at += SENSORS_LEN + 4 * struct.unpack_from(">h", data, at + RANGES_AT)[0]
-    truth = {}
-    for _ in range(n):
-        rid, x, y, th, _, _ = TRUTH.unpack_from(data, at)
-        truth[rid] = (x, y, th)
-        at += TRUTH.size
-    return tick, utime, truth
+    if n not in _BLOCKS:
+        _BLOCKS[n] = struct.Struct(">" + "%dxh" % RANGES_AT * n), struct.Struct(">" + "hddd16x" * n)
+    no_ranges, truth_all = _BLOCKS[n]
+    if not any(no_ranges.unpack_from(data, at)):   # no sensors entry has ranges: SENSORS_LEN each
+        at += SENSORS_LEN * n
+    else:
+        for _ in range(n):
+            at += SENSORS_LEN + 4 * struct.unpack_from(">h", data, at + RANGES_AT)[0]
+    return tick, utime, truth_all.unpack_from(data, at)   # v and w skipped
+
+
+_BLOCKS = {}         # robots -> (each sensors entry's n_ranges if none has ranges, the truth[] block)
+
+
+def _as_dict(v):
+    return {v[k]: v[k + 1:k + 4] for k in range(0, len(v), 4)}
+
+
+def _truth(data):
+    """(tick, utime, {robot_id: (x_mm, y_mm, theta_rad)}) of a SIM_TICK's bytes."""
+    tick, utime, v = _truth_raw(data)
+    return tick, utime, _as_dict(v)
+
+
+class _Separation:
+    """The closest pair and the pairs closer than r_mm of each tick, as closest() finds them one tick at a
+    time, for many ticks at once with numpy (the same squared distances dx*dx + dy*dy, the same first
+    smallest in robots[]'s order, the same sqrt; the first tick of the run's smallest kept), in the order of
+    the ticks; with a CSV, each tick's row goes to done(t, tick, v, tick_min) in order. Without numpy, or
+    when a tick's robots are not in the scenario's order, closest() itself, tick by tick."""
+    CHUNK = 2000
+
+    def __init__(self, ids, r_mm, out, done):
+        self.ids, self.r2, self.r_mm, self.out, self.done = ids, r_mm * r_mm, r_mm, out, done
+        self.rows, self.near_before, self.prev_near = [], set(), None
+        n = len(ids)
+        self.vec = np is not None and n > 8
+        if self.vec:
+            self.iu = np.triu_indices(n, 1)
+            self.want = np.asarray(ids)
+
+    def add(self, t, tick, v):
+        if self.vec and v[0::4] == tuple(self.ids):
+            self.rows.append((t, tick, v))
+            if len(self.rows) == self.CHUNK:
+                self.flush()
+            return
+        self.flush()
+        truth = _as_dict(v)
+        tick_min, a, b, near = closest([truth[i][:2] for i in self.ids], self.r_mm)
+        self.out["r_contacts"] += len(near - self.near_before)
+        self.near_before = near
+        self.prev_near = None
+        if tick_min < self.out["min_sep_mm"]:
+            self.out["min_sep_mm"], self.out["min_sep"] = tick_min, (t, self.ids[a], self.ids[b])
+        self.done(t, tick, v, tick_min)
+
+    def flush(self):
+        if not self.rows:
+            return
+        m = len(self.rows)
+        p = np.asarray([r[2] for r in self.rows]).reshape(m, len(self.ids), 4)
+        i, j = self.iu
+        dx, dy = p[:, i, 1] - p[:, j, 1], p[:, i, 2] - p[:, j, 2]
+        d2 = dx * dx + dy * dy                               # ticks x pairs (a < b, row-major: argmin's order)
+        at = d2.argmin(axis=1)
+        dmin = np.sqrt(d2[np.arange(m), at])
+        near = d2 < self.r2
+        if self.prev_near is None:                          # the pairs near the tick before the chunk
+            self.prev_near = np.zeros(len(i), bool)
+            for a, b in self.near_before:
+                self.prev_near[np.flatnonzero((i == a) & (j == b))] = True
+        prev = np.concatenate([self.prev_near[None, :], near[:-1]])
+        self.out["r_contacts"] += int((near & ~prev).sum())  # pairs not near the tick before
+        self.prev_near = near[-1]
+        self.near_before = {(int(a), int(b)) for a, b in zip(i[near[-1]], j[near[-1]])}
+        k = int(dmin.argmin())                               # the chunk's first smallest
+        if dmin[k] < self.out["min_sep_mm"]:
+            t = self.rows[k][0]
+            self.out["min_sep_mm"], self.out["min_sep"] = float(dmin[k]), (t, self.ids[i[at[k]]], self.ids[j[at[k]]])
+        for k, (t, tick, v) in enumerate(self.rows):
+            self.done(t, tick, v, float(dmin[k]))
+        self.rows = []
 
 
 def analyse(run_dir, csv_path=None):
@@ -137,15 +212,22 @@ def analyse(run_dir, csv_path=None):
     out = {"activations": [], "events": [], "switches": [], "formed_s": None, "formed_heard_s": None,
            "true_e_mm": None, "min_sep_mm": math.inf, "r_contacts": 0,
            "min_sep": None, "ids": ids, "d_safe_mm": 2 * c["radius_mm"], "settle_mm": c["settle_mm"]}
-    truth, heard, parked = {}, {}, set(followers)
+    heard, parked = {}, set(followers)
     order = list(followers)                       # for the robots' own view of "formed"
     # SIM_TICK's head and truth[] are the same in both shapes (lcmtypes/legacy/)
     tick_fps, radio_fp = {_fingerprint("sim_tick_t"), _fingerprint("sim_tick_v1_t")}, _fingerprint("radio_msg_t")
     csv = open(csv_path, "w") if csv_path else None
     if csv:
         csv.write("t_s," + ",".join("x%d_mm,y%d_mm,th%d_rad" % (i, i, i) for i in ids) + ",min_dist_mm\n")
-    last_csv = -1
-    near_before = set()
+    last_csv = [-1]
+
+    def csv_row(t, tick, v, tick_min):
+        if csv and tick // 10 != last_csv[0]:
+            last_csv[0] = tick // 10
+            truth = _as_dict(v)
+            csv.write("%.3f,%s,%.3f\n" % (t, ",".join("%.3f,%.3f,%.5f" % truth[i] for i in ids), tick_min))
+    sep = _Separation(ids, c["radius_mm"], out, csv_row)
+    v = ()                                        # the last tick's truth, raw (_truth_raw); truth: as a dict
     for _, _, ch, data in lcmlog.events(os.path.join(run_dir, "bus.lcmlog")):
         if ch.startswith("RADIO_R") and data[:8] == radio_fp:
             utime, rid, _, kind, x, y, th, _, _, _, _, role, _, arg = RADIO.unpack_from(data, 8)
@@ -165,6 +247,7 @@ def analyse(run_dir, csv_path=None):
                 out["activations"].append((t, rid, arg & 127))
             reactions, point, mode = arg >> 11 & 15, arg >> 7 & 3, arg >> 9 & 3
             if reactions != prev[1] >> 11 & 15:
+                truth = _as_dict(v)
                 near = min((j for j in truth if j != rid), key=lambda j: math.dist(truth[j][:2], truth[rid][:2]),
                            default=None)
                 dist = math.dist(truth[near][:2], truth[rid][:2]) if near else math.nan
@@ -172,24 +255,19 @@ def analyse(run_dir, csv_path=None):
             if mode == 2 and point != (prev[1] >> 7 & 3):   # during a phase or at a re-arm
                 out["switches"].append((t, rid, POINTS[prev[1] >> 7 & 3], POINTS[point]))
         elif ch == "SIM_TICK" and data[:8] in tick_fps:
-            tick, utime, truth = _truth(data)
+            tick, utime, tv = _truth_raw(data)
             if tick < 0:
                 continue
-            t = utime * 1e-6
-            tick_min, a, b, near = closest([truth[i][:2] for i in ids], c["radius_mm"])
-            out["r_contacts"] += len(near - near_before)
-            near_before = near
-            if tick_min < out["min_sep_mm"]:
-                out["min_sep_mm"], out["min_sep"] = tick_min, (t, ids[a], ids[b])
-            if out["formed_s"] is None and not parked and first_late(followers, truth, lead, slots, c) is None:
+            v, t = tv, utime * 1e-6
+            sep.add(t, tick, v)   # the separations and the CSV row (in tick order, in chunks)
+            if out["formed_s"] is None and not parked and first_late(followers, _as_dict(v), lead, slots, c) is None:
                 out["formed_s"] = t
             if out["formed_heard_s"] is None and not parked and len(heard) == len(ids) and \
                     first_late(order, heard, lead, slots, c) is None:
                 out["formed_heard_s"] = t
+                truth = _as_dict(v)
                 out["true_e_mm"] = max(slot_error_mm(truth[i], truth[lead], slots[i], c["head_mm"]) for i in followers)
-            if csv and tick // 10 != last_csv:
-                last_csv = tick // 10
-                csv.write("%.3f,%s,%.3f\n" % (t, ",".join("%.3f,%.3f,%.5f" % truth[i] for i in ids), tick_min))
+    sep.flush()
     if csv:
         csv.close()
     with open(os.path.join(run_dir, "summary.json")) as f:

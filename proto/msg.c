@@ -39,10 +39,13 @@ void proto_reverse(uint8_t *p, const uint8_t *desc, uint8_t n)
 }
 #else
 /* One walk for both directions: each primitive is read whole, then
- * written byte-reversed, at C's alignment in the struct. Each size is one
- * load, one byte swap and one store (memcpy: any alignment on either side;
- * the compilers make it one move): a 50-robot run decodes 2450 peer
- * broadcasts a tick (docs/scale.md). */
+ * written byte-reversed, at C's alignment in the struct. On the hosts
+ * (x86-64, AArch64) each size is one load, one byte swap and one store
+ * (memcpy: any alignment on either side; the compilers make it one move): a
+ * 50-robot run decodes 2450 peer broadcasts a tick (docs/scale.md). Elsewhere
+ * (the ESP8266: a byte swap there is a libgcc call its images may not have)
+ * the byte loop. */
+#if defined(__x86_64__) || defined(__aarch64__)
 __attribute__((always_inline)) static inline void proto_swap1(uint8_t *to, const uint8_t *from, uint8_t size)
 {
     switch (size) {
@@ -72,6 +75,16 @@ __attribute__((always_inline)) static inline void proto_swap1(uint8_t *to, const
     }
     }
 }
+#else
+static inline void proto_swap1(uint8_t *to, const uint8_t *from, uint8_t size)
+{
+    uint8_t t[8], i;
+    for (i = 0; i < size; i++)
+        t[i] = from[i];
+    for (i = 0; i < size; i++)
+        to[i] = t[size - 1u - i];
+}
+#endif
 
 static uint8_t *proto_swap(uint8_t *wire, uint8_t *mem, const uint8_t *desc, uint8_t n, uint8_t to_wire)
 {

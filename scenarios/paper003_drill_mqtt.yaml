@@ -7,10 +7,13 @@
 # broker -> relay -> UART, every status back. On the wall clock, like
 # --avr-serial: tools/launch/run.py scenarios/paper003_drill_mqtt.yaml --speed 1
 # (tools/log/chain_log.py RUN_DIR: command-to-motion latency, messages per topic).
-# The Drill ends in about 45 s; the verdict is taken at duration_s.
+# The run ends when the Drill is done: 53 s of wall time here at load 5.
+# duration_s (ours) leaves room for a loaded machine: with the two cores
+# shared by about ten busy processes, placing the robots took 90 s instead
+# of 33 and a 120 s run ended with the object half-way.
 name: paper003_drill_mqtt
 seed: 1
-duration_s: 120
+duration_s: 300
 arena: {x_mm: [0, 1390], y_mm: [0, 1390], walls: true}   # 100 mm between the grid and the walls
 grid: {cols: 7, rows: 7, cell_mm: 170, origin_mm: [100, 100]}
 faults:

@@ -161,7 +161,7 @@ help: ## list every target and variable
 	    "JOBS=<n>" "make sweep: runs at once on this machine (default: every core)" \
 	    "EXP=all" "make bench-scale: also time every make exp-* (or EXP=exp-002,exp-004) beside issue 26's goals" \
 	    "QUICK=1" "make report: the same tables on fewer seeds" \
-	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr; make exp-000: the formation with R02, R03 on ATmega328P images beside all host-built" \
+	    "AVR=1" "make exp-003: every robot on its ATmega16A image (Spark V) in simavr; make exp-000: the formation with R02, R03 on ATmega328P images beside all host-built; make exp-004: S004-1's four followers on ATmega328P images, both modes, beside all host-built" \
 	    "MQTT=1" "make exp-003: the same images over paper 003's Wi-Fi chain (Mosquitto, relays), wall clock" \
 	    "BUILD=$(BUILD)" "output folder"
 
@@ -284,8 +284,8 @@ report: build $(VENV)/.ok ## every paper's experiment and one report: runs/repor
 docs-img: build $(VENV)/.ok ## the full report, and its figures copied into the tracked docs/img (with DOCS_IMG=1, bench-scale and bench-viewer write theirs there too; nothing else rewrites docs/img)
 	@DOCS_IMG=1 $(VENV)/bin/python tools/exp/report.py
 
-exp-004: build $(VENV)/.ok ## paper 004 in the ODE arena: wedge/column (S004-1) and l-psi/l-l (S004-2), both modes, PNG; KIN=1: the arena's kinematic engine
-	@$(VENV)/bin/python tools/exp/exp_004.py $(if $(KIN),--kinematic)
+exp-004: build $(VENV)/.ok ## paper 004 in the ODE arena: wedge/column (S004-1) and l-psi/l-l (S004-2), both modes, PNG; KIN=1: the arena's kinematic engine; AVR=1: the followers on ATmega328P images beside all host-built
+	@$(VENV)/bin/python tools/exp/exp_004.py $(if $(KIN),--kinematic) $(if $(filter 1,$(AVR)),--avr --seeds 1)
 
 clean: ## remove build/ (runs/ is kept)
 	rm -rf $(BUILD)

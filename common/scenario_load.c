@@ -473,9 +473,17 @@ static int load_physics(yc_t *L, const yaml_node_t *root, scenario_t *s)
  * refused naming the robot and the mode. What an AVR image cannot carry
  * is refused too, naming the field, rather than run as a robot other than
  * the scenario says: the AVR HAL reads no RFID tag and no range sensor
- * (firmware/port/avr/hal_avr.c), its image takes no leader-follower or
+ * (firmware/port/avr/hal_avr.c), its leader-follower tables hold 4
+ * followers and 4 waypoints (its configuration is built in from the
+ * scenario: robot-profile --id, ROBOT_P_LF_CFG), its image takes no
  * paper 002 configuration from the scenario (firmware/port/avr/main_avr.c),
  * and a 16 KB chip's image cannot hold paper 000's formation mode. */
+/* the AVR image's leader-follower tables (mk/avr.mk AVR_MODE_D_lf:
+ * ROBOT_LF_CENTRAL_MAX, ROBOT_LF_PATH_MAX) */
+#define SCN_AVR_LF_MAX 4
+#define SCN_STR_(x) #x
+#define SCN_STR(x) SCN_STR_(x)
+
 static int check_avr_robots(yc_t *L, const yaml_node_t *root, const scenario_t *s)
 {
     yaml_node_t *robots = yc_map_get(L, root, "robots");
@@ -521,9 +529,10 @@ static int check_avr_robots(yc_t *L, const yaml_node_t *root, const scenario_t *
         } else if (s->model.n_ranges > 0) {
             field = "robot_model.range_sensors", at = m && m->type == YAML_MAPPING_NODE ? yc_map_get(L, m, "range_sensors") : m;
             why = "the AVR HAL reads no range sensor (firmware/port/avr/hal_avr.c)";
-        } else if (in_lf) {
+        } else if (in_lf && (s->lf.n_followers > SCN_AVR_LF_MAX || s->lf.n_path > SCN_AVR_LF_MAX)) {
             field = "leader_follower", at = yc_map_get(L, root, "leader_follower");
-            why = "its image takes no leader-follower configuration from the scenario (firmware/port/avr/main_avr.c)";
+            why = "its image's leader-follower tables hold " SCN_STR(SCN_AVR_LF_MAX) " followers and "
+                  SCN_STR(SCN_AVR_LF_MAX) " waypoints (mk/avr.mk, AVR_MODE_D_lf)";
         } else if (s->init002.enabled) {
             field = "init002", at = yc_map_get(L, root, "init002");
             why = "its image takes no paper 002 configuration from the scenario (firmware/port/avr/main_avr.c)";

@@ -2,6 +2,7 @@
 followers asking at once), read back from each run's log with tools/log/lf_log.py."""
 from itest import ROOT, HERE, RUN, RUNS, check, run, scn  # noqa: F401
 
+import math
 import os
 
 import lf_log
@@ -285,8 +286,72 @@ def test_lf_kinematic():
           % (p.returncode, p.stderr.strip()[-200:]))
 
 
+AVR_DURATION_S = 20   # test_lf_avr: each run short (the experiment's are 60 s)
+AVR_DL_MM, AVR_DPHI_DEG = 25.0, 1.5   # test_lf_avr: an AVR follower's wedge errors within this of its twin's
+
+
+def test_lf_avr():
+    """S004-1's followers on their ATmega328P images (scenarios/paper004_avr.yaml: robots 2-5 board uno, modes [lf],
+    under simavr in lockstep; no box and no sonars, the AVR HAL reads none), seed 1, 20 s, in both modes, each
+    beside the same scenario all host-built: every follower moves over 4 m, its image sends a status and a
+    broadcast every 100 ms (>= 195 each), no bad frame, none lost to a full queue; its mean |L^d - L| in the wedge
+    from 10 s on within 25 mm and |psi^d - psi| within 1.5 deg of its host-built twin's; 0 contacts in both; each
+    image's worst robot_step in cycles, under the 160000 of a 10 ms tick. A follower's image without lf, and a
+    fifth follower beyond the image's tables, are refused naming the robot / the field (exit 2)."""
+    import exp_004
+    copies = os.path.join(RUNS, "lf_avr")
+    os.makedirs(copies, exist_ok=True)
+    text = open(exp_004.AVR_SCENARIO).read()
+    host_text, n = exp_004.avr_twin(text)
+    check(n == 4, "four AVR followers made host-built for the twin runs (%d)" % n)
+    for (mode, avr_text), (_, twin_text) in zip(exp_004.avr_mode_texts(text), exp_004.avr_mode_texts(host_text)):
+        got = {}
+        for label, body in (("all host-built", twin_text), ("followers on the AVR", avr_text)):
+            path = os.path.join(copies, "paper004_avr_%s_%s.yaml" % (mode, "host" if "host" in label else "avr"))
+            with open(path, "w") as f:
+                f.write(body)
+            got[label] = exp_004.arena_s1_run(path, copies, 1, args=("--duration", str(AVR_DURATION_S)),
+                                              in_process=False)
+        h, a = got["all host-built"], got["followers on the AVR"]
+        for label, r in got.items():
+            check(r["collisions"] == 0, "%s, %s: 0 contacts (%d), min separation %.0f mm"
+                  % (mode, label, r["collisions"], r["min_sep"]))
+        st = exp_004.avr_lines(open(os.path.join(a["run"], "stderr.txt")).read())
+        hm, am = exp_004.wedge_means(h), exp_004.wedge_means(a)
+        first, last = a["ticks"][0][2], a["ticks"][-1][2]
+        for k, rid in enumerate(exp_004.AVR_FOLLOWERS, 1):
+            moved = math.hypot(last[rid].x_mm - first[rid].x_mm, last[rid].y_mm - first[rid].y_mm)
+            s_ = st.get(rid, (0, 0, -1, -1, 0, 0.0))
+            check(moved > 4000 and s_[0] >= 195 and s_[1] >= 195 and s_[2] == 0 and s_[3] == 0 and 0 < s_[4] < 160000,
+                  "%s: R%02d on its image moved %.0f mm (> 4000), %d statuses, %d broadcasts (>= 195 each), %d bad "
+                  "frames, %d not queued; robot_step worst %d cycles (%.2f ms of the 10 ms tick)"
+                  % ((mode, rid, moved) + s_))
+            check(am[k][2] > 500 and abs(am[k][0] - hm[k][0]) <= AVR_DL_MM and abs(am[k][1] - hm[k][1]) <= AVR_DPHI_DEG,
+                  "%s: follower %d (R%02d) on the AVR keeps its wedge slot: mean |L^d - L| %.1f mm (host-built %.1f, "
+                  "within %.0f), |psi^d - psi| %.2f deg (%.2f, within %.1f), %d samples from 10 s on"
+                  % (mode, k, rid, am[k][0], hm[k][0], AVR_DL_MM, am[k][1], hm[k][1], AVR_DPHI_DEG, am[k][2]))
+    refused(os.path.join(copies, "paper004_avr_no_lf.yaml"), text, "  - {id: 3, board: uno, modes: [lf],",
+            "  - {id: 3, board: uno, modes: [formation],",
+            "robots[2].modes: robot 3: its atmega328p image is not built with mode lf, which leader_follower asks "
+            "of it (its modes: formation); add lf to robots[2].modes")
+    import subprocess
+    five = os.path.join(copies, "paper004_avr_five.yaml")
+    with open(five, "w") as f:
+        f.write(text.replace("  - {id: 5, board: uno, modes: [lf], start: {x_mm: -1800, y_mm: -1000, theta_deg: 0}}\n",
+                             "  - {id: 5, board: uno, modes: [lf], start: {x_mm: -1800, y_mm: -1000, theta_deg: 0}}\n"
+                             "  - {id: 6, start: {x_mm: -2400, y_mm: 2000, theta_deg: 0}}\n").replace(
+            "{id: 5, law: lpsi}]", "{id: 5, law: lpsi}, {id: 6, law: lpsi}]"))
+    line = [i + 1 for i, l in enumerate(open(five)) if l.startswith("  leader: 1")][0]   # the section's mapping
+    p = subprocess.run([os.path.join(ROOT, "build", "bin", "scenario-check"), five], capture_output=True, text=True,
+                       timeout=30)
+    check(p.returncode == 2 and p.stderr.startswith(
+        "%s:%d: leader_follower: robot 2 runs its atmega328p image (robots[1].firmware), but its image's "
+        "leader-follower tables hold 4 followers and 4 waypoints (mk/avr.mk, AVR_MODE_D_lf)" % (five, line)),
+        "five followers, one beyond the AVR image's tables: exit %d, '%s'" % (p.returncode, p.stderr.strip()[:240]))
+
+
 TESTS = [test_lf_table_theta, test_lf_table_switch, test_lf_role_switch, test_lf_e1, test_lf_two_requests, test_lf_centralized, test_lf_wedge,
-         test_lf_kinematic]
+         test_lf_kinematic, test_lf_avr]
 
 if __name__ == "__main__":
     print("usage: it_lf is a module of tests/integration/run_all.py: run_all.py " +

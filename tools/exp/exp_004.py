@@ -5,6 +5,7 @@ distributed and the centralized mode (Chikurtev & Grueva; the laws in the
 form of Desai, Ostrowski & Kumar).
 
     build/venv/bin/python tools/exp/exp_004.py [--seeds N] [--out DIR] [--kinematic] [--bus]
+    build/venv/bin/python tools/exp/exp_004.py --avr [--seeds N] [--duration S]   (make exp-004 AVR=1)
 
 In the lockstep arena, in one process (tools/launch/run.py --in-process;
 --bus: the processes on LCM, the same truth hashes), each robot's own
@@ -20,6 +21,11 @@ against our check values. --kinematic (make exp-004 KIN=1) runs all of it on
 the arena's kinematic engine (run.py --kinematic: ideal unicycles, the same
 firmware, radio, slip and loss). Paper 004 reports no numbers, so every
 figure here is ours. Exit 1 if a bar (docs/paper001_004.md) is missed (printed).
+--avr (make exp-004 AVR=1): S004-1's four followers on their ATmega328P images
+under simavr (scenarios/paper004_avr.yaml: no box and no sonars, the AVR HAL
+reads no range sensor), in both modes, each run beside the same seed all
+host-built: per follower the mean wedge errors, contacts, the images'
+statuses, broadcasts, bad frames and worst robot_step cycles.
 """
 import argparse
 import datetime
@@ -138,11 +144,11 @@ def wedge_slot(k, mode):
     return 1, m * math.hypot(600.0, 600.0), 135.0 if k % 2 else 225.0
 
 
-def arena_s1_run(path, out, seed, h_mm=150.0):
+def arena_s1_run(path, out, seed, h_mm=150.0, args=(), in_process=None):
     """One S004-1 run in the arena: switch times, steady-state errors per follower and mode, separations."""
     import lcmlog
     from runlib import measured_run
-    run_dir, summary = measured_run(path, "--seed", str(seed), runs_dir=out)
+    run_dir, summary = measured_run(path, "--seed", str(seed), *args, runs_dir=out, in_process=in_process)
     log = os.path.join(run_dir, "bus.lcmlog")
     mode, switches, ticks = 1, [], []
     for m in lcmlog.messages(log, channels=["RADIO_R01", "SIM_TICK"]):
@@ -181,7 +187,103 @@ def arena_s1_run(path, out, seed, h_mm=150.0):
     v = summary["validator"]
     return {"col": col, "wed": wed, "err": err, "min_sep": v["min_separation_mm"], "min_obst": min_obst,
             "collisions": v["robot_robot_contacts"] + v["robot_obstacle_contacts"], "hash": summary.get("truth_hash"),
-            "run": run_dir, "ticks": ticks}
+            "run": run_dir, "ticks": ticks, "summary": summary}
+
+
+# make exp-004 AVR=1 (--avr): S004-1's followers on their ATmega328P images (scenarios/paper004_avr.yaml: the
+# AVR HAL reads no range sensor, so no sonars and no box, and the formation stays a wedge), in both modes, each
+# beside the same scenario and seed all host-built
+AVR_SCENARIO = os.path.join(ROOT, "scenarios", "paper004_avr.yaml")
+AVR_FOLLOWERS = (2, 3, 4, 5)
+
+
+def avr_twin(text):
+    """The AVR scenario's text all host-built (its followers' board and modes keys dropped), and how many
+    followers were on the AVR."""
+    import re
+    text, n = re.subn(r"board: uno, modes: \[lf\], ", "", text)
+    return text.replace("name: paper004_avr", "name: paper004_avr_host"), n
+
+
+def avr_lines(stderr_text):
+    """{robot: (statuses, broadcasts, bad frames, frames not queued, robot_step worst cycles, its ms)} from the
+    AVR runner's summary lines (sim/avrsim/main.c)."""
+    import re
+    return {int(r): (int(a), int(b), int(c), int(d), int(e), float(f)) for r, a, b, c, d, e, f in re.findall(
+        r"^R(\d\d): AVR \S+ .* simulated: (\d+) statuses, (\d+) broadcasts, (\d+) bad frames, (\d+) frames not "
+        r"queued, .*robot_step: worst (\d+) cycles \(([\d.]+) ms\)", stderr_text, re.M)}
+
+
+def avr_mode_texts(text):
+    """The AVR scenario in both modes: [(mode, text)], distributed as written, centralized by its mode key."""
+    if "  mode: distributed\n" not in text:
+        sys.exit("exp_004: %s: no 'mode: distributed' line" % AVR_SCENARIO)
+    return [("distributed", text), ("centralized", text.replace("  mode: distributed\n", "  mode: centralized\n"))]
+
+
+def wedge_means(r):
+    """Per follower number k (1..4): (mean |L^d - L| [mm], mean |psi^d - psi| [deg], samples) in the wedge."""
+    return {k: (e[0] / e[2], math.degrees(e[1] / e[2]), e[2]) if e[2] else (math.inf, math.inf, 0)
+            for k, e in ((k, r["err"][(k, 1)]) for k in range(1, 5))}
+
+
+def avr(out, seeds, res, duration=None):
+    """make exp-004 AVR=1: per mode and seed, the AVR run beside its all-host twin; the missed bars."""
+    with open(AVR_SCENARIO) as f:
+        text = f.read()
+    host_text, n = avr_twin(text)
+    if n != len(AVR_FOLLOWERS):
+        sys.exit("exp_004: %s: %d AVR followers, expected %d" % (AVR_SCENARIO, n, len(AVR_FOLLOWERS)))
+    dur = ("--duration", str(duration)) if duration else ()
+    print("paper 004, S004-1's followers on their ATmega328P images (Uno) in simavr, lockstep, beside the same seed "
+          "all host-built: %s (ours: no box and no sonars, since the AVR HAL reads no range sensor, so the "
+          "formation stays a wedge; the P3-DX's encoder counted at a fifth, 3830 counts a wheel turn, so the "
+          "Uno's pin interrupts carry it); mean |L^d - L|, |psi^d - psi| per follower in the wedge from 10 s on, "
+          "truth, robot 1's axle to the follower's front point 150 mm ahead; all figures ours"
+          % os.path.relpath(AVR_SCENARIO, ROOT))
+    t = res.table("S004-1 with its followers on ATmega328P images (simavr) beside all host-built",
+                  "scenarios/paper004_avr.yaml: S004-1 without the box and the sonars (ours: the AVR HAL reads no "
+                  "range sensor), encoder 3830 counts a turn (ours); followers 2-5 on Uno images; wedge from 10 s on")
+    missed = []
+    for mode, mtext in avr_mode_texts(text):
+        paths = {}
+        for label, body in (("host", avr_mode_texts(host_text)[0 if mode == "distributed" else 1][1]),
+                            ("avr", mtext)):
+            paths[label] = os.path.join(out, "paper004_avr_%s_%s.yaml" % (mode, label))
+            with open(paths[label], "w") as f:
+                f.write(body)
+        print("\n%s:" % mode)
+        for seed in range(1, seeds + 1):
+            got = {}
+            for label in ("host", "avr"):
+                r = arena_s1_run(paths[label], out, seed, args=dur, in_process=False)
+                st = avr_lines(open(os.path.join(r["run"], "stderr.txt")).read())
+                got[label] = (wedge_means(r), r, st)
+                res.hash("S004-1 AVR scenario %s %s seed %d" % (mode, label, seed), r["hash"])
+            (h, hr, _), (a, ar, st) = got["host"], got["avr"]
+            print("  seed %d: contacts %d (all host-built %d), min separation %.0f mm (%.0f); switches to the column: "
+                  "%d (%d); truth hash %s (%s)" % (seed, ar["collisions"], hr["collisions"], ar["min_sep"],
+                                                   hr["min_sep"], len(ar["col"]), len(hr["col"]), ar["hash"],
+                                                   hr["hash"]))
+            for k in range(1, 5):
+                rid = k + 1
+                s_ = st.get(rid, (0, 0, -1, -1, 0, 0.0))
+                print("    F%d (R%02d on the AVR): |dl| %6.1f mm (host-built %6.1f), |dphi| %5.2f deg (%5.2f); "
+                      "statuses / broadcasts / bad frames / not queued %d/%d/%d/%d; robot_step worst %d cycles "
+                      "(%.2f ms)" % ((k, rid, a[k][0], h[k][0], a[k][1], h[k][1]) + s_))
+                t.row("%s seed %d F%d (R%02d) mean |L^d - L|, |psi^d - psi| in the wedge" % (mode, seed, k, rid), None,
+                      "%.1f mm, %.2f deg" % (a[k][0], a[k][1]),
+                      "all host-built: %.1f mm, %.2f deg" % (h[k][0], h[k][1]),
+                      "R%02d on its ATmega328P image (ours)" % rid)
+            t.row("%s seed %d contacts" % (mode, seed), None, ar["collisions"],
+                  "all host-built: %d" % hr["collisions"], "", "held (0)" if not ar["collisions"] else "missed (> 0)")
+            sys.stdout.flush()
+            if ar["collisions"] or hr["collisions"]:
+                missed.append("S004-1 AVR %s seed %d: contacts %d (all host-built %d)"
+                              % (mode, seed, ar["collisions"], hr["collisions"]))
+            if sorted(st) != list(AVR_FOLLOWERS) or any(v[2] for v in st.values()):
+                missed.append("S004-1 AVR %s seed %d: AVR lines %s" % (mode, seed, st))
+    return missed
 
 
 def plot_s1(res, png_path, png_err, title):
@@ -287,6 +389,10 @@ def main():
     ap.add_argument("--arena", action="store_true", help="the default: the lockstep ODE arena")
     ap.add_argument("--kinematic", action="store_true", help="the same on the arena's kinematic engine (ideal unicycles)")
     ap.add_argument("--bus", action="store_true", help="run the processes on LCM (tools/launch/run.py without --in-process; the same truth hashes, slower)")
+    ap.add_argument("--avr", action="store_true", help="S004-1's followers on their ATmega328P images in simavr "
+                    "(scenarios/paper004_avr.yaml), both modes, each beside the same seed all host-built "
+                    "(make exp-004 AVR=1); --seeds N of it")
+    ap.add_argument("--duration", type=float, default=None, help="--avr: override the runs' 60 s [s]")
     a = ap.parse_args()
     import runlib  # noqa: E402
     runlib.IN_PROCESS = not a.bus   # in one process (tools/launch/run.py --in-process) unless --bus
@@ -296,6 +402,12 @@ def main():
     out = a.out or os.path.join(ROOT, "runs", datetime.datetime.now().strftime("%Y%m%d-%H%M%S") + "-exp-004")
     os.makedirs(out, exist_ok=True)
     res = results.Results("004", "Chikurtev & Grueva: leader-follower wedge and column, l-psi and l-l")
+    if a.avr:
+        res.note("Paper 004 reports no numbers: every figure is ours. S004-1's followers on their ATmega328P "
+                 "images under simavr in lockstep beside the same runs all host-built (scenarios/paper004_avr.yaml).")
+        missed = avr(out, a.seeds, res, a.duration)
+        res.write(out)
+        return runlib.finish(out, missed, "004")
     res.note("Paper 004 reports no numbers: every figure is ours, judged against our bars (docs/paper001_004.md). "
              "Each robot runs its own firmware in the lockstep arena (%s), in one process." % ENGINE)
     missed = arena_s1(out, a.seeds, res)

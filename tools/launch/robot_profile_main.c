@@ -22,7 +22,8 @@ static const char USAGE[] =
     "loader; prints one line with its values.\n"
     "  --header OUT.H   write the header an AVR / ESP8266 image is built with (make firmware PROFILE=FILE)\n"
     "  --id N           FILE a scenario: the header also carries robot N's controller-mode configuration\n"
-    "                   from its sections (formation: paper 000's laws, as the host robot takes them)\n"
+    "                   from its sections (formation: paper 000's laws; leader_follower: papers 001/004's\n"
+    "                   role, law, wedge, path and behaviours; each as the host robot takes it)\n"
     "Exit status: 0, 2 a bad file (file:line: field: why) or bad usage.\n";
 
 /* a float constant C reads back exactly: 30 -> 30.0f, 0.1 -> 0.100000001f */
@@ -102,6 +103,87 @@ static int write_modes(FILE *f, const scenario_t *s, int id)
     return 0;
 }
 
+/* ROBOT_P_LF_CFG: the leader-follower mode's configuration the host
+ * robot takes from the scenario for robot id (robot_cfg_lf_from_scenario:
+ * its role, law, the wedge, the centralized mode's followers, the path, the
+ * behaviours), as the initializer of a mode_lf_cfg_t (modes/mode_lf.h),
+ * which that header then gives the image; only for the leader and the
+ * followers of the scenario's leader_follower section. Its tables must fit
+ * the image's (ROBOT_LF_CENTRAL_MAX, ROBOT_LF_PATH_MAX: mk/avr.mk sets
+ * them smaller on the AVR; the loader refuses a section beyond them for an
+ * AVR robot, the #error below is the build's own check). */
+static void fc(char *out, double v)
+{
+    fconst(out, 40, v);
+}
+
+static int write_lf(FILE *f, const scenario_t *s, int id)
+{
+    const scn_lf_t *lf = &s->lf;
+    if (!lf->enabled || (id != lf->leader_id && !scenario_lf_follower(lf, id)))
+        return 0;
+    static robot_cfg_t cfg;
+    static tagmap_t tags;
+    static tagmap_entry_t storage[TAGMAP_CAPACITY];
+    if (robot_cfg_from_scenario(&cfg, &tags, storage, s))
+        return -1;
+    robot_cfg_lf_from_scenario(&cfg, s, id);
+    const mode_lf_cfg_t *c = &cfg.modes.lf;
+    char k[24][40];
+    fc(k[0], c->ld2_mm), fc(k[1], c->ld_mm), fc(k[2], c->phid_rad);
+    fc(k[3], c->law_cfg.h_mm), fc(k[4], c->law_cfg.k1_per_s), fc(k[5], c->law_cfg.k2_per_s);
+    fc(k[6], c->law_cfg.v_max_mm_s), fc(k[7], c->law_cfg.w_max_rad_s);
+    fc(k[8], c->behav.wander_v_mm_s), fc(k[9], c->behav.wander_w_rad_s), fc(k[10], c->behav.avoid_v_mm_s);
+    fc(k[11], c->behav.avoid_w_rad_s), fc(k[12], c->behav.d_obs_mm), fc(k[13], c->behav.sector_rad);
+    fc(k[14], c->behav.guard_mm), fc(k[15], c->behav.guard_sector_rad);
+    fc(k[16], c->wedge_cfg.back_mm), fc(k[17], c->wedge_cfg.side_mm), fc(k[18], c->wedge_cfg.column_mm);
+    fc(k[19], c->wedge_obstacle_mm), fc(k[20], c->path_mm_s), fc(k[21], c->lookahead_mm);
+    fc(k[22], c->path_max_rad_s), fc(k[23], c->peer_mask_mm);
+    int n_ids = c->n_wedge + 1 > ROBOT_LF_CENTRAL_MAX + 1 ? ROBOT_LF_CENTRAL_MAX + 1 : c->n_wedge + 1;
+    fprintf(f, "/* robot %d's leader-follower mode (%s: leader_follower, robot_model), for\n"
+               " * modes/mode_lf.h */\n"
+               "#if ROBOT_LF_CENTRAL_MAX < %u || ROBOT_LF_PATH_MAX < %u\n"
+               "#error \"the scenario's leader_follower section has %u followers and %u waypoints, beyond this "
+               "build's ROBOT_LF_CENTRAL_MAX or ROBOT_LF_PATH_MAX\"\n"
+               "#endif\n"
+               "#define ROBOT_P_LF_CFG { .role = %u, .self_id = %u, .leader_id = %u, .predict = %u, .law = %u, \\\n"
+               "    .leader2_id = %u, .ld2_mm = %s, .stale_ms = %u, .ld_mm = %s, .phid_rad = %s, \\\n"
+               "    .law_cfg = { .h_mm = %s, .k1_per_s = %s, .k2_per_s = %s, .v_max_mm_s = %s, .w_max_rad_s = %s }, \\\n"
+               "    .behav = { .wander_v_mm_s = %s, .wander_w_rad_s = %s, .avoid_v_mm_s = %s, .avoid_w_rad_s = %s, \\\n"
+               "               .d_obs_mm = %s, .sector_rad = %s, .wander_time_ms = %u, .guard_mm = %s, \\\n"
+               "               .guard_sector_rad = %s }, \\\n"
+               "    .switching = %u, .roles = { .id = %d, .reply_timeout_ms = %u, .retry_ms = %u, .clear_ms = %u }, \\\n"
+               "    .centralized = %u, .n_central = %u, .central = {",
+            id, s->file, (unsigned)(lf->n_followers), (unsigned)lf->n_path, (unsigned)lf->n_followers,
+            (unsigned)lf->n_path, (unsigned)c->role, (unsigned)c->self_id, (unsigned)c->leader_id,
+            (unsigned)c->predict, (unsigned)c->law, (unsigned)c->leader2_id, k[0], (unsigned)c->stale_ms, k[1], k[2],
+            k[3], k[4], k[5], k[6], k[7], k[8], k[9], k[10], k[11], k[12], k[13], (unsigned)c->behav.wander_time_ms,
+            k[14], k[15], (unsigned)c->switching, (int)c->roles.id, (unsigned)c->roles.reply_timeout_ms,
+            (unsigned)c->roles.retry_ms, (unsigned)c->roles.clear_ms, (unsigned)c->centralized,
+            (unsigned)c->n_central);
+    for (int i = 0; i < c->n_central; i++) {
+        const robot_lf_law_t *g = &c->central[i];
+        char a[3][40];
+        fc(a[0], g->ld_mm), fc(a[1], g->phid_rad), fc(a[2], g->ld2_mm);
+        fprintf(f, "%s{ %u, %u, %u, %u, %s, %s, %s }", i ? ", " : " ", (unsigned)g->id, (unsigned)g->law,
+                (unsigned)g->leader_id, (unsigned)g->leader2_id, a[0], a[1], a[2]);
+    }
+    fprintf(f, "%s }, \\\n    .wedge = %u, .wedge_k = %u, .n_wedge = %u, .wedge_ids = {",
+            c->n_central ? "" : " { 0 }", (unsigned)c->wedge, (unsigned)c->wedge_k, (unsigned)c->n_wedge);
+    for (int i = 0; i < n_ids; i++)
+        fprintf(f, "%s%u", i ? ", " : " ", (unsigned)c->wedge_ids[i]);
+    fprintf(f, " }, \\\n    .wedge_cfg = { %s, %s, %s, %u }, .wedge_obstacle_mm = %s, \\\n    .n_path = %u, .path_mm = {",
+            k[16], k[17], k[18], (unsigned)c->wedge_cfg.clear_ms, k[19], (unsigned)c->n_path);
+    for (int i = 0; i < c->n_path; i++) {
+        char a[2][40];
+        fc(a[0], c->path_mm[i][0]), fc(a[1], c->path_mm[i][1]);
+        fprintf(f, "%s{ %s, %s }", i ? ", " : " ", a[0], a[1]);
+    }
+    fprintf(f, "%s }, .path_mm_s = %s, .lookahead_mm = %s, .path_max_rad_s = %s, \\\n    .peer_mask_mm = %s }\n",
+            c->n_path ? "" : " { 0.0f, 0.0f }", k[20], k[21], k[22], k[23]);
+    return 0;
+}
+
 static int is_scenario(const char *path)
 {
     char line[512];
@@ -173,7 +255,7 @@ int main(int argc, char **argv)
                "#define ROBOT_P_TICKS_PER_REV %d\n#define ROBOT_P_NO_LOAD_SPEED_MM_S %s\n"
                "#define ROBOT_P_CRUISE_MM_S %s\n",
             path, v[0], v[1], v[2], v[3], m.ticks_per_rev, v[4], v[5]);
-    if (id && is_scenario(path) && write_modes(f, &s, id)) {
+    if (id && is_scenario(path) && (write_modes(f, &s, id) || write_lf(f, &s, id))) {
         fclose(f);
         remove(tmp);
         return 2;

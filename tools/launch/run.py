@@ -119,8 +119,8 @@ def build_avr_images(info, scenario):
         start = {int(x.split(":")[0]): x.split(":")[1:] for x in info["starts"].split()}[rid]
         if info.get("grid"):   # a grid robot stands on its known start cell, in the scenario's grid
             args += ["GRID=" + info["grid"], "START=" + " ".join(start)]
-        elif rid in [int(x) for x in info.get("formation", "").split()]:
-            args += ["START=" + " ".join(start)]   # paper 000's robots start on their known poses
+        elif rid in [int(x) for x in (info.get("formation", "") + " " + info.get("lf", "")).split()]:
+            args += ["START=" + " ".join(start)]   # paper 000's and 001/004's robots start on their known poses
         args += ["BOARD=" + board] if board else []
         # the robot this scenario describes (robot_model, calibration): built in, never another one
         args += ["PROFILE=" + os.path.abspath(scenario)]

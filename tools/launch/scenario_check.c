@@ -40,7 +40,8 @@ int main(int argc, char **argv)
                "  FILE          exit 0 and print \"ok: FILE\" if it is valid\n"
                "  --info FILE   print name=, seed=, duration_s=, tick_ms=, robots=, camera=, status_period_ms=,\n"
                "                radio_period_ms=, firmware= (id:target:board:modes of each AVR robot, modes\n"
-               "                comma-separated), mqtt= (ids), grid=, formation= (ids), starts= lines\n"
+               "                comma-separated), mqtt= (ids), grid=, formation= (ids), lf= (ids),\n"
+               "                starts= lines\n"
                "  --json FILE   print the world as loaded (arena, grid, tags, robots, camera) as JSON\n"
                "  --keys FILE   print each key the loader asked for or allowed while reading FILE:\n"
                "                path, key, kind, required, lo, hi, default (tab-separated; '-': none)\n"
@@ -96,6 +97,12 @@ int main(int argc, char **argv)
         printf("%d", s.formation.target_id);
         for (int i = 0; i < s.formation.n_followers; i++)
             printf(" %d", s.formation.follower_id[i]);
+    }
+    printf("\nlf=");   /* the leader_follower section's leader and followers: they start on their known poses */
+    if (s.lf.enabled) {
+        printf("%d", s.lf.leader_id);
+        for (int i = 0; i < s.lf.n_followers; i++)
+            printf(" %d", s.lf.followers[i].id);
     }
     printf("\nstarts=");
     for (int i = 0; i < s.n_robots; i++)   /* id:x_mm:y_mm:theta_mrad */

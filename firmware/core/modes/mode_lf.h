@@ -112,7 +112,16 @@ typedef struct {
                                   not an obstacle: ignored [mm]; 0 = off (ours) */
 } mode_lf_cfg_t;
 
+/* off (the robot runs its tasks only); an image built for a scenario's
+ * leader or follower (make firmware PROFILE=, robot-profile --id) has the
+ * configuration that scenario gives it instead (ROBOT_P_LF_CFG: its role,
+ * law, wedge, centralized followers, path and behaviours, as the host
+ * robot takes them: host/robot/robot_cfg_host.c) */
+#ifdef ROBOT_P_LF_CFG
+#define MODE_lf_CFG_DEFAULTS ROBOT_P_LF_CFG
+#else
 #define MODE_lf_CFG_DEFAULTS { .role = ROBOT_LF_OFF }
+#endif
 
 typedef struct {
     behav_t behav;                       /* the arbiter of the behaviours */

@@ -97,6 +97,15 @@ int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_h
     return 0;
 }
 
+int avrsim_uart_byte_time(avrsim_t *s, uint32_t baud)
+{
+    avr_cycle_count_t want = (avr_cycle_count_t)s->f_hz * 10u / baud;
+    if (s->uart0->cycles_per_byte == want)
+        return 0;
+    s->uart0->cycles_per_byte = want;
+    return 1;
+}
+
 int avrsim_uart_rx_full(const avrsim_t *s)
 {
     /* uart_fifo_isfull() of simavr's fifo_declare.h (its functions are

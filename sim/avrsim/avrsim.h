@@ -43,6 +43,16 @@ typedef struct {
     struct avr_uart_t *uart0;   /* simavr's UART 0 (its receive FIFO: avrsim_uart_rx_full) */
 } avrsim_t;
 
+/* simavr 1.6 computes the UART's byte time when UBRRL is written, from the
+ * bits set then (our U2X comes after), and counts a parity bit: a byte took
+ * 2.2x its time on the ATmega328P, 1.6x on the ATmega16 (docs/hardware.md
+ * section 7), so the model's link carried ~33 of a 53-byte frame a second
+ * where the chip's carries 72. This sets the byte time to the chip's at
+ * baud 8N1 (10 bits); the runner (sim/avrsim/main.c) calls it before each
+ * slice, so a write of UBRRL meanwhile is repaired too. Returns 1 if it
+ * changed the model's. */
+int avrsim_uart_byte_time(avrsim_t *s, uint32_t baud);
+
 /* mcu: a chip of boards/chips.h ("atmega16", "atmega2560", ...; simavr's
  * core is its row's). 0, or -1 with a message in err. */
 int avrsim_open(avrsim_t *s, const char *elf_path, const char *mcu, uint32_t f_hz,

@@ -10,10 +10,18 @@
  *     each edge on a quadrature board), spread over the first 80 % of the LEAD before the AVR's own
  *     timer tick at k*T reads them, as a wheel turning would have made them;
  *   - TASK_Rnn / POSE_FIX_Rnn / FORMATION_CMD sent before tick k and the radio deliveries of
- *     tick k become frames (avr_frame.h) on the AVR's UART RX at 38400 baud,
- *     one frame at a time with a robot tick of quiet after each, so the
- *     AVR's one held frame is taken before the next completes (what
- *     serial-bridge does on a cable);
+ *     tick k become frames (avr_frame.h) on the AVR's UART RX at 38400 baud
+ *     (the chip's byte time: avrsim_uart_byte_time repairs simavr 1.6's),
+ *     one frame at a time, each completing at least a robot tick (and
+ *     two bytes) after the one before, so the AVR's one held frame is
+ *     taken before the next completes (a frame longer than a tick, such
+ *     as a 40-byte radio message's 12 ms, follows the one before at once;
+ *     serial-bridge keeps a tick of quiet after each on a cable); a
+ *     peer's KIND_COMMAND addressed to another robot is not put on the
+ *     UART: the robot's radio module drops it by its address, as an
+ *     addressed radio (an XBee's or nRF24's unicast) does (ours: the 100
+ *     commands a second of a centralized leader would otherwise take the
+ *     38400-baud link's room from the states);
  *   - the frames the AVR's UART sends during the slice are published on
  *     STATUS_Rnn / RADIO_Rnn before the ack;
  *   - the ack carries the motor command the AVR holds at the end of the
@@ -124,6 +132,9 @@ static struct {
     uint8_t rx_end[RX_QUEUE_B];           /* 1: the last byte of a frame */
     int rx_head, rx_count;
     avr_cycle_count_t rx_next;            /* no byte before this cycle */
+    avr_cycle_count_t rx_last_end;        /* the cycle the last frame's last byte was complete */
+    int rx_mid;                           /* 1: a frame's bytes are being sent */
+    long rx_others;                       /* peers' commands to other robots, not sent to the UART */
     cc_msg_t cc[CC_QUEUE];
     int n_cc;
     int have_enc;
@@ -225,6 +236,10 @@ static void take_radio(const ftb_sim_tick_t *t)
             continue;
         if (rx->n_mask != n_words) {
             bus_reject(R.name, "SIM_TICK", "a radio delivery's receiver mask does not fit the tick's robots");
+            continue;
+        }
+        if (rx->msg.kind == FTB_RADIO_MSG_T_KIND_COMMAND && rx->msg.peer_id != R.id) {
+            R.rx_others++;   /* the radio module's address filter: a command for another robot */
             continue;
         }
         if (((uint16_t)rx->to_mask[me / 16] >> (me % 16)) & 1) {
@@ -355,6 +370,18 @@ static int run_slice(avr_cycle_count_t end, const edge_t *e, int n_e)
             return st;
         for (; i < n_e && e[i].cycle <= avr->cycle; i++)
             avr_raise_irq(R.pin[e[i].pin], e[i].level);
+        if (R.rx_count && avr->cycle >= R.rx_next && !R.rx_mid) {
+            /* a frame's first byte: it completes a tick and two bytes after the last one at the earliest */
+            int n = 1;
+            while (n < R.rx_count && !R.rx_end[(R.rx_head + n - 1) % RX_QUEUE_B])
+                n++;
+            avr_cycle_count_t done = avr->cycle + (avr_cycle_count_t)n * byte_cycles;
+            avr_cycle_count_t due = R.rx_last_end + tick_cycles + 2u * byte_cycles;
+            if (R.rx_last_end && done < due) {
+                R.rx_next = avr->cycle + (due - done);
+                continue;
+            }
+        }
         if (R.rx_count && avr->cycle >= R.rx_next && avrsim_uart_rx_full(&R.sim)) {
             R.rx_next = avr->cycle + byte_cycles;   /* simavr's FIFO is full: the byte would be lost */
         } else if (R.rx_count && avr->cycle >= R.rx_next) {
@@ -362,7 +389,10 @@ static int run_slice(avr_cycle_count_t end, const edge_t *e, int n_e)
             avr_raise_irq(R.uart_in, R.rx[R.rx_head]);
             R.rx_head = (R.rx_head + 1) % RX_QUEUE_B;
             R.rx_count--;
-            R.rx_next = avr->cycle + byte_cycles + (last ? tick_cycles : 0);
+            R.rx_next = avr->cycle + byte_cycles;
+            R.rx_mid = !last;
+            if (last)
+                R.rx_last_end = R.rx_next;
         }
     }
     for (; i < n_e; i++)
@@ -529,6 +559,7 @@ int main(int argc, char **argv)
             take_cc(t->utime);
             take_radio(t);
         }
+        avrsim_uart_byte_time(&R.sim, 38400u);   /* the chip's byte time, not simavr 1.6's (avrsim.h) */
         int st = run_slice((avr_cycle_count_t)(t->tick + 1) * tick_cyc - lead_cyc, e, n_e);
         if (st) {
             fprintf(stderr, "%s: the AVR %s at tick %d (cycle %llu)\n", R.name,
@@ -560,9 +591,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: the relay's motor line held the wheels in %ld ticks the AVR drove them\n", R.name,
                 R.motor_cuts);
     fprintf(stderr, "%s: AVR %s (%s) %.2f s simulated: %ld statuses, %ld broadcasts, %ld bad frames, "
-                "%ld frames not queued; stack %d of %d B; %s\n", R.name, R.board.chip->name, board_path,
-                (double)avr->cycle / R.board.f_hz, R.statuses, R.broadcasts, R.bad_frames, R.rx_dropped,
-                avrsim_stack_used(&R.sim), avrsim_stack_room(&R.sim), cycles);
+                "%ld frames not queued, %ld commands to other robots dropped by address; stack %d of %d B; %s\n",
+                R.name, R.board.chip->name, board_path, (double)avr->cycle / R.board.f_hz, R.statuses, R.broadcasts,
+                R.bad_frames, R.rx_dropped, R.rx_others, avrsim_stack_used(&R.sim), avrsim_stack_room(&R.sim), cycles);
     participant_done(&part);
     lcm_destroy(R.lcm);
     bus_bad_print_totals(R.name, stderr);

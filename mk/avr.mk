@@ -95,9 +95,11 @@ AVR_BUDGET_STRICT ?= 1
 # its 16 KB beside the rest, docs/paper000.md "Memory"), formation on the
 # ATmega328P. The leader-follower mode of papers 001/004 (lf) adds ~16 KB
 # (docs/paper001_004.md): it fits the ATmega328P instead of paper 000's,
-# 30344 B / 1309 B ("Size on the AVR"); firmware-check does not build it,
-# and main_avr.c gives the mode no configuration yet: the size of the code,
-# not an AVR robot that follows. Paper 002's (init002: vhrt + pll3 +
+# 29520 B / 1309 B for a follower of scenarios/paper004_avr.yaml ("Size on
+# the AVR"); firmware-check does not build it. Built with PROFILE= a
+# scenario, the image takes the mode's configuration from it
+# (robot-profile --id: ROBOT_P_LF_CFG, modes/mode_lf.h); without one the
+# mode is off. make exp-004 AVR=1 runs four such followers. Paper 002's (init002: vhrt + pll3 +
 # init002 + robot002) takes ~10 KB alone (docs/paper002.md). An image with
 # other modes than its target's default goes into build/avr/<board>-<modes>/.
 AVR_DEFAULT_MODES_atmega16   :=

@@ -8,7 +8,13 @@ interrupts) and the painted stack's high-water mark, against the tick and
 the RAM. `make bench-avr` runs it; the figures are ours (simavr 1.6's
 model, docs/hardware.md), not measured on a chip.
 
-usage: bench_avr.py [--boards generic,sparkv,uno]
+Then the image's size per controller mode (docs/modes.md: ROBOT_MODES=,
+one mode per image) on the ATmega328P (uno) and the ATmega16A (sparkv)
+boards: flash and static RAM against the budget make firmware checks
+(the chip's less 2 KB flash and 320 B RAM), or that the link refuses it
+(larger than the chip's flash).
+
+usage: bench_avr.py [--boards generic,sparkv,uno] [--no-sizes] [--sizes-only]
 """
 import argparse
 import json
@@ -26,12 +32,48 @@ def board_mcu(board):
         return re.search(r"(?m)^#define BOARD_MCU\s+(\S+)", f.read()).group(1)
 
 
+SIZE_BOARDS = ("uno", "sparkv")
+SIZE_MODES = ("", "formation", "lf", "init002")   # "": no mode (tasks and grid commands only)
+
+
+def mode_sizes():
+    """Per board of SIZE_BOARDS and mode of SIZE_MODES: make firmware's flash and RAM, printed; 0 or 1 (a build
+    failed otherwise than by not fitting)."""
+    print("\nimage size per controller mode (make firmware BOARD=<board> ROBOT_MODES=<mode>, ROBOT_ID=1, no PROFILE; "
+          "budget: the chip's flash less 2048 B, RAM less 320 B)")
+    print("%-8s %-10s %-10s %14s %14s  %s" % ("board", "chip", "modes", "flash (B)", "static RAM (B)", "budget"))
+    bad = 0
+    for b in SIZE_BOARDS:
+        for m in SIZE_MODES:
+            p = subprocess.run(["make", "--no-print-directory", "-C", ROOT, "firmware", "BOARD=" + b,
+                                "ROBOT_MODES=" + m, "ROBOT_ID=1", "AVR_BUDGET_STRICT=0"], capture_output=True, text=True)
+            img = re.search(r"(?m)^image: \S+  flash (\d+) / (\d+) B .*RAM (\d+) / (\d+) B", p.stdout)
+            over = re.search(r"region .text. overflowed by (\d+) bytes", p.stdout + p.stderr)
+            if img:
+                f, ff, r, rr = (int(x) for x in img.groups())
+                fits = f <= ff - 2048 and r <= rr - 320
+                print("%-8s %-10s %-10s %7d / %-6d %7d / %-6d  %s" % (b, board_mcu(b), m or "none", f, ff - 2048, r,
+                                                                    rr - 320, "within" if fits else "over"))
+            elif over:
+                print("%-8s %-10s %-10s %14s %14s  over: the link refuses it, %s B beyond the chip's flash"
+                      % (b, board_mcu(b), m or "none", "-", "-", over.group(1)))
+            else:
+                print("bench_avr: make firmware BOARD=%s ROBOT_MODES=%s failed: %s" % (b, m, (p.stdout + p.stderr)[-600:]),
+                      file=sys.stderr)
+                bad = 1
+    return bad
+
+
 def main():
     boards = sorted(f[:-2] for f in os.listdir(os.path.join(ROOT, "boards"))
                     if f.endswith(".h") and f != "chips.h")
     ap = argparse.ArgumentParser(description="the AVR images in the default square: cycles per tick, stack")
     ap.add_argument("--boards", default=",".join(boards), help="comma list (default: every board profile)")
+    ap.add_argument("--no-sizes", action="store_true", help="skip the image sizes per controller mode")
+    ap.add_argument("--sizes-only", action="store_true", help="only the image sizes per controller mode")
     a = ap.parse_args()
+    if a.sizes_only:
+        return mode_sizes()
     os.makedirs(OUT, exist_ok=True)
     with open(os.path.join(ROOT, "scenarios", "default.yaml")) as f:
         default = f.read()
@@ -70,6 +112,8 @@ def main():
         print("%-8s %-10s %9.1f %9s %13s / %-6s %14s / %-6s (%s / %s) %5s / %s" % (
             b, board_mcu(b), r1["end_error_mm"], st, sw, sm, aw, am, awp, amp, stack, room))
         print("         robot_step worst %s ms; a tick is %s cycles" % (swms, tick))
+    if not a.no_sizes:
+        bad |= mode_sizes()
     return bad
 
 

@@ -51,6 +51,9 @@ int neigh_update(neigh_t *n, const neigh_msg_t *m, uint32_t now_ms)
 #endif
     n->e[i].msg = *m;
     n->e[i].heard_ms = now_ms;
+#if NEIGH_INDEX
+    n->stored++;
+#endif
     return ERR_OK;
 }
 

@@ -77,6 +77,10 @@ typedef struct {
 } neigh_entry_t;
 
 typedef struct {
+#if NEIGH_INDEX
+    uint32_t stored;                /* messages stored so far (wraps): a reader that kept the count
+                                       knows the table is unchanged while it is the same (robot002) */
+#endif
     uint8_t count;                  /* entries in use: e[0 .. count-1] */
     neigh_entry_t e[NEIGH_MAX];
 #if NEIGH_INDEX

@@ -110,27 +110,31 @@ static void robot002_maybe_activate(robot002_t *r, const vhrt_pose_t *self, cons
         init002_activate(&r->ctl, (uint8_t)(2u + followers + rank));
 }
 
-int robot002_step(robot002_t *r, const neigh_t *nb, const vhrt_pose_t *self, uint32_t now_ms,
-                  vhrt_twist_t *u)
+/* peers[] and at[] from the neighbour table at now_ms (the peers heard within
+ * stale_ms with a state), the rest in *h; returns how long they stay as they
+ * are if the table does not change [ms] */
+static uint32_t robot002_hear(robot002_t *r, const neigh_t *nb, uint32_t now_ms, uint8_t at[],
+                              robot002_heard_t *h)
 {
     const robot002_cfg_t *c = r->cfg;
-    const init002_peer_t *leader = 0;
-    uint8_t at[ROBOT002_MAX];         /* formation index of peers[i] */
     uint16_t n = 0;
-    uint8_t k, heard_all = 1, followers = 0;
-    u->v_mm_s = 0.0f;
-    u->w_rad_s = 0.0f;
+    uint8_t k, heard_all = 1, followers = 0, leader = 0;
+    uint32_t fresh_ms = 0xffffu;      /* at most stale_ms's range: no age can wrap within it */
     for (k = 0; k < c->n; k++) {
         neigh_msg_t m;
-        uint32_t age_ms;
+        uint32_t age_ms = 0;
         init002_peer_t *p = &r->peers[n];
         if (c->id[k] == c->self_id)
             continue;
         if (neigh_get(nb, c->id[k], now_ms, &m, &age_ms) != ERR_OK || age_ms > c->stale_ms ||
             m.kind != NEIGH_KIND_STATE) {
             heard_all = 0;
+            if (age_ms >= 0xffff0000UL)
+                fresh_ms = 0;         /* (found:) its age could wrap to fresh: made again next time */
             continue;
         }
+        if ((uint32_t)(c->stale_ms - age_ms) < fresh_ms)
+            fresh_ms = c->stale_ms - age_ms;   /* it stays fresh this long */
         /* mm, mrad -> rad */
         p->pose.x_mm = (float)m.x_mm;
         p->pose.y_mm = (float)m.y_mm;
@@ -140,11 +144,44 @@ int robot002_step(robot002_t *r, const neigh_t *nb, const vhrt_pose_t *self, uin
         p->moving = m.role != NEIGH_ROLE_NONE;
         p->priority = c->id[k] == c->leader_id ? 1u : (uint8_t)(m.arg & 127);
         if (c->id[k] == c->leader_id)
-            leader = p;
+            leader = (uint8_t)(n + 1u);
         else if (p->moving)
             followers++;
         at[n++] = k;
     }
+    h->n = n;
+    h->leader = leader;
+    h->heard_all = heard_all;
+    h->followers = followers;
+    return fresh_ms;
+}
+
+int robot002_step(robot002_t *r, const neigh_t *nb, const vhrt_pose_t *self, uint32_t now_ms,
+                  vhrt_twist_t *u)
+{
+    const init002_peer_t *leader;
+    uint16_t n;
+    uint8_t k, heard_all, followers;
+#if ROBOT002_KEEP_PEERS
+    const uint8_t *at = r->at;
+    const robot002_heard_t *h = &r->heard;
+    if (r->made_nb != nb || r->made_stored != nb->stored || (uint32_t)(now_ms - r->made_ms) > r->fresh_ms) {
+        r->fresh_ms = robot002_hear(r, nb, now_ms, r->at, &r->heard);
+        r->made_nb = nb;
+        r->made_stored = nb->stored;
+        r->made_ms = now_ms;
+    }
+#else
+    uint8_t at[ROBOT002_MAX];         /* formation index of peers[i] */
+    robot002_heard_t hh, *h = &hh;
+    (void)robot002_hear(r, nb, now_ms, at, h);
+#endif
+    u->v_mm_s = 0.0f;
+    u->w_rad_s = 0.0f;
+    n = h->n;
+    leader = h->leader ? &r->peers[h->leader - 1u] : 0;
+    heard_all = h->heard_all;
+    followers = h->followers;
     k = (uint8_t)(followers + (r->ctl.mode != INIT002_PARKED));
     if (k != r->n_active) {           /* someone was activated: a step begins */
         r->n_active = k;

@@ -58,6 +58,21 @@ typedef struct {
     init002_cfg_t law;               /* the laws (priorities of fixed leaders: 1 and 2) */
 } robot002_cfg_t;
 
+/* Keep the peers as heard from one step to the next while the table has not
+ * changed (the table's count of stored messages: the host's big table,
+ * NEIGH_INDEX); on the AVR and the ESP8266 (a table of 2-8, RAM counted in
+ * bytes) they are made every step. The same results either way
+ * (tests/unit/test_robot002.c). */
+#ifndef ROBOT002_KEEP_PEERS
+#define ROBOT002_KEEP_PEERS NEIGH_INDEX
+#endif
+
+typedef struct {
+    uint16_t n;                      /* peers heard: peers[0 .. n-1] */
+    uint8_t leader;                  /* 1 + the group leader's index in peers[], 0 = not heard */
+    uint8_t heard_all, followers;    /* every robot heard; active followers among them */
+} robot002_heard_t;
+
 typedef struct {
     const robot002_cfg_t *cfg;       /* not owned; must outlive the robot */
     init002_robot_t ctl;             /* the laws' state; parked until activated */
@@ -65,7 +80,16 @@ typedef struct {
     uint8_t decided;                 /* the first step has been decided */
     uint32_t t0_ms;                  /* robot clock at init: the laws' t = 0 */
     uint32_t step_start_ms;          /* when n_active last changed [ms] */
-    init002_peer_t peers[ROBOT002_MAX]; /* scratch of robot002_step: the peers as heard */
+    init002_peer_t peers[ROBOT002_MAX]; /* the peers as heard (robot002_step) */
+#if ROBOT002_KEEP_PEERS
+    /* peers[] is made again from the neighbour table only when it may differ: the table
+     * stored a message (neigh_t.stored), or a peer used became stale (fresh_ms after
+     * made_ms); a 50-robot run steps every 1 ms and hears its 49 peers every 10 ms */
+    uint8_t at[ROBOT002_MAX];        /* formation index of peers[i] */
+    robot002_heard_t heard;          /* what else was made with them */
+    const neigh_t *made_nb;          /* the table they were made from, 0 = none */
+    uint32_t made_stored, made_ms, fresh_ms;
+#endif
 } robot002_t;
 
 /* ERR_OK, or ERR_INVAL for a bad cfg (n, ids, group size, the laws) or a
@@ -77,7 +101,8 @@ int robot002_is_follower(const robot002_cfg_t *cfg);
 
 /* One step at now_ms: own pose (odometry), the neighbour table. The command
  * in *u; returns 1 to drive it, 0 to stand still (parked, or the group
- * leader unheard). */
+ * leader unheard). nb: the same table at every step; a table initialised
+ * again (neigh_init) needs robot002_init again (robot_init does both). */
 int robot002_step(robot002_t *r, const neigh_t *nb, const vhrt_pose_t *self, uint32_t now_ms,
                   vhrt_twist_t *u);
 

@@ -3,7 +3,9 @@
  * has heard everyone, the robot nearest its slot activated first with
  * priority 2, the next one after a fixed step with priority 3, a robot that
  * has not heard the group leader standing still, and what it broadcasts
- * (role, and priority | point | mode | phases in arg). */
+ * (role, and priority | point | mode | phases in arg); the peers made again
+ * from the table only when it changed or a peer went stale, with the same
+ * results as made every step. */
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -135,12 +137,88 @@ static void test_leader_broadcast(void **state)
     assert_int_equal(arg, 1);
 }
 
+#if ROBOT002_KEEP_PEERS
+/* One step of a (peers kept between steps) and b (made again every step: made_nb cleared)
+ * on the same table: the same command, return, peers and state; 1 if a made its peers again */
+static int step_both(robot002_t *a, robot002_t *b, const neigh_t *nb, uint32_t now_ms)
+{
+    vhrt_twist_t ua, ub;
+    uint32_t made_before = a->made_ms;
+    const neigh_t *nb_before = a->made_nb;
+    b->made_nb = 0;
+    int ra = robot002_step(a, nb, &START[3], now_ms, &ua), rb = robot002_step(b, nb, &START[3], now_ms, &ub);
+    assert_int_equal(ra, rb);
+    assert_memory_equal(&ua, &ub, sizeof ua);
+    assert_memory_equal(&a->heard, &b->heard, sizeof a->heard);
+    assert_memory_equal(a->at, b->at, a->heard.n);
+    assert_memory_equal(a->peers, b->peers, a->heard.n * sizeof a->peers[0]);
+    assert_int_equal(a->n_active, b->n_active);
+    assert_int_equal(a->step_start_ms, b->step_start_ms);
+    assert_memory_equal(&a->ctl, &b->ctl, sizeof a->ctl);
+    return a->made_ms != made_before || a->made_nb != nb_before;
+}
+
+static void test_peers_made_again_only_when_needed(void **state)
+{
+    robot002_cfg_t c = cfg_for(3);
+    robot002_t a, b;
+    neigh_t nb;
+    uint32_t lcg = 12345u, t, made = 0, kept = 0;
+    (void)state;
+    c.step_ms = 700;                              /* several steps within the run */
+    neigh_init(&nb);
+    assert_int_equal(robot002_init(&a, &c, 0), ERR_OK);
+    assert_int_equal(robot002_init(&b, &c, 0), ERR_OK);
+    /* GIVEN the leader and robot 2 heard at 0 ms (stale_ms 100) WHEN stepped at 1..100 ms
+     * THEN the peers are made once (at 1 ms) and kept; at 101 ms both are stale: made again, none heard */
+    hear(&nb, 1, NEIGH_ROLE_LEADER, 1, 0);
+    hear(&nb, 2, NEIGH_ROLE_NONE, 65, 0);
+    assert_int_equal(step_both(&a, &b, &nb, 1), 1);
+    assert_int_equal(a.heard.n, 2);
+    for (t = 2; t <= 100; t++)
+        assert_int_equal(step_both(&a, &b, &nb, t), 0);
+    assert_int_equal(step_both(&a, &b, &nb, 101), 1);
+    assert_int_equal(a.heard.n, 0);
+    assert_int_equal(a.heard.leader, 0);
+    /* AND a message stored makes them again at the next step */
+    hear(&nb, 1, NEIGH_ROLE_LEADER, 1, 102);
+    assert_int_equal(step_both(&a, &b, &nb, 102), 1);
+    assert_int_equal(a.heard.n, 1);
+    assert_int_equal(a.heard.leader, 1);
+    /* WHEN 5000 ms of broadcasts heard at random (each peer on a tick with probability 1/8, now and then
+     * silent for up to 200 ms, moving or not) THEN every step agrees with b, and most steps keep */
+    for (t = 103; t < 5103; t++) {
+        lcg = lcg * 1664525u + 1013904223u;
+        if ((lcg >> 8) % 1000 < 30)
+            t += (lcg >> 12) % 200;               /* no step, no broadcast for a while */
+        if ((lcg >> 16) % 8 == 0)
+            hear(&nb, 1, NEIGH_ROLE_LEADER, 1, t);
+        if ((lcg >> 20) % 8 == 0)
+            hear(&nb, 2, (lcg >> 24) % 2 ? NEIGH_ROLE_FOLLOWER : NEIGH_ROLE_NONE,
+                 (int16_t)(2 | INIT002_VHRT << 9), t);
+        if (step_both(&a, &b, &nb, t))
+            made++;
+        else
+            kept++;
+    }
+    assert_true(made > 100);
+    assert_true(kept > 2 * made);
+}
+#else
+static void test_peers_made_again_only_when_needed(void **state)
+{
+    (void)state;
+    skip();   /* a build that makes them every step (ROBOT002_KEEP_PEERS 0) */
+}
+#endif
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_init_checks),
         cmocka_unit_test(test_procedure),
         cmocka_unit_test(test_leader_broadcast),
+        cmocka_unit_test(test_peers_made_again_only_when_needed),
     };
     return cmocka_run_group_tests(tests, 0, 0);
 }

@@ -71,6 +71,22 @@ int participant_take(participant_t *p);
 /* The tick to work on; valid until the next participant_wait(). */
 static inline const ftb_sim_tick_t *participant_tick(const participant_t *p) { return &p->tick; }
 
+/* A radio delivery's receivers (sim_radio_rx_t.to_mask: bit i of word i/16
+ * = robot i of the tick): 1 if its mask fits a tick of n_robots robots (no
+ * mask at all, or exactly (n_robots + 15) / 16 words with no bit beyond the
+ * robots), 0 if not (the delivery is refused, counted by the caller). */
+static inline int participant_mask_fits(const ftb_sim_radio_rx_t *rx, int n_robots)
+{
+    int n_words = (n_robots + 15) / 16, spare = n_robots % 16;
+    return rx->n_mask == 0 ||
+           (rx->n_mask == n_words && !(spare && (uint16_t)rx->to_mask[n_words - 1] >> spare));
+}
+/* 1 if robot index (its place in the tick's robots[]) is a receiver. */
+static inline int participant_mask_has(const ftb_sim_radio_rx_t *rx, int index)
+{
+    return rx->n_mask > index / 16 && (((uint16_t)rx->to_mask[index / 16] >> (index % 16)) & 1);
+}
+
 /* Publish ack (its utime, run_id and tick are set here to the current
  * tick's) and keep it for repeats. */
 void participant_ack(participant_t *p, ftb_sim_ack_t *ack);

@@ -147,20 +147,19 @@ static void enqueue(rx_queue_t *q, const void *data, int len, const char *channe
  * as the LCM bytes the firmware decodes (the same as a serial radio hands it). */
 static void take_radio(const ftb_sim_tick_t *t, const int idx[])
 {
-    int n_words = (t->n_robots + 15) / 16, spare = t->n_robots % 16;
     for (int j = 0; j < t->n_radio; j++) {
         const ftb_sim_radio_rx_t *rx = &t->radio[j];
         uint8_t buf[RX_BYTES];
         int len = -1;
         if (rx->n_mask == 0)
             continue;   /* no receiver */
-        if (rx->n_mask != n_words || (spare && (uint16_t)rx->to_mask[n_words - 1] >> spare)) {
+        if (!participant_mask_fits(rx, t->n_robots)) {
             reject("SIM_TICK", "radio[%d] from %d: a receiver mask of %d words for %d robots", j,
                    (int)rx->msg.from_id, (int)rx->n_mask, (int)t->n_robots);
             continue;
         }
         for (int k = 0; k < H.n; k++) {
-            if (!(((uint16_t)rx->to_mask[idx[k] / 16] >> (idx[k] % 16)) & 1))
+            if (!participant_mask_has(rx, idx[k]))
                 continue;   /* not for robot k */
             const char *why = radio_msg_bad(&rx->msg, H.r[k].id);
             if (why) {

@@ -226,7 +226,7 @@ static void take_cc(int64_t now_us)
  * to the UART as the radio module would hand them. */
 static void take_radio(const ftb_sim_tick_t *t)
 {
-    int me = -1, n_words = (t->n_robots + 15) / 16;
+    int me = -1;
     for (int i = 0; i < t->n_robots && me < 0; i++)
         if (t->robots[i].robot_id == R.id)
             me = i;
@@ -234,7 +234,7 @@ static void take_radio(const ftb_sim_tick_t *t)
         const ftb_sim_radio_rx_t *rx = &t->radio[j];
         if (rx->n_mask == 0)
             continue;
-        if (rx->n_mask != n_words) {
+        if (!participant_mask_fits(rx, t->n_robots)) {
             bus_reject(R.name, "SIM_TICK", "a radio delivery's receiver mask does not fit the tick's robots");
             continue;
         }
@@ -242,7 +242,7 @@ static void take_radio(const ftb_sim_tick_t *t)
             R.rx_others++;   /* the radio module's address filter: a command for another robot */
             continue;
         }
-        if (((uint16_t)rx->to_mask[me / 16] >> (me % 16)) & 1) {
+        if (participant_mask_has(rx, me)) {
             uint8_t buf[AVR_FRAME_MAX_PAYLOAD];
             int len = ftb_radio_msg_t_encode(buf, 0, sizeof buf, &rx->msg);
             if (len > 0)

@@ -103,6 +103,22 @@ def follow_errors(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s=10.0)
     return (sl / n, sp / n, st / n, n) if n else (float("nan"),) * 3 + (0,)
 
 
+def heading_step(prev, t, ref, front, t0_s, window_s):
+    """One step of the re-derived theta_e (track_heading_error): prev is (t, ref, front) of the window's
+    start or None; returns (prev, the angle [deg] between the reference point's and the front point's
+    motion over the window, or None: the window not over, before t0_s, or either point still)."""
+    if prev is None:
+        return (t, ref, front), None
+    if t - prev[0] < window_s:
+        return prev, None
+    _, r0, f0 = prev
+    dr, df = (ref[0] - r0[0], ref[1] - r0[1]), (front[0] - f0[0], front[1] - f0[1])
+    if t < t0_s or math.hypot(*dr) < 1e-3 or math.hypot(*df) < 1e-3:
+        return (t, ref, front), None
+    return (t, ref, front), abs(math.degrees(math.remainder(math.atan2(dr[1], dr[0]) - math.atan2(df[1], df[0]),
+                                                            2 * math.pi)))
+
+
 def track_heading_error(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s=10.0, window_s=0.2):
     """Mean |theta_e| [deg] with one definition for every row of Table 1: the angle between the
     direction in which the reference point moves (eq 1: P_r = P_L + l^d (cos, sin)(phi^d + theta_L),
@@ -126,18 +142,10 @@ def track_heading_error(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s
         L, F = tr[leader_id], tr[follower_id]
         ref = (L.x_mm + ld_mm * math.cos(phid + L.theta_rad), L.y_mm + ld_mm * math.sin(phid + L.theta_rad))
         front = (F.x_mm + h_mm * math.cos(F.theta_rad), F.y_mm + h_mm * math.sin(F.theta_rad))
-        if prev is None:
-            prev = (t, ref, front)
-            continue
-        if t - prev[0] < window_s:
-            continue
-        _, r0, f0 = prev
-        prev = (t, ref, front)
-        dr, df = (ref[0] - r0[0], ref[1] - r0[1]), (front[0] - f0[0], front[1] - f0[1])
-        if t < t0_s or math.hypot(*dr) < 1e-3 or math.hypot(*df) < 1e-3:
-            continue
-        n += 1
-        s += abs(math.degrees(math.remainder(math.atan2(dr[1], dr[0]) - math.atan2(df[1], df[0]), 2 * math.pi)))
+        prev, e = heading_step(prev, t, ref, front, t0_s, window_s)
+        if e is not None:
+            n += 1
+            s += e
     return (s / n if n else float("nan")), n
 
 
@@ -172,18 +180,10 @@ def table_errors(log, leader_id, follower_id, ld_mm, phid_deg, h_mm, t0_s=30.0, 
             a[1] += abs(math.hypot(fx, fy) - ld_mm)
             a[2] += abs(math.degrees(math.remainder(math.atan2(fy, fx) - L.theta_rad - bearing, 2 * math.pi)))
             a[3] += abs(math.degrees(math.remainder(L.theta_rad - F.theta_rad, 2 * math.pi)))
-        if prev is None:
-            prev = (t, ref, front)
-            continue
-        if t - prev[0] < window_s:
-            continue
-        _, r0, f0 = prev
-        prev = (t, ref, front)
-        dr, df = (ref[0] - r0[0], ref[1] - r0[1]), (front[0] - f0[0], front[1] - f0[1])
-        if t < t0_s or math.hypot(*dr) < 1e-3 or math.hypot(*df) < 1e-3:
-            continue
-        a[4] += 1
-        a[5] += abs(math.degrees(math.remainder(math.atan2(dr[1], dr[0]) - math.atan2(df[1], df[0]), 2 * math.pi)))
+        prev, e = heading_step(prev, t, ref, front, t0_s, window_s)
+        if e is not None:
+            a[4] += 1
+            a[5] += e
 
     def mean(a):
         nan = float("nan")

@@ -37,16 +37,21 @@ def test_lf_role_switch():
     role_switch_checks(*run(scenario("paper001_e2")))
 
 
+def switch_times(log):
+    """A run's role-switch messages, and the times [s] of R2's requests to R1, R1's grants to R2 and R2's
+    releases to R1: (all, requests, grants, releases)."""
+    sw = lf_log.switches(log)
+    pick = lambda kind, frm, peer: [t for t, k, f, p in sw if k == kind and f == frm and p == peer]  # noqa: E731
+    return sw, pick(lf_log.REQUEST, 2, 1), pick(lf_log.GRANT, 1, 2), pick(lf_log.RELEASE, 2, 1)
+
+
 def role_switch_checks(rc, out, err, run_dir, s, label="paper001_e2"):
     """test_lf_role_switch's checks of one run of paper001_e2 (either engine)."""
     check(rc == 0 and s is not None, "%s exits 0 (%d) %s" % (label, rc, err.strip()[-300:]))
     if not s:
         return
     log = os.path.join(run_dir, "bus.lcmlog")
-    sw = lf_log.switches(log)
-    req = [t for t, k, f, p in sw if k == lf_log.REQUEST and f == 2 and p == 1]
-    grant = [t for t, k, f, p in sw if k == lf_log.GRANT and f == 1 and p == 2]
-    rel = [t for t, k, f, p in sw if k == lf_log.RELEASE and f == 2 and p == 1]
+    sw, req, grant, rel = switch_times(log)
     check(len(req) == 2 and all(abs(a - b) < 1.0 for a, b in zip(req, PAPER_REQUEST_S)),
           "R2 asked twice, at %s s (paper 8.4, 26; within 1 s)" % [round(t, 2) for t in req])
     check(len(grant) == 2 and all(0 < g - r <= 0.05 for g, r in zip(grant, req)),
@@ -219,10 +224,7 @@ def test_lf_table_switch():
     if not s:
         return
     log = os.path.join(run_dir, "bus.lcmlog")
-    sw = lf_log.switches(log)
-    req = [t for t, k, f, p in sw if k == lf_log.REQUEST and f == 2 and p == 1]
-    grant = [t for t, k, f, p in sw if k == lf_log.GRANT and f == 1 and p == 2]
-    rel = [t for t, k, f, p in sw if k == lf_log.RELEASE and f == 2 and p == 1]
+    sw, req, grant, rel = switch_times(log)
     check(len(sw) == 3 and len(req) == 1 and TABLE_REQUEST_S[0] <= req[0] <= TABLE_REQUEST_S[1],
           "R2 asked once, at %s s (in %s s); %d switch messages in all" % ([round(t, 2) for t in req],
                                                                           TABLE_REQUEST_S, len(sw)))

@@ -391,18 +391,15 @@ int hal_host_poll_tick(void)
 
 int hal_host_wait_tick(void)
 {
-    double last = bus_wall_s();
     int got;
     while ((got = take_tick()) == 0) {
-        int rc = lcm_handle_timeout(tx_lcm_of(H.tx), 100);
-        if (rc < 0) {
+        int rc = participant_wait(&H.part, H.idle_timeout_s);   /* the lockstep's one wait and idle rule */
+        if (rc == -1) {
             fprintf(stderr, "%s: LCM receive failed\n", H.name);
             H.exit_status = 3;
             return -1;
         }
-        if (rc > 0)
-            last = bus_wall_s();
-        else if (bus_wall_s() - last > H.idle_timeout_s) {
+        if (rc == -2) {   /* no tick of our run for that long (another run's messages do not count) */
             fprintf(stderr, "%s: no SIM_TICK for %.0f s after tick %d: is the arena running?\n",
                     H.name, H.idle_timeout_s, (int)H.tick);
             H.exit_status = 3;
